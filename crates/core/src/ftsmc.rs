@@ -1,0 +1,181 @@
+//! The paper's proposed fast terminal sliding manifold with a super-twisting reaching law
+//! (eqs. 8, 17, 20–23). Table 1: γ1 = γ2 = 1, μ1 = 1.2, μ2 = 1.4, α = 0.6, Σ1 = 40, Σ2 = 50.
+//!
+//! ## The singular term
+//! N (eq. 17) contains α B |e|^{α−1} ė, unbounded as e → 0 for α < 1. This implementation
+//! evaluates it as
+//!
+//! * 0 when e is exactly 0 (as the reference implementation does: sgn(0) = 0, the term has no
+//!   direction), and
+//! * α B max(|e|, [`E_FLOOR`])^{α−1} ė otherwise, i.e. |e| is floored at 1e-9 rad.
+//!
+//! For α = 0.6 the floor bounds the gain |e|^{α−1} by 1e-9^{−0.4} ≈ 4·10³ (≈ 10⁹ as α → 0), so
+//! the torque stays finite for every finite state and every valid α. EQUATIONS.md reports that
+//! floors between 1e-9 and 1e-3 change Table 2 by less than 1e-6; the paper preset's steady
+//! state has |e| ≈ 1e-7, above the floor. The exponentials are evaluated in overflow-free form
+//! (see [`crate::math`]) so that a large |e| gives B → 0 rather than ∞/∞.
+
+use crate::controller::{Command, Controller, ControllerId};
+use crate::math::{exp_over_one_plus_exp_sq, inv_one_plus_exp, sgn};
+use crate::params::{check, ParamError};
+use crate::NJ;
+use serde::{Deserialize, Serialize};
+
+/// The floor on |e| in the singular term α B |e|^{α−1} ė (rad). See the module docs.
+pub const E_FLOOR: f64 = 1e-9;
+
+/// Gains of the proposed FTSMC (keys `ftsmc.*`), per joint.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FtsmcGains {
+    /// γ1 > 0: linear-part gain far from the origin.
+    #[serde(with = "crate::scenario::j3")]
+    pub gamma1: [f64; NJ],
+    /// γ2 > 0: terminal-part gain near the origin.
+    #[serde(with = "crate::scenario::j3")]
+    pub gamma2: [f64; NJ],
+    /// μ1 > 0: steepness of the switch to the linear part.
+    #[serde(with = "crate::scenario::j3")]
+    pub mu1: [f64; NJ],
+    /// μ2 > 0: steepness of the switch to the terminal part.
+    #[serde(with = "crate::scenario::j3")]
+    pub mu2: [f64; NJ],
+    /// 0 < α < 1: terminal exponent.
+    #[serde(with = "crate::scenario::j3")]
+    pub alpha: [f64; NJ],
+    /// Σ1 ≥ 0: super-twisting proportional gain.
+    #[serde(with = "crate::scenario::j3")]
+    pub sigma1: [f64; NJ],
+    /// Σ2 ≥ 0: super-twisting integral gain.
+    #[serde(with = "crate::scenario::j3")]
+    pub sigma2: [f64; NJ],
+}
+
+impl FtsmcGains {
+    pub fn paper() -> Self {
+        FtsmcGains {
+            gamma1: [1.0; NJ],
+            gamma2: [1.0; NJ],
+            mu1: [1.2; NJ],
+            mu2: [1.4; NJ],
+            alpha: [0.6; NJ],
+            sigma1: [40.0; NJ],
+            sigma2: [50.0; NJ],
+        }
+    }
+
+    pub fn validate(&self, errs: &mut Vec<ParamError>) {
+        check(errs, "ftsmc.gamma1", &self.gamma1, |x| x > 0.0, "must be > 0");
+        check(errs, "ftsmc.gamma2", &self.gamma2, |x| x > 0.0, "must be > 0");
+        check(errs, "ftsmc.mu1", &self.mu1, |x| x > 0.0, "must be > 0");
+        check(errs, "ftsmc.mu2", &self.mu2, |x| x > 0.0, "must be > 0");
+        check(errs, "ftsmc.alpha", &self.alpha, |x| x > 0.0 && x < 1.0, "must satisfy 0 < α < 1");
+        check(errs, "ftsmc.sigma1", &self.sigma1, |x| x >= 0.0, "must be ≥ 0");
+        check(errs, "ftsmc.sigma2", &self.sigma2, |x| x >= 0.0, "must be ≥ 0");
+        if errs.iter().all(|e| !e.key.starts_with("ftsmc.")) {
+            for i in 0..NJ {
+                if !self.phi()[i].is_finite() {
+                    errs.push(ParamError::new(
+                        "ftsmc.gamma2",
+                        format!("ϕ = (γ2/γ1)^(1/(1−α)) overflows on joint {}: bring γ2/γ1 closer to 1 or α away from 1", i + 1),
+                    ));
+                    break;
+                }
+            }
+        }
+    }
+
+    /// ϕ = (γ2/γ1)^{1/(1−α)}, the derived crossover error (never set directly).
+    pub fn phi(&self) -> [f64; NJ] {
+        std::array::from_fn(|i| (self.gamma2[i] / self.gamma1[i]).powf(1.0 / (1.0 - self.alpha[i])))
+    }
+
+    /// The smallest Σ1 and Σ2 that satisfy eq. 23 for a bound |D_i| ≤ K |s_i|^{1/2}:
+    /// Σ1 > 2K, Σ2 > Σ1 (5KΣ1 + 4K²) / (2(Σ1 − 2K)). Returns `None` when Σ1 ≤ 2K.
+    pub fn eq23_sigma2_bound(sigma1: f64, k: f64) -> Option<f64> {
+        (sigma1 > 2.0 * k).then(|| sigma1 * (5.0 * k * sigma1 + 4.0 * k * k) / (2.0 * (sigma1 - 2.0 * k)))
+    }
+
+    /// Does joint i satisfy the super-twisting condition (eq. 23) for the bound K?
+    pub fn satisfies_eq23(&self, i: usize, k: f64) -> bool {
+        Self::eq23_sigma2_bound(self.sigma1[i], k).is_some_and(|b| self.sigma2[i] > b)
+    }
+
+    /// The finite-time bound of the sliding phase (eq. 15) for joint i starting at |e(0)| > ϕ:
+    /// T_s < (ln|e(0)| − ln ϕ)/γ1 + ϕ^{1−α} / (γ2 (1 − α)). `None` when |e(0)| ≤ ϕ.
+    pub fn eq15_sliding_time_bound(&self, i: usize, e0: f64) -> Option<f64> {
+        let phi = self.phi()[i];
+        let (g1, g2, a) = (self.gamma1[i], self.gamma2[i], self.alpha[i]);
+        (e0.abs() > phi).then(|| (e0.abs().ln() - phi.ln()) / g1 + phi.powf(1.0 - a) / (g2 * (1.0 - a)))
+    }
+}
+
+/// The proposed controller, with its per-joint constants precomputed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ftsmc {
+    pub gains: FtsmcGains,
+    phi: [f64; NJ],
+    floor_pow: [f64; NJ],
+}
+
+impl Ftsmc {
+    pub fn new(gains: FtsmcGains) -> Self {
+        let phi = gains.phi();
+        let floor_pow = std::array::from_fn(|i| E_FLOOR.powf(gains.alpha[i] - 1.0));
+        Ftsmc { gains, phi, floor_pow }
+    }
+
+    /// ϕ per joint.
+    pub fn phi(&self) -> [f64; NJ] {
+        self.phi
+    }
+
+    /// The sliding surface alone (eq. 8), for plots and tests.
+    pub fn surface(&self, e: &[f64; NJ], de: &[f64; NJ]) -> [f64; NJ] {
+        self.command(e, de, &[0.0; NJ], &[0.0; NJ]).s
+    }
+}
+
+impl Controller for Ftsmc {
+    fn id(&self) -> ControllerId {
+        ControllerId::Ftsmc
+    }
+
+    #[inline]
+    fn command(&self, e: &[f64; NJ], de: &[f64; NJ], ddqd: &[f64; NJ], z: &[f64; NJ]) -> Command {
+        let g = &self.gains;
+        let mut out = Command::default();
+        for i in 0..NJ {
+            let (ei, dei) = (e[i], de[i]);
+            let ae = ei.abs();
+            let se = sgn(ei);
+            let (g1, g2, mu1, mu2, alpha) = (g.gamma1[i], g.gamma2[i], g.mu1[i], g.mu2[i], g.alpha[i]);
+            // E1 = exp(x1), E2 = exp(x2)
+            let x1 = -mu1 * (ae - self.phi[i]);
+            let x2 = mu2 * (ae - self.phi[i]);
+            // A(e) = 2γ1/(1+E1),  B(e) = 2γ2/(1+E2)
+            let a = 2.0 * g1 * inv_one_plus_exp(x1);
+            let b = 2.0 * g2 * inv_one_plus_exp(x2);
+            let ea = ae.powf(alpha); // |e|^α
+            // s = ė + A e + B |e|^α sgn(e)                                        (eq. 8)
+            let s = dei + a * ei + b * ea * se;
+            // α B |e|^{α−1} ė, guarded (module docs)
+            let singular = if ae == 0.0 {
+                0.0
+            } else if ae >= E_FLOOR {
+                alpha * b * (ea / ae) * dei
+            } else {
+                alpha * b * self.floor_pow[i] * dei
+            };
+            // N = A ė + 2γ1μ1 ė sgn(e) e E1/(1+E1)² + α B |e|^{α−1} ė
+            //     − 2γ2μ2 ė |e|^α E2/(1+E2)²                                         (eq. 17)
+            let n = a * dei + 2.0 * g1 * mu1 * dei * ae * exp_over_one_plus_exp_sq(x1) + singular
+                - 2.0 * g2 * mu2 * dei * ea * exp_over_one_plus_exp_sq(x2);
+            // w = θ̈d − N − Σ1 |s|^{1/2} sgn(s) + v,   v̇ = −Σ2 sgn(s)              (eqs. 20–22)
+            out.w[i] = ddqd[i] - n - g.sigma1[i] * s.abs().sqrt() * sgn(s) + z[i];
+            out.dz[i] = -g.sigma2[i] * sgn(s);
+            out.s[i] = s;
+        }
+        out
+    }
+}

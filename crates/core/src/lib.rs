@@ -1,0 +1,37 @@
+//! # smclab-core
+//!
+//! The physics and the control of Doan et al., "A Novel Fast Terminal Sliding Mode Tracking
+//! Control Methodology for Robot Manipulators" (Appl. Sci. 2020), written once for native and
+//! `wasm32-unknown-unknown`. Equation numbers in comments are the paper's; the signs follow
+//! `shared/spec/EQUATIONS.md`.
+//!
+//! Data flow: [`Scenario`] → [`Simulator`] (one per controller) → [`Run`] → [`metrics`].
+//! No UI, no I/O, no clocks, no threads: the same scenario gives the same run, bit for bit.
+
+pub mod controller;
+pub mod ftsmc;
+pub mod integrator;
+pub mod kinematics;
+pub mod math;
+pub mod metrics;
+pub mod model;
+pub mod nftsmc;
+pub mod params;
+pub mod plant;
+pub mod presets;
+pub mod run;
+pub mod scenario;
+pub mod sim;
+pub mod smc;
+pub mod trajectory;
+
+pub use controller::{AnyController, Command, Controller, ControllerId};
+pub use integrator::Integrator;
+pub use metrics::{JointStats, Summary};
+pub use model::{Dynamics, Puma560};
+pub use run::{Run, RunStatus};
+pub use scenario::{J3, Scenario};
+pub use sim::{simulate, Simulator};
+
+/// Number of actuated joints of the model (PUMA560 joints 1–3; the wrist is locked at 0).
+pub const NJ: usize = 3;

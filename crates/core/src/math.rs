@@ -1,0 +1,79 @@
+//! Scalar helpers shared by the controllers and the plant.
+
+/// sgn with sgn(0) = 0 (EQUATIONS.md: "sgn(0) = 0"); NaN maps to 0 as well.
+#[inline]
+pub fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// sig(x)^p := sgn(x)·|x|^p, the real odd power (never complex for negative x).
+#[inline]
+pub fn sig(x: f64, p: f64) -> f64 {
+    sgn(x) * x.abs().powf(p)
+}
+
+/// 1 / (1 + exp(x)), computed without overflow for any finite or infinite x.
+#[inline]
+pub fn inv_one_plus_exp(x: f64) -> f64 {
+    if x > 0.0 {
+        let em = (-x).exp();
+        em / (1.0 + em)
+    } else {
+        1.0 / (1.0 + x.exp())
+    }
+}
+
+/// exp(x) / (1 + exp(x))², computed without overflow (equals 1 / (4 cosh²(x/2))).
+#[inline]
+pub fn exp_over_one_plus_exp_sq(x: f64) -> f64 {
+    let em = (-x.abs()).exp(); // the expression is even in x
+    em / ((1.0 + em) * (1.0 + em))
+}
+
+/// Component-wise helpers on `[f64; 3]`.
+#[inline]
+pub fn all_finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sgn_of_zero_is_zero() {
+        assert_eq!(sgn(0.0), 0.0);
+        assert_eq!(sgn(-0.0), 0.0);
+        assert_eq!(sgn(f64::NAN), 0.0);
+        assert_eq!(sgn(-3.0), -1.0);
+        assert_eq!(sgn(1e-300), 1.0);
+    }
+
+    #[test]
+    fn sig_is_real_for_negative_base() {
+        let v = sig(-8.0, 1.0 / 3.0);
+        assert!((v + 2.0).abs() < 1e-12, "{v}");
+        assert_eq!(sig(0.0, 0.5), 0.0);
+    }
+
+    #[test]
+    fn logistic_forms_match_direct_formula_and_never_overflow() {
+        for &x in &[-30.0, -2.0, -0.3, 0.0, 0.7, 5.0, 30.0] {
+            let e: f64 = f64::exp(x);
+            assert!((inv_one_plus_exp(x) - 1.0 / (1.0 + e)).abs() < 1e-15);
+            assert!((exp_over_one_plus_exp_sq(x) - e / ((1.0 + e) * (1.0 + e))).abs() < 1e-15);
+        }
+        for &x in &[-1e308, -800.0, 800.0, 1e308, f64::INFINITY, f64::NEG_INFINITY] {
+            assert!(inv_one_plus_exp(x).is_finite());
+            assert!(exp_over_one_plus_exp_sq(x).is_finite());
+        }
+        assert_eq!(inv_one_plus_exp(800.0), 0.0);
+        assert_eq!(inv_one_plus_exp(-800.0), 1.0);
+    }
+}

@@ -1,0 +1,184 @@
+//! A run: the logged traces of one controller on one scenario, and how it ended.
+
+use crate::controller::ControllerId;
+use crate::NJ;
+use serde::{Deserialize, Serialize};
+
+/// How a run ended (or that it is still being computed).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "state", rename_all = "lowercase")]
+pub enum RunStatus {
+    /// Being computed (see [`crate::Simulator::advance`]).
+    Running,
+    /// Reached t_end.
+    Finished,
+    /// Left the finite, physically meaningful state space at `t`; samples stop before it.
+    Diverged { t: f64, reason: String },
+}
+
+/// Logged samples at every major step t = 0, h, …, T (columnar, one entry per sample).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Run {
+    pub controller: ControllerId,
+    pub dt: f64,
+    /// Samples the run will have when finished (T/h + 1).
+    pub planned_samples: usize,
+    pub t: Vec<f64>,
+    /// θd, θ̇d (rad, rad/s)
+    pub qd: Vec<[f64; NJ]>,
+    pub dqd: Vec<[f64; NJ]>,
+    /// θ, θ̇ (rad, rad/s)
+    pub q: Vec<[f64; NJ]>,
+    pub dq: Vec<[f64; NJ]>,
+    /// e = θ − θd, ė = θ̇ − θ̇d
+    pub e: Vec<[f64; NJ]>,
+    pub de: Vec<[f64; NJ]>,
+    /// τ (N·m), evaluated at the sample (the first stage of the step that starts there)
+    pub tau: Vec<[f64; NJ]>,
+    /// Sliding surface s
+    pub s: Vec<[f64; NJ]>,
+    /// Controller state z (FTSMC: the super-twisting integral v; 0 otherwise)
+    pub z: Vec<[f64; NJ]>,
+    pub status: RunStatus,
+}
+
+impl Run {
+    pub(crate) fn with_capacity(controller: ControllerId, dt: f64, n: usize) -> Run {
+        let v = || Vec::with_capacity(n);
+        Run {
+            controller,
+            dt,
+            planned_samples: n,
+            t: Vec::with_capacity(n),
+            qd: v(),
+            dqd: v(),
+            q: v(),
+            dq: v(),
+            e: v(),
+            de: v(),
+            tau: v(),
+            s: v(),
+            z: v(),
+            status: RunStatus::Running,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+
+    /// Time of the last logged sample.
+    pub fn t_last(&self) -> f64 {
+        self.t.last().copied().unwrap_or(0.0)
+    }
+
+    pub fn diverged(&self) -> Option<(f64, &str)> {
+        match &self.status {
+            RunStatus::Diverged { t, reason } => Some((*t, reason.as_str())),
+            _ => None,
+        }
+    }
+
+    pub fn is_done(&self) -> bool {
+        !matches!(self.status, RunStatus::Running)
+    }
+
+    /// Index of the sample nearest to time t (clamped to the logged range).
+    pub fn index_at(&self, t: f64) -> usize {
+        if self.t.is_empty() {
+            return 0;
+        }
+        let k = (t / self.dt).round();
+        if k.is_nan() || k <= 0.0 {
+            0
+        } else {
+            (k as usize).min(self.t.len() - 1)
+        }
+    }
+
+    /// Fraction of the planned samples computed so far.
+    pub fn progress(&self) -> f64 {
+        if self.planned_samples == 0 {
+            1.0
+        } else {
+            self.t.len() as f64 / self.planned_samples as f64
+        }
+    }
+
+    /// One named signal, for tables and exports.
+    pub fn signal(&self, s: Signal) -> &[[f64; NJ]] {
+        match s {
+            Signal::Qd => &self.qd,
+            Signal::Dqd => &self.dqd,
+            Signal::Q => &self.q,
+            Signal::Dq => &self.dq,
+            Signal::E => &self.e,
+            Signal::De => &self.de,
+            Signal::Tau => &self.tau,
+            Signal::S => &self.s,
+            Signal::Z => &self.z,
+        }
+    }
+}
+
+/// The per-joint signals of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Signal {
+    Qd,
+    Dqd,
+    Q,
+    Dq,
+    E,
+    De,
+    Tau,
+    S,
+    Z,
+}
+
+impl Signal {
+    pub const ALL: [Signal; 9] =
+        [Signal::Qd, Signal::Dqd, Signal::Q, Signal::Dq, Signal::E, Signal::De, Signal::Tau, Signal::S, Signal::Z];
+
+    /// Column name stem and unit (CSV headers).
+    pub fn name_unit(self) -> (&'static str, &'static str) {
+        match self {
+            Signal::Qd => ("theta_d", "rad"),
+            Signal::Dqd => ("theta_dot_d", "rad/s"),
+            Signal::Q => ("theta", "rad"),
+            Signal::Dq => ("theta_dot", "rad/s"),
+            Signal::E => ("e", "rad"),
+            Signal::De => ("e_dot", "rad/s"),
+            Signal::Tau => ("tau", "N m"),
+            Signal::S => ("s", "1"),
+            Signal::Z => ("v", "rad/s^2"),
+        }
+    }
+}
+
+/// Writes a run as CSV: one row per sample, headers with units (`t [s]`, `theta1 [rad]`, …).
+/// Numbers use the shortest text that reads back to the same f64.
+pub fn write_csv(run: &Run, out: &mut String) {
+    use std::fmt::Write;
+    out.push_str("controller,t [s]");
+    for s in Signal::ALL {
+        let (n, u) = s.name_unit();
+        for j in 1..=NJ {
+            let _ = write!(out, ",{n}{j} [{u}]");
+        }
+    }
+    out.push('\n');
+    for k in 0..run.len() {
+        let _ = write!(out, "{},{}", run.controller, crate::params::fmt_num(run.t[k]));
+        for s in Signal::ALL {
+            for v in run.signal(s)[k] {
+                out.push(',');
+                out.push_str(&crate::params::fmt_num(v));
+            }
+        }
+        out.push('\n');
+    }
+}

@@ -1,0 +1,396 @@
+//! The scenario: every key of PARAMETERS.md as plain data (serde JSON), its validation, and
+//! setting a value by key.
+
+use crate::controller::ControllerId;
+use crate::ftsmc::FtsmcGains;
+use crate::integrator::Integrator;
+use crate::nftsmc::NftsmcGains;
+use crate::params::{check, fmt_joint, fmt_num, parse_joint, parse_number, ParamError};
+use crate::plant::{Disturbance, Friction, PlantError};
+use crate::smc::SmcGains;
+use crate::trajectory::Trajectory;
+use crate::NJ;
+use serde::{Deserialize, Serialize};
+
+/// A per-joint value.
+pub type J3 = [f64; NJ];
+
+/// Longest horizon accepted, in steps (memory: a run logs ~220 bytes per step).
+pub const MAX_STEPS: usize = 600_000;
+
+/// Everything a simulation depends on. Field names are the keys of PARAMETERS.md (nested
+/// objects for dotted keys).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Built-in preset the scenario was derived from (the base of share links).
+    pub preset: String,
+    /// Controllers to run, in display order.
+    #[serde(with = "controller_list")]
+    pub controllers: Vec<ControllerId>,
+    pub t_end: f64,
+    pub dt: f64,
+    pub integrator: Integrator,
+    #[serde(with = "j3")]
+    pub q0: J3,
+    #[serde(with = "j3")]
+    pub dq0: J3,
+    pub traj: Trajectory,
+    pub friction: Friction,
+    pub disturbance: Disturbance,
+    pub plant: PlantError,
+    pub smc: SmcGains,
+    pub nftsmc: NftsmcGains,
+    pub ftsmc: FtsmcGains,
+}
+
+/// A mutable view of one field, reached by key.
+pub enum FieldMut<'a> {
+    Number(&'a mut f64),
+    Joint(&'a mut J3),
+    Integrator(&'a mut Integrator),
+    Controllers(&'a mut Vec<ControllerId>),
+    Text(&'a mut String),
+}
+
+impl Scenario {
+    /// The paper's scenario (Table 1, θ(0) = 0), from `assets/presets/paper.json`.
+    pub fn paper() -> Scenario {
+        crate::presets::paper()
+    }
+
+    /// Number of integration steps: round(T/h).
+    pub fn steps(&self) -> usize {
+        let n = (self.t_end / self.dt).round();
+        if n.is_finite() && n >= 0.0 {
+            n as usize
+        } else {
+            0
+        }
+    }
+
+    /// The field behind a key of PARAMETERS.md.
+    pub fn field_mut(&mut self, key: &str) -> Option<FieldMut<'_>> {
+        use FieldMut as F;
+        Some(match key {
+            "preset" => F::Text(&mut self.preset),
+            "controllers" => F::Controllers(&mut self.controllers),
+            "t_end" => F::Number(&mut self.t_end),
+            "dt" => F::Number(&mut self.dt),
+            "integrator" => F::Integrator(&mut self.integrator),
+            "q0" => F::Joint(&mut self.q0),
+            "dq0" => F::Joint(&mut self.dq0),
+            "traj.offset" => F::Joint(&mut self.traj.offset),
+            "traj.amplitude" => F::Joint(&mut self.traj.amplitude),
+            "traj.omega" => F::Joint(&mut self.traj.omega),
+            "traj.phase" => F::Joint(&mut self.traj.phase),
+            "friction.viscous" => F::Joint(&mut self.friction.viscous),
+            "friction.coulomb" => F::Joint(&mut self.friction.coulomb),
+            "disturbance.amplitude" => F::Joint(&mut self.disturbance.amplitude),
+            "plant.inertia_scale" => F::Number(&mut self.plant.inertia_scale),
+            "plant.gravity_scale" => F::Number(&mut self.plant.gravity_scale),
+            "smc.c" => F::Joint(&mut self.smc.c),
+            "smc.sigma" => F::Joint(&mut self.smc.sigma),
+            "smc.xi" => F::Joint(&mut self.smc.xi),
+            "nftsmc.l" => F::Joint(&mut self.nftsmc.l),
+            "nftsmc.q" => F::Joint(&mut self.nftsmc.q),
+            "nftsmc.varpi" => F::Joint(&mut self.nftsmc.varpi),
+            "nftsmc.sigma" => F::Joint(&mut self.nftsmc.sigma),
+            "nftsmc.xi" => F::Joint(&mut self.nftsmc.xi),
+            "ftsmc.gamma1" => F::Joint(&mut self.ftsmc.gamma1),
+            "ftsmc.gamma2" => F::Joint(&mut self.ftsmc.gamma2),
+            "ftsmc.mu1" => F::Joint(&mut self.ftsmc.mu1),
+            "ftsmc.mu2" => F::Joint(&mut self.ftsmc.mu2),
+            "ftsmc.alpha" => F::Joint(&mut self.ftsmc.alpha),
+            "ftsmc.sigma1" => F::Joint(&mut self.ftsmc.sigma1),
+            "ftsmc.sigma2" => F::Joint(&mut self.ftsmc.sigma2),
+            _ => return None,
+        })
+    }
+
+    /// The value of a key as text (the form `set` accepts and share links carry).
+    pub fn get(&self, key: &str) -> Option<String> {
+        let mut copy = self.clone();
+        let text = match copy.field_mut(key)? {
+            FieldMut::Number(x) => fmt_num(*x),
+            FieldMut::Joint(v) => fmt_joint(v),
+            FieldMut::Integrator(i) => i.as_str().to_string(),
+            FieldMut::Controllers(c) => c.iter().map(|c| c.as_str()).collect::<Vec<_>>().join(","),
+            FieldMut::Text(s) => s.clone(),
+        };
+        Some(text)
+    }
+
+    /// Sets one key from text. Only the syntax is checked here (and the field is left unchanged
+    /// on error); call [`Scenario::validate`] for ranges and combinations. Setting `preset`
+    /// only renames the base; use [`crate::presets::get`] to load one.
+    pub fn set(&mut self, key: &str, value: &str) -> Result<(), ParamError> {
+        let err = |m: String| ParamError::new(key, m);
+        let Some(field) = self.field_mut(key) else {
+            return Err(unknown_key(key));
+        };
+        match field {
+            FieldMut::Number(x) => *x = parse_number(value).map_err(err)?,
+            FieldMut::Joint(v) => *v = parse_joint(value).map_err(err)?,
+            FieldMut::Integrator(i) => {
+                *i = Integrator::parse(value)
+                    .ok_or_else(|| err(format!("unknown integrator '{}' (ode3, rk4 or euler)", clip(value))))?
+            }
+            FieldMut::Controllers(c) => *c = parse_controllers(value).map_err(err)?,
+            FieldMut::Text(s) => {
+                if crate::presets::get(value.trim()).is_none() {
+                    return Err(err(format!("unknown preset '{}' (one of: {})", clip(value), crate::presets::names().join(", "))));
+                }
+                *s = value.trim().to_string()
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks ranges and combinations; every error names its key.
+    pub fn validate(&self) -> Result<(), Vec<ParamError>> {
+        let mut errs = Vec::new();
+        let e = &mut errs;
+        if self.controllers.is_empty() {
+            e.push(ParamError::new("controllers", "choose at least one of smc, nftsmc, ftsmc"));
+        }
+        check(e, "t_end", &[self.t_end], |x| x > 0.0 && x <= 3600.0, "must be in (0, 3600] s");
+        check(e, "dt", &[self.dt], |x| (1e-6..=0.05).contains(&x), "must be in [1e-6, 0.05] s");
+        if e.is_empty() {
+            if self.steps() == 0 {
+                e.push(ParamError::new("t_end", "the horizon is shorter than half a step"));
+            } else if self.steps() > MAX_STEPS {
+                e.push(ParamError::new(
+                    "t_end",
+                    format!("T/h = {} steps exceeds the limit of {MAX_STEPS}: shorten T or enlarge h", self.steps()),
+                ));
+            }
+        }
+        check(e, "q0", &self.q0, |x| x.abs() <= 10.0, "must be within ±10 rad");
+        check(e, "dq0", &self.dq0, |x| x.abs() <= 100.0, "must be within ±100 rad/s");
+        check(e, "traj.offset", &self.traj.offset, |x| x.abs() <= 10.0, "must be within ±10 rad");
+        check(e, "traj.amplitude", &self.traj.amplitude, |x| x.abs() <= 10.0, "must be within ±10 rad");
+        check(e, "traj.omega", &self.traj.omega, |x| x.abs() <= 100.0, "must be within ±100 rad/s");
+        check(e, "traj.phase", &self.traj.phase, |x| x.abs() <= 1000.0, "must be within ±1000 rad");
+        check(e, "friction.viscous", &self.friction.viscous, |x| (0.0..=1e4).contains(&x), "must be in [0, 1e4]");
+        check(e, "friction.coulomb", &self.friction.coulomb, |x| (0.0..=1e4).contains(&x), "must be in [0, 1e4]");
+        check(e, "disturbance.amplitude", &self.disturbance.amplitude, |x| x.abs() <= 1e4, "must be within ±1e4 N·m");
+        check(e, "plant.inertia_scale", &[self.plant.inertia_scale], |x| (0.1..=10.0).contains(&x), "must be in [0.1, 10]");
+        check(e, "plant.gravity_scale", &[self.plant.gravity_scale], |x| (0.0..=10.0).contains(&x), "must be in [0, 10]");
+        self.smc.validate(e);
+        self.nftsmc.validate(e);
+        self.ftsmc.validate(e);
+        // A guard on the gains' magnitude: keeps every product in the laws finite.
+        for spec in crate::params::PARAMS.iter().filter(|p| p.key.contains('.') && !p.key.starts_with("traj")) {
+            let mut c = self.clone();
+            if let Some(FieldMut::Joint(v)) = c.field_mut(spec.key) {
+                if e.iter().all(|x| x.key != spec.key) {
+                    check(e, spec.key, v, |x| x.abs() <= 1e6, "must be within ±1e6");
+                }
+            }
+        }
+        // Keep all finite (NaN compares false everywhere above, but say it plainly).
+        if errs.is_empty() {
+            Ok(())
+        } else {
+            Err(errs)
+        }
+    }
+
+    /// Applies key/value pairs from a JSON object (nested objects for dotted keys; numbers,
+    /// per-joint arrays, strings), on top of `self`. Unknown keys and bad values are collected
+    /// and skipped; the rest applies.
+    pub fn apply_json_value(&mut self, value: &serde_json::Value, errs: &mut Vec<ParamError>) {
+        let mut pairs = Vec::new();
+        flatten("", value, &mut pairs, errs);
+        // `preset` first: it picks the base the other keys override.
+        if let Some(pos) = pairs.iter().position(|(k, _)| k == "preset") {
+            let (_, name) = pairs.remove(pos);
+            match crate::presets::get(name.trim()) {
+                Some(p) => *self = p.scenario(),
+                None => errs.push(ParamError::new("preset", format!("unknown preset '{}' (one of: {})", clip(&name), crate::presets::names().join(", ")))),
+            }
+        }
+        for (k, v) in pairs {
+            if let Err(e) = self.set(&k, &v) {
+                errs.push(e);
+            }
+        }
+    }
+
+    /// Reads a scenario file: a JSON object whose keys follow PARAMETERS.md, applied on top of
+    /// its `preset` (default `paper`). Returns the scenario and everything that was rejected
+    /// (the rest still applies; an invalid combination leaves the offending keys at the base).
+    pub fn from_json_lenient(text: &str) -> (Scenario, Vec<ParamError>) {
+        let mut errs = Vec::new();
+        let mut scn = Scenario::paper();
+        match serde_json::from_str::<serde_json::Value>(text) {
+            Ok(v @ serde_json::Value::Object(_)) => scn.apply_json_value(&v, &mut errs),
+            Ok(_) => errs.push(ParamError::new("json", "expected a JSON object of keys and values")),
+            Err(e) => errs.push(ParamError::new("json", format!("malformed JSON: {e}"))),
+        }
+        let scn = scn.repaired(&mut errs);
+        (scn, errs)
+    }
+
+    /// Like [`Scenario::from_json_lenient`] but all-or-nothing.
+    pub fn from_json(text: &str) -> Result<Scenario, Vec<ParamError>> {
+        let (scn, errs) = Self::from_json_lenient(text);
+        if errs.is_empty() {
+            Ok(scn)
+        } else {
+            Err(errs)
+        }
+    }
+
+    /// The scenario as a complete, pretty JSON document (every key).
+    pub fn to_json_pretty(&self) -> String {
+        serde_json::to_string_pretty(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
+    }
+
+    /// Returns a valid scenario: every key that fails validation is reset to its value in the
+    /// scenario's preset (or the paper's), and the failures are appended to `errs`.
+    pub fn repaired(mut self, errs: &mut Vec<ParamError>) -> Scenario {
+        let base = crate::presets::get(&self.preset).map(|p| p.scenario()).unwrap_or_else(Scenario::paper);
+        for _ in 0..4 {
+            let Err(bad) = self.validate() else { return self };
+            for e in &bad {
+                if let Some(v) = base.get(&e.key) {
+                    let _ = self.set(&e.key, &v);
+                }
+                // Combinations: reset the partner keys too.
+                if e.key == "nftsmc.l" {
+                    let _ = self.set("nftsmc.q", &base.get("nftsmc.q").unwrap_or_default());
+                }
+                if e.key == "ftsmc.gamma2" {
+                    for k in ["ftsmc.gamma1", "ftsmc.alpha"] {
+                        let _ = self.set(k, &base.get(k).unwrap_or_default());
+                    }
+                }
+                if e.key == "t_end" {
+                    let _ = self.set("dt", &base.get("dt").unwrap_or_default());
+                }
+            }
+            errs.extend(bad);
+        }
+        base
+    }
+
+    /// The keys whose values differ from `base`, with their values (share links).
+    pub fn diff(&self, base: &Scenario) -> Vec<(&'static str, String)> {
+        crate::params::PARAMS
+            .iter()
+            .filter(|p| p.key != "preset")
+            .filter_map(|p| {
+                let v = self.get(p.key)?;
+                (base.get(p.key).as_deref() != Some(v.as_str())).then_some((p.key, v))
+            })
+            .collect()
+    }
+}
+
+fn clip(s: &str) -> String {
+    let mut out: String = s.chars().take(40).collect();
+    if s.chars().count() > 40 {
+        out.push('…');
+    }
+    out
+}
+
+fn unknown_key(key: &str) -> ParamError {
+    let mut msg = "unknown key".to_string();
+    if let Some(close) = crate::params::PARAMS.iter().map(|p| p.key).find(|k| k.eq_ignore_ascii_case(key) || k.ends_with(&format!(".{key}"))) {
+        msg.push_str(&format!(" (did you mean '{close}'?)"));
+    }
+    ParamError::new(clip(key), msg)
+}
+
+/// Parses a controller list: `smc,nftsmc,ftsmc` (duplicates dropped, order kept).
+pub fn parse_controllers(text: &str) -> Result<Vec<ControllerId>, String> {
+    let mut out = Vec::new();
+    for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+        let id = ControllerId::parse(part).ok_or_else(|| format!("unknown controller '{}' (smc, nftsmc or ftsmc)", clip(part)))?;
+        if !out.contains(&id) {
+            out.push(id);
+        }
+    }
+    Ok(out)
+}
+
+fn flatten(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, String)>, errs: &mut Vec<ParamError>) {
+    use serde_json::Value as V;
+    let key = prefix.to_string();
+    match v {
+        V::Object(map) => {
+            for (k, v) in map {
+                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                flatten(&key, v, out, errs);
+            }
+        }
+        V::Number(n) => out.push((key, n.to_string())),
+        V::String(s) => out.push((key, s.clone())),
+        V::Array(items) => {
+            let mut parts = Vec::with_capacity(items.len());
+            for it in items {
+                match it {
+                    V::Number(n) => parts.push(n.to_string()),
+                    V::String(s) => parts.push(s.clone()),
+                    _ => {
+                        errs.push(ParamError::new(clip(&key), "array items must be numbers or strings"));
+                        return;
+                    }
+                }
+            }
+            out.push((key, parts.join(",")));
+        }
+        V::Bool(_) | V::Null => errs.push(ParamError::new(clip(&key), "expected a number, a list of numbers or a string")),
+    }
+}
+
+/// serde for per-joint values: one number (all joints) or an array of three.
+pub mod j3 {
+    use super::J3;
+    use serde::{de::Error, Deserialize, Deserializer, Serialize, Serializer};
+
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum OneOrThree {
+        One(f64),
+        Three([f64; 3]),
+    }
+
+    pub fn serialize<S: Serializer>(v: &J3, s: S) -> Result<S::Ok, S::Error> {
+        if v[0].to_bits() == v[1].to_bits() && v[1].to_bits() == v[2].to_bits() {
+            v[0].serialize(s)
+        } else {
+            v.serialize(s)
+        }
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<J3, D::Error> {
+        match OneOrThree::deserialize(d).map_err(|_| D::Error::custom("expected a number or an array of three numbers"))? {
+            OneOrThree::One(x) => Ok([x; 3]),
+            OneOrThree::Three(v) => Ok(v),
+        }
+    }
+}
+
+mod controller_list {
+    use crate::controller::ControllerId;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &[ControllerId], s: S) -> Result<S::Ok, S::Error> {
+        v.serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<ControllerId>, D::Error> {
+        let v = Vec::<ControllerId>::deserialize(d)?;
+        let mut out = Vec::new();
+        for c in v {
+            if !out.contains(&c) {
+                out.push(c);
+            }
+        }
+        Ok(out)
+    }
+}

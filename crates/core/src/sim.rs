@@ -1,0 +1,227 @@
+//! The simulation loop: one controller on the true plant, integrated at a fixed step, logged at
+//! every major step. Resumable ([`Simulator::advance`]) so a UI can spread a long run over frames.
+
+use crate::controller::{AnyController, Controller, ControllerId};
+use crate::ftsmc::Ftsmc;
+use crate::integrator::Integrator;
+use crate::model::{solve_sym3, Puma560, Trig};
+use crate::nftsmc::Nftsmc;
+use crate::params::ParamError;
+use crate::plant::{friction_and_disturbance, Disturbance, Friction};
+use crate::run::{Run, RunStatus};
+use crate::scenario::Scenario;
+use crate::smc::Smc;
+use crate::trajectory::Trajectory;
+use crate::NJ;
+use nalgebra::Vector3;
+
+/// A run is declared diverged when a joint rate exceeds this (rad/s)…
+pub const RATE_LIMIT: f64 = 1e3;
+/// …or a joint angle exceeds this (rad), or the state or torque is not finite.
+pub const ANGLE_LIMIT: f64 = 1e4;
+
+/// State y = (θ, θ̇, z).
+pub type State = [f64; 3 * NJ];
+
+/// What is logged besides the state at a major step.
+#[derive(Clone, Copy, Debug, Default)]
+struct Aux {
+    qd: [f64; NJ],
+    dqd: [f64; NJ],
+    tau: [f64; NJ],
+    s: [f64; NJ],
+}
+
+/// The closed loop: controller, nominal model, true plant. Pure function of (t, y).
+#[derive(Clone, Debug)]
+pub struct ClosedLoop {
+    pub controller: AnyController,
+    /// The controllers' nominal model M̂, Q̂, Ĝ.
+    pub model: Puma560,
+    /// True plant = nominal × these (EQUATIONS.md: Δu = ΔM θ̈ + ΔQ θ̇ + ΔG + fr + δd).
+    pub inertia_scale: f64,
+    pub gravity_scale: f64,
+    pub friction: Friction,
+    pub disturbance: Disturbance,
+    pub traj: Trajectory,
+}
+
+impl ClosedLoop {
+    pub fn new(scn: &Scenario, id: ControllerId) -> ClosedLoop {
+        let controller = match id {
+            ControllerId::Smc => AnyController::Smc(Smc { gains: scn.smc }),
+            ControllerId::Nftsmc => AnyController::Nftsmc(Nftsmc { gains: scn.nftsmc }),
+            ControllerId::Ftsmc => AnyController::Ftsmc(Ftsmc::new(scn.ftsmc)),
+        };
+        ClosedLoop {
+            controller,
+            model: Puma560::nominal(),
+            inertia_scale: scn.plant.inertia_scale,
+            gravity_scale: scn.plant.gravity_scale,
+            friction: scn.friction,
+            disturbance: scn.disturbance,
+            traj: scn.traj,
+        }
+    }
+
+    /// ẏ = f(t, y), plus what gets logged.
+    #[inline]
+    fn eval(&self, t: f64, y: &State) -> (State, Aux) {
+        let q = [y[0], y[1], y[2]];
+        let dq = [y[3], y[4], y[5]];
+        let z = [y[6], y[7], y[8]];
+        let des = self.traj.at(t);
+        let e: [f64; NJ] = std::array::from_fn(|i| q[i] - des.q[i]);
+        let de: [f64; NJ] = std::array::from_fn(|i| dq[i] - des.dq[i]);
+        let cmd = self.controller.command(&e, &de, &des.ddq, &z);
+        // Nominal model, shared by the control law and the true plant.
+        let trig = Trig::new(&q);
+        let m = self.model.mass_matrix(&trig);
+        let h = self.model.coriolis(&trig, &dq);
+        let g = self.model.gravity(&trig);
+        // τ = M̂ w + Q̂θ̇ + Ĝ  (every law of the paper has this form)
+        let mw = m * Vector3::from(cmd.w);
+        let tau = mw + h + g;
+        // True plant (eq. 1) with M = k_I M̂, h = k_I ĥ, G = k_G Ĝ:
+        //   θ̈ = M⁻¹ (τ − h − G − fr − δd) = M̂⁻¹ (M̂w + (1 − k_I) ĥ + (1 − k_G) Ĝ − fr − δd) / k_I
+        let fd = friction_and_disturbance(&self.friction, &self.disturbance, &dq);
+        let rhs = mw + (1.0 - self.inertia_scale) * h + (1.0 - self.gravity_scale) * g - fd;
+        let ddq = solve_sym3(&m, &rhs) / self.inertia_scale;
+        let dy = [dq[0], dq[1], dq[2], ddq[0], ddq[1], ddq[2], cmd.dz[0], cmd.dz[1], cmd.dz[2]];
+        (dy, Aux { qd: des.q, dqd: des.dq, tau: tau.into(), s: cmd.s })
+    }
+
+    /// ẏ = f(t, y).
+    pub fn derivative(&self, t: f64, y: &State) -> State {
+        self.eval(t, y).0
+    }
+}
+
+/// A resumable simulation of one controller.
+#[derive(Clone, Debug)]
+pub struct Simulator {
+    pub closed_loop: ClosedLoop,
+    integrator: Integrator,
+    dt: f64,
+    steps: usize,
+    /// Index of the current major step (the last logged sample).
+    k: usize,
+    y: State,
+    k1: State,
+    run: Run,
+}
+
+impl Simulator {
+    /// Validates the scenario and logs the sample at t = 0.
+    pub fn new(scn: &Scenario, id: ControllerId) -> Result<Simulator, Vec<ParamError>> {
+        scn.validate()?;
+        let closed_loop = ClosedLoop::new(scn, id);
+        let steps = scn.steps();
+        let y = [scn.q0[0], scn.q0[1], scn.q0[2], scn.dq0[0], scn.dq0[1], scn.dq0[2], 0.0, 0.0, 0.0];
+        let mut sim = Simulator {
+            closed_loop,
+            integrator: scn.integrator,
+            dt: scn.dt,
+            steps,
+            k: 0,
+            y,
+            k1: [0.0; 3 * NJ],
+            run: Run::with_capacity(id, scn.dt, steps + 1),
+        };
+        if log_sample(&sim.closed_loop, 0.0, &sim.y, &mut sim.k1, &mut sim.run) && steps == 0 {
+            sim.run.status = RunStatus::Finished;
+        }
+        Ok(sim)
+    }
+
+    /// Runs up to `max_steps` more steps. Returns true when the run is done (finished or
+    /// diverged). No allocation: the run's buffers were reserved up front.
+    pub fn advance(&mut self, max_steps: usize) -> bool {
+        let cl = &self.closed_loop;
+        let mut f = |t: f64, y: &State| cl.eval(t, y).0;
+        let mut todo = max_steps;
+        while todo > 0 && matches!(self.run.status, RunStatus::Running) {
+            let t = self.k as f64 * self.dt;
+            let next = self.integrator.step(&mut f, t, &self.y, &self.k1, self.dt);
+            let t_next = (self.k + 1) as f64 * self.dt;
+            if let Some(reason) = divergence(&next) {
+                self.run.status = RunStatus::Diverged { t: t_next, reason };
+                break;
+            }
+            self.y = next;
+            self.k += 1;
+            todo -= 1;
+            if !log_sample(cl, t_next, &self.y, &mut self.k1, &mut self.run) {
+                break;
+            }
+            if self.k == self.steps {
+                self.run.status = RunStatus::Finished;
+            }
+        }
+        self.run.is_done()
+    }
+
+    pub fn run(&self) -> &Run {
+        &self.run
+    }
+
+    pub fn into_run(self) -> Run {
+        self.run
+    }
+
+    pub fn state(&self) -> &State {
+        &self.y
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.run.is_done()
+    }
+}
+
+/// Evaluates f at a major step, logs the sample and keeps k1 for the next step. Returns false
+/// (and marks the run diverged) when the torque is not finite.
+fn log_sample(cl: &ClosedLoop, t: f64, y: &State, k1: &mut State, r: &mut Run) -> bool {
+    let (dy, aux) = cl.eval(t, y);
+    if !aux.tau.iter().chain(&dy).all(|x| x.is_finite()) {
+        r.status = RunStatus::Diverged { t, reason: "the control torque is not finite".into() };
+        return false;
+    }
+    *k1 = dy;
+    let q = [y[0], y[1], y[2]];
+    let dq = [y[3], y[4], y[5]];
+    r.t.push(t);
+    r.qd.push(aux.qd);
+    r.dqd.push(aux.dqd);
+    r.q.push(q);
+    r.dq.push(dq);
+    r.e.push(std::array::from_fn(|i| q[i] - aux.qd[i]));
+    r.de.push(std::array::from_fn(|i| dq[i] - aux.dqd[i]));
+    r.tau.push(aux.tau);
+    r.s.push(aux.s);
+    r.z.push([y[6], y[7], y[8]]);
+    true
+}
+
+/// Why a state is not acceptable, if it is not.
+fn divergence(y: &State) -> Option<String> {
+    if let Some(i) = y.iter().position(|x| !x.is_finite()) {
+        let what = ["θ", "θ̇", "the controller state"][i / NJ];
+        return Some(format!("{what} became non-finite (joint {})", i % NJ + 1));
+    }
+    for i in 0..NJ {
+        if y[NJ + i].abs() > RATE_LIMIT {
+            return Some(format!("joint {} rate |θ̇{}| = {:.3e} rad/s exceeded {RATE_LIMIT:.0} rad/s", i + 1, i + 1, y[NJ + i].abs()));
+        }
+        if y[i].abs() > ANGLE_LIMIT {
+            return Some(format!("joint {} angle |θ{}| = {:.3e} rad exceeded {ANGLE_LIMIT:.0} rad", i + 1, i + 1, y[i].abs()));
+        }
+    }
+    None
+}
+
+/// Runs one controller over the whole horizon.
+pub fn simulate(scn: &Scenario, id: ControllerId) -> Result<Run, Vec<ParamError>> {
+    let mut sim = Simulator::new(scn, id)?;
+    sim.advance(usize::MAX);
+    Ok(sim.into_run())
+}
