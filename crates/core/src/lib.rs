@@ -16,6 +16,7 @@ pub mod math;
 pub mod metrics;
 pub mod model;
 pub mod nftsmc;
+pub mod paper;
 pub mod params;
 pub mod plant;
 pub mod presets;
