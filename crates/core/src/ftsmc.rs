@@ -7,12 +7,19 @@
 //!
 //! * 0 when e is exactly 0 (as the reference implementation does: sgn(0) = 0, the term has no
 //!   direction), and
-//! * α B max(|e|, [`E_FLOOR`])^{α−1} ė otherwise, i.e. |e| is floored at 1e-9 rad.
+//! * α B max(|e|, [`E_FLOOR`])^{α−1} ė otherwise, i.e. |e| is floored at 1e-12 rad.
 //!
-//! For α = 0.6 the floor bounds the gain |e|^{α−1} by 1e-9^{−0.4} ≈ 4·10³ (≈ 10⁹ as α → 0), so
-//! the torque stays finite for every finite state and every valid α. EQUATIONS.md reports that
-//! floors between 1e-9 and 1e-3 change Table 2 by less than 1e-6; the paper preset's steady
-//! state has |e| ≈ 1e-7, above the floor. The exponentials are evaluated in overflow-free form
+//! For α = 0.6 the floor bounds the gain |e|^{α−1} by 1e-12^{−0.4} ≈ 6·10⁴ (≤ 10¹² for any
+//! α > 0), so with the validated gain magnitudes (≤ 1e6) and the divergence limits on θ̇ the
+//! torque stays finite for every finite state and every valid α.
+//!
+//! Why 1e-12 and not the 1e-9…1e-3 of EQUATIONS.md: those floors change Table 2's E_j by less
+//! than 1e-6, but during the chattering sliding phase e crosses zero every few steps, and a
+//! floor of 1e-10 or more already changes the trajectory before t = 2 s, the time up to which
+//! `reference/paper-preset.json` marks FTSMC's samples as comparable (e2(2 s) even changes
+//! sign). With 1e-12 the samples agree with the reference to 1e-12 rad at 2 s; without any
+//! floor, |e|^{α−1} overflows for |e| near the smallest subnormal and α near 0.
+//! The exponentials are evaluated in overflow-free form
 //! (see [`crate::math`]) so that a large |e| gives B → 0 rather than ∞/∞.
 
 use crate::controller::{Command, Controller, ControllerId};
@@ -22,7 +29,7 @@ use crate::NJ;
 use serde::{Deserialize, Serialize};
 
 /// The floor on |e| in the singular term α B |e|^{α−1} ė (rad). See the module docs.
-pub const E_FLOOR: f64 = 1e-9;
+pub const E_FLOOR: f64 = 1e-12;
 
 /// Gains of the proposed FTSMC (keys `ftsmc.*`), per joint.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -206,11 +206,12 @@ pub fn parse_joint(text: &str) -> Result<[f64; 3], String> {
     }
 }
 
-/// Formats a number as the shortest text that parses back to the same f64.
+/// Formats a number as short text that parses back to the same f64: the plain decimal, or
+/// the exponent form when that is more than two characters shorter (`1e-7`, not `0.0000001`).
 pub fn fmt_num(x: f64) -> String {
     let a = format!("{x}");
     let b = format!("{x:e}");
-    if b.len() < a.len() {
+    if b.len() + 2 < a.len() {
         b
     } else {
         a
@@ -266,6 +267,7 @@ mod tests {
         }
         assert_eq!(fmt_num(1e-7), "1e-7");
         assert_eq!(fmt_num(0.75), "0.75");
+        assert_eq!(fmt_num(0.001), "0.001");
         assert_eq!(fmt_joint(&[1.0, 1.0, 1.0]), "1");
         assert_eq!(fmt_joint(&[1.0, 2.0, 3.0]), "1,2,3");
     }
