@@ -1,0 +1,407 @@
+//! # smclab-arm3d: the 3D view of SMC Lab
+//!
+//! Draws one or more PUMA560 arms (pedestal, shoulder, upper arm, forearm, wrist), placed by
+//! [`smclab_core::kinematics::link_frames`] with the real link dimensions, over a floor grid,
+//! plus a translucent "ghost" arm at the desired pose and end-effector trails. Drawing is wgpu
+//! inside egui through an [`egui_wgpu::CallbackTrait`] paint callback (as egui's
+//! `custom3d_wgpu` demo): `prepare` uploads the uniforms and instance buffers, `paint` draws;
+//! pipelines and buffers live in the renderer's `callback_resources`.
+//!
+//! ```ignore
+//! // Once, at app creation (cc: &eframe::CreationContext):
+//! let view = smclab_arm3d::Arm3dView::new(cc.wgpu_render_state.as_ref().unwrap());
+//! // Every frame:
+//! let scene = smclab_arm3d::Scene {
+//!     arms: vec![
+//!         ArmPose { q: [0.0, 0.1, 0.2], color: [0.9, 0.3, 0.2, 1.0], ghost: false },
+//!         ArmPose { q: qd, color: [1.0, 1.0, 1.0, 0.35], ghost: true },
+//!     ],
+//!     trails: vec![Trail { points, color: [0.9, 0.3, 0.2, 1.0] }],
+//! };
+//! view.ui(ui, &scene); // fills the available space; orbit, zoom, reset built in
+//! ```
+//!
+//! ## Depth buffer: what the app must set
+//! The pipelines test and write depth, so the egui render pass must have a depth attachment of
+//! the format the pipelines were built for. eframe derives it with
+//! `egui_wgpu::depth_format_from_bits(depth_buffer, stencil_buffer)` (the web build always
+//! passes stencil 0): 16 → `Depth16Unorm`, 24 → `Depth24Plus`, 24+8 → `Depth24PlusStencil8`,
+//! 32 → `Depth32Float`, 32+8 → `Depth32FloatStencil8`. The renderer does not expose its format
+//! afterwards, so:
+//! - [`Arm3dView::new`] assumes [`DEPTH_FORMAT`] = `Depth32Float`: set
+//!   `depth_buffer: smclab_arm3d::DEPTH_BUFFER_BITS` (32) and leave `stencil_buffer` at 0 and
+//!   `multisampling` at 0 in `NativeOptions`, and `depth_buffer: 32` in `WebOptions`.
+//! - Any other choice: [`Arm3dView::with_targets`] with the same format
+//!   (`depth_format_from_bits(bits, stencil)`) and the native `multisampling` count.
+//!   `None` draws without a depth test (wrong occlusion, but no validation error).
+//!
+//! The first view created fixes the formats of the shared pipelines.
+//!
+//! ## Colours
+//! Colours are gamma-space sRGB with unmultiplied alpha, as egui's `Color32` shows them (see
+//! [`rgba`]), so an arm matches its plot line. Lighting is done in linear space (Lambert from a
+//! fixed key light plus a head light, plus ambient) and encoded for the target format, whether
+//! it is an sRGB format or not.
+//!
+//! ## Portability
+//! WebGPU, WebGL2 (wgpu's GL backend) and native Vulkan/GL: one 144-byte uniform block per view,
+//! no storage buffers, per-instance vertex attributes (10 attributes in all), absolute `u32`
+//! indices (no base vertex), instance ranges selected by offsetting the vertex buffer (no first
+//! instance), lines widened to quads in the vertex shader (no wide-line feature).
+//!
+//! ## Per frame
+//! [`Arm3dView::ui`] refills buffers it owns (their capacity is kept); GPU buffers grow by
+//! powers of two and are otherwise reused. Trails are decimated to at most
+//! [`geometry::TRAIL_MAX_SEGMENTS`] segments each, with points at least
+//! [`geometry::TRAIL_MIN_STEP`] apart. An arm with a non-finite joint angle is skipped; a
+//! non-finite trail point breaks the trail.
+
+pub mod camera;
+pub mod geometry;
+mod render;
+
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex};
+
+use egui_wgpu::wgpu;
+
+pub use camera::Camera;
+use geometry::{Buckets, TRAIL_MAX_SEGMENTS, TRAIL_MIN_STEP};
+use render::{Arm3dCallback, Arm3dResources, FrameData, SharedFrame};
+
+/// Depth-buffer bits the app should request (`NativeOptions::depth_buffer`,
+/// `WebOptions::depth_buffer`) for [`Arm3dView::new`].
+pub const DEPTH_BUFFER_BITS: u8 = 32;
+/// The depth format [`Arm3dView::new`] builds its pipelines for: what eframe 0.37 creates for
+/// `depth_buffer = 32, stencil_buffer = 0`.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// What to draw in one frame.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Scene {
+    /// Arms, drawn in order; ghosts after all opaque geometry.
+    pub arms: Vec<ArmPose>,
+    /// End-effector trails (world metres, e.g. from `smclab_core::kinematics::end_effector`).
+    pub trails: Vec<Trail>,
+}
+
+/// One arm.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArmPose {
+    /// Joint angles θ1..θ3 (rad), the core's convention. Non-finite: the arm is not drawn.
+    pub q: [f64; 3],
+    /// sRGB colour, unmultiplied alpha (alpha is ignored for opaque arms).
+    pub color: [f32; 4],
+    /// Translucent (e.g. the desired pose): alpha blended, drawn last, depth write off. Its
+    /// alpha is `color[3]`, or [`GHOST_ALPHA`] if that is 1.
+    pub ghost: bool,
+}
+
+/// Alpha of a ghost arm whose colour is opaque.
+pub const GHOST_ALPHA: f32 = 0.3;
+
+/// One end-effector trail: a polyline in world coordinates (m).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Trail {
+    /// Points in order; a non-finite point breaks the line.
+    pub points: Vec<[f32; 3]>,
+    /// sRGB colour, unmultiplied alpha.
+    pub color: [f32; 4],
+}
+
+/// egui colour → the `[f32; 4]` (sRGB, unmultiplied alpha) this crate takes.
+pub fn rgba(c: egui::Color32) -> [f32; 4] {
+    let [r, g, b, a] = c.to_srgba_unmultiplied();
+    [r as f32 / 255.0, g as f32 / 255.0, b as f32 / 255.0, a as f32 / 255.0]
+}
+
+/// Colours of the surroundings (sRGB).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Style {
+    /// Background gradient, top of the view.
+    pub background_top: [f32; 4],
+    /// Background gradient, bottom of the view.
+    pub background_bottom: [f32; 4],
+    /// Floor slab.
+    pub floor: [f32; 4],
+    /// Grid lines every 0.1 m.
+    pub grid_minor: [f32; 4],
+    /// Grid lines every 0.5 m.
+    pub grid_major: [f32; 4],
+    /// The fixed pedestal.
+    pub pedestal: [f32; 4],
+    /// Trail width (points).
+    pub trail_width: f32,
+}
+
+impl Style {
+    /// For egui's dark theme.
+    pub fn dark() -> Self {
+        Self {
+            background_top: [0.13, 0.15, 0.19, 1.0],
+            background_bottom: [0.05, 0.055, 0.07, 1.0],
+            floor: [0.22, 0.23, 0.26, 1.0],
+            grid_minor: [0.36, 0.38, 0.42, 1.0],
+            grid_major: [0.52, 0.54, 0.6, 1.0],
+            pedestal: [0.55, 0.56, 0.6, 1.0],
+            trail_width: 2.5,
+        }
+    }
+
+    /// For egui's light theme.
+    pub fn light() -> Self {
+        Self {
+            background_top: [0.93, 0.95, 0.98, 1.0],
+            background_bottom: [0.78, 0.81, 0.86, 1.0],
+            floor: [0.86, 0.87, 0.89, 1.0],
+            grid_minor: [0.7, 0.72, 0.76, 1.0],
+            grid_major: [0.5, 0.52, 0.57, 1.0],
+            pedestal: [0.45, 0.46, 0.5, 1.0],
+            trail_width: 2.5,
+        }
+    }
+}
+
+static NEXT_VIEW_ID: AtomicU64 = AtomicU64::new(1);
+
+/// The interactive 3D view. Create once with the app's [`egui_wgpu::RenderState`], then call
+/// [`Arm3dView::ui`] every frame. Drag (primary) to orbit, drag with the secondary or middle
+/// button to pan, wheel or pinch (egui's `zoom_delta`) to zoom, double-click or the
+/// "⟲ view" button to reset the camera.
+pub struct Arm3dView {
+    /// The camera; [`Camera::reset`] restores the default framing.
+    pub camera: Camera,
+    /// Colours; `None` follows `ui.visuals().dark_mode`.
+    pub style: Option<Style>,
+    /// Show the reset-view button in the top-right corner.
+    pub show_reset_button: bool,
+    id: u64,
+    frame: SharedFrame,
+    renderer: Arc<egui::mutex::RwLock<egui_wgpu::Renderer>>,
+}
+
+impl Arm3dView {
+    /// Registers the GPU resources for a render pass with a [`DEPTH_FORMAT`] depth buffer and
+    /// no MSAA (eframe with `depth_buffer = 32`, `stencil_buffer = 0`, `multisampling = 0`).
+    pub fn new(render_state: &egui_wgpu::RenderState) -> Self {
+        Self::with_targets(render_state, Some(DEPTH_FORMAT), 1)
+    }
+
+    /// Registers the GPU resources for another depth format (`None`: no depth attachment) or
+    /// MSAA sample count; both must equal what the egui renderer was created with.
+    pub fn with_targets(
+        render_state: &egui_wgpu::RenderState,
+        depth_format: Option<wgpu::TextureFormat>,
+        msaa_samples: u32,
+    ) -> Self {
+        let id = NEXT_VIEW_ID.fetch_add(1, Ordering::Relaxed);
+        {
+            let mut renderer = render_state.renderer.write();
+            let res = &mut renderer.callback_resources;
+            if res.get::<Arm3dResources>().is_none() {
+                res.insert(Arm3dResources::new(
+                    &render_state.device,
+                    render_state.target_format,
+                    depth_format,
+                    msaa_samples,
+                ));
+            }
+            if let Some(r) = res.get_mut::<Arm3dResources>() {
+                r.add_view(&render_state.device, id);
+            }
+        }
+        let frame = FrameData::default();
+        let mut view = Self {
+            camera: Camera::default(),
+            style: None,
+            show_reset_button: true,
+            id,
+            frame: Arc::new(Mutex::new(frame)),
+            renderer: render_state.renderer.clone(),
+        };
+        view.set_target_srgb(render_state.target_format.is_srgb());
+        view
+    }
+
+    fn set_target_srgb(&mut self, srgb: bool) {
+        if let Ok(mut f) = self.frame.lock() {
+            f.uniforms[26] = if srgb { 1.0 } else { 0.0 };
+        }
+    }
+
+    /// Fills the available space with the view. See [`Arm3dView::ui_sized`].
+    pub fn ui(&mut self, ui: &mut egui::Ui, scene: &Scene) -> egui::Response {
+        let size = ui.available_size().max(egui::vec2(64.0, 64.0));
+        self.ui_sized(ui, scene, size)
+    }
+
+    /// Allocates `size`, handles the camera input and adds the paint callback.
+    pub fn ui_sized(&mut self, ui: &mut egui::Ui, scene: &Scene, size: egui::Vec2) -> egui::Response {
+        let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+        // eframe clamps the viewport to the screen: frame the camera on what is visible.
+        let vis = rect.intersect(ui.ctx().content_rect());
+        let aspect = if vis.height() > 0.0 { vis.width() / vis.height() } else { 1.0 };
+
+        self.handle_input(ui, &response, vis.height().max(1.0), aspect);
+
+        let mut reset = false;
+        if self.show_reset_button && rect.width() > 80.0 && rect.height() > 40.0 {
+            let r = egui::Rect::from_min_size(rect.right_top() + egui::vec2(-78.0, 6.0), egui::vec2(72.0, 22.0));
+            reset = ui
+                .put(r, egui::Button::new("⟲ view").small())
+                .on_hover_text("Reset the camera (or double-click the view)")
+                .clicked();
+        }
+        if reset {
+            self.camera.reset();
+        }
+
+        let style = self.style.unwrap_or_else(|| if ui.visuals().dark_mode { Style::dark() } else { Style::light() });
+        let ppp = ui.ctx().pixels_per_point();
+        if let Ok(mut f) = self.frame.lock() {
+            fill_frame(&mut f, &self.camera, &style, scene, aspect, [vis.width() * ppp, vis.height() * ppp], ppp);
+        }
+        ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+            rect,
+            Arm3dCallback { id: self.id, frame: self.frame.clone() },
+        ));
+        response
+    }
+
+    fn handle_input(&mut self, ui: &egui::Ui, response: &egui::Response, height: f32, aspect: f32) {
+        let d = response.drag_delta();
+        if response.dragged_by(egui::PointerButton::Primary) && !ui.input(|i| i.modifiers.shift) {
+            self.camera.orbit(d.x, d.y);
+        } else if response.dragged_by(egui::PointerButton::Secondary)
+            || response.dragged_by(egui::PointerButton::Middle)
+            || response.dragged_by(egui::PointerButton::Primary)
+        {
+            self.camera.pan(d.x, d.y, height, aspect);
+        }
+        if response.double_clicked() {
+            self.camera.reset();
+        }
+        if response.hovered() {
+            let (zoom, scroll) = ui.input(|i| (i.zoom_delta(), i.smooth_scroll_delta.y));
+            if zoom != 1.0 {
+                self.camera.zoom_by(zoom);
+            }
+            if scroll != 0.0 {
+                self.camera.zoom_by((scroll * 0.0025).exp());
+                // The view used the wheel: do not also scroll an enclosing ScrollArea.
+                ui.ctx().input_mut(|i| i.smooth_scroll_delta.y = 0.0);
+            }
+        }
+        if response.dragged() || response.hovered() && ui.input(|i| i.zoom_delta() != 1.0) {
+            ui.ctx().request_repaint();
+        }
+    }
+}
+
+impl Drop for Arm3dView {
+    fn drop(&mut self) {
+        // Do not drop a view from inside a paint callback (the renderer is locked there).
+        if let Some(res) = self.renderer.write().callback_resources.get_mut::<Arm3dResources>() {
+            res.remove_view(self.id);
+        }
+    }
+}
+
+/// Fills one frame's uniforms, instances and segments (all CPU; reuses the buffers' capacity).
+fn fill_frame(f: &mut FrameData, cam: &Camera, style: &Style, scene: &Scene, aspect: f32, viewport_px: [f32; 2], ppp: f32) {
+    let vp = cam.view_proj(aspect);
+    let eye = cam.eye(aspect);
+    let light = camera::normalize([0.45, -0.55, 0.85]);
+    let u = &mut f.uniforms;
+    for c in 0..4 {
+        u[c * 4..c * 4 + 4].copy_from_slice(&vp[c]);
+    }
+    u[16..20].copy_from_slice(&[eye[0], eye[1], eye[2], 1.0]);
+    u[20..24].copy_from_slice(&[light[0], light[1], light[2], 0.22]);
+    u[24] = viewport_px[0].max(1.0);
+    u[25] = viewport_px[1].max(1.0);
+    // u[26]: sRGB target flag, set at creation.
+    u[28..32].copy_from_slice(&style.background_top);
+    u[32..36].copy_from_slice(&style.background_bottom);
+
+    f.opaque.clear();
+    f.ghost.clear();
+    f.segments.clear();
+    geometry::push_floor(&mut f.opaque, style.floor);
+    geometry::push_pedestal(&mut f.opaque, style.pedestal);
+    let mut n_opaque = 0usize;
+    for arm in &scene.arms {
+        if arm.ghost {
+            let a = if arm.color[3] >= 0.999 { GHOST_ALPHA } else { arm.color[3].clamp(0.02, 0.95) };
+            let c = [arm.color[0], arm.color[1], arm.color[2], a];
+            geometry::push_arm(&mut f.ghost, &arm.q, c, 1.06);
+        } else {
+            let c = [arm.color[0], arm.color[1], arm.color[2], 1.0];
+            // Coincident arms (tiny tracking errors) would z-fight: each later one is a hair larger.
+            if geometry::push_arm(&mut f.opaque, &arm.q, c, 1.0 + 0.012 * n_opaque as f64) {
+                n_opaque += 1;
+            }
+        }
+    }
+    geometry::push_grid(&mut f.segments, style.grid_minor, style.grid_major, ppp.max(1.0));
+    for t in &scene.trails {
+        geometry::push_trail(
+            &mut f.segments,
+            &t.points,
+            TRAIL_MIN_STEP,
+            TRAIL_MAX_SEGMENTS,
+            style.trail_width * ppp,
+            t.color,
+        );
+    }
+}
+
+/// Clears `buckets` (for tests and tools that want the raw instance data of a scene).
+#[doc(hidden)]
+pub fn scene_instances(scene: &Scene) -> (Buckets, Buckets, Vec<f32>) {
+    let mut f = FrameData::default();
+    fill_frame(&mut f, &Camera::default(), &Style::dark(), scene, 1.5, [800.0, 600.0], 1.0);
+    (f.opaque, f.ghost, f.segments)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use geometry::MeshKind;
+
+    #[test]
+    fn scene_skips_non_finite_arms_and_separates_ghosts() {
+        let scene = Scene {
+            arms: vec![
+                ArmPose { q: [0.0; 3], color: [1.0, 0.0, 0.0, 1.0], ghost: false },
+                ArmPose { q: [f64::NAN, 0.0, 0.0], color: [0.0, 1.0, 0.0, 1.0], ghost: false },
+                ArmPose { q: [0.1, 0.2, 0.3], color: [1.0, 1.0, 1.0, 1.0], ghost: true },
+            ],
+            trails: vec![Trail { points: vec![[0.0, 0.0, 1.0], [0.1, 0.0, 1.0]], color: [1.0; 4] }],
+        };
+        let (opaque, ghost, segs) = scene_instances(&scene);
+        let one_arm = {
+            let mut b = Buckets::default();
+            geometry::push_arm(&mut b, &[0.0; 3], [1.0; 4], 1.0);
+            b
+        };
+        // Floor (cube) + pedestal (2 cylinders) + one arm.
+        assert_eq!(opaque.count(MeshKind::Cube), 1 + one_arm.count(MeshKind::Cube));
+        assert_eq!(opaque.count(MeshKind::Cylinder), 2 + one_arm.count(MeshKind::Cylinder));
+        assert_eq!(ghost.count(MeshKind::Cylinder), one_arm.count(MeshKind::Cylinder));
+        // Ghost alpha defaults for an opaque colour.
+        let g = &ghost.mesh[MeshKind::Cube as usize];
+        assert_eq!(g[geometry::INSTANCE_FLOATS - 1], GHOST_ALPHA);
+        let mut grid = Vec::new();
+        geometry::push_grid(&mut grid, [0.0; 4], [0.0; 4], 1.0);
+        assert_eq!(segs.len(), grid.len() + geometry::SEGMENT_FLOATS);
+        assert!(opaque.mesh.iter().chain(ghost.mesh.iter()).flatten().all(|x| x.is_finite()));
+    }
+
+    #[test]
+    fn rgba_unmultiplies() {
+        let c = rgba(egui::Color32::from_rgba_unmultiplied(255, 128, 0, 128));
+        assert!((c[0] - 1.0).abs() < 0.02 && (c[1] - 0.5).abs() < 0.02 && c[2] == 0.0);
+        assert!((c[3] - 128.0 / 255.0).abs() < 1e-6);
+    }
+}
