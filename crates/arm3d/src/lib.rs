@@ -98,7 +98,7 @@ pub struct ArmPose {
 }
 
 /// Alpha of a ghost arm whose colour is opaque.
-pub const GHOST_ALPHA: f32 = 0.3;
+pub const GHOST_ALPHA: f32 = 0.35;
 
 /// One end-effector trail: a polyline in world coordinates (m).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -167,7 +167,7 @@ static NEXT_VIEW_ID: AtomicU64 = AtomicU64::new(1);
 /// The interactive 3D view. Create once with the app's [`egui_wgpu::RenderState`], then call
 /// [`Arm3dView::ui`] every frame. Drag (primary) to orbit, drag with the secondary or middle
 /// button to pan, wheel or pinch (egui's `zoom_delta`) to zoom, double-click or the
-/// "⟲ view" button to reset the camera.
+/// "Reset view" button to reset the camera.
 pub struct Arm3dView {
     /// The camera; [`Camera::reset`] restores the default framing.
     pub camera: Camera,
@@ -244,18 +244,6 @@ impl Arm3dView {
 
         self.handle_input(ui, &response, vis.height().max(1.0), aspect);
 
-        let mut reset = false;
-        if self.show_reset_button && rect.width() > 80.0 && rect.height() > 40.0 {
-            let r = egui::Rect::from_min_size(rect.right_top() + egui::vec2(-78.0, 6.0), egui::vec2(72.0, 22.0));
-            reset = ui
-                .put(r, egui::Button::new("⟲ view").small())
-                .on_hover_text("Reset the camera (or double-click the view)")
-                .clicked();
-        }
-        if reset {
-            self.camera.reset();
-        }
-
         let style = self.style.unwrap_or_else(|| if ui.visuals().dark_mode { Style::dark() } else { Style::light() });
         let ppp = ui.ctx().pixels_per_point();
         if let Ok(mut f) = self.frame.lock() {
@@ -265,6 +253,18 @@ impl Arm3dView {
             rect,
             Arm3dCallback { id: self.id, frame: self.frame.clone() },
         ));
+        // After the callback, so that it is painted on top of the 3D image.
+        if self.show_reset_button && rect.width() > 90.0 && rect.height() > 40.0 {
+            let r = egui::Rect::from_min_size(rect.right_top() + egui::vec2(-86.0, 6.0), egui::vec2(80.0, 22.0));
+            let clicked = ui
+                .put(r, egui::Button::new("Reset view").small())
+                .on_hover_text("Reset the camera (or double-click the view)")
+                .clicked();
+            if clicked {
+                self.camera.reset();
+                ui.ctx().request_repaint();
+            }
+        }
         response
     }
 
