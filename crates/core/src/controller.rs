@@ -38,7 +38,8 @@ pub enum ControllerId {
 }
 
 impl ControllerId {
-    pub const ALL: [ControllerId; 3] = [ControllerId::Smc, ControllerId::Nftsmc, ControllerId::Ftsmc];
+    pub const ALL: [ControllerId; 3] =
+        [ControllerId::Smc, ControllerId::Nftsmc, ControllerId::Ftsmc];
 
     /// The key prefix and the id in JSON, URLs and on the CLI.
     pub fn as_str(self) -> &'static str {
@@ -63,7 +64,9 @@ impl ControllerId {
     }
 
     pub fn parse(s: &str) -> Option<Self> {
-        ControllerId::ALL.into_iter().find(|c| c.as_str().eq_ignore_ascii_case(s.trim()))
+        ControllerId::ALL
+            .into_iter()
+            .find(|c| c.as_str().eq_ignore_ascii_case(s.trim()))
     }
 }
 

@@ -14,16 +14,15 @@
 //! torque stays finite for every finite state and every valid α.
 //!
 //! Why 1e-12 and not the 1e-9…1e-3 of EQUATIONS.md: those floors change Table 2's E_j by less
-//! than 1e-6, but during the chattering sliding phase e crosses zero every few steps, and a
-//! floor of 1e-10 or more already changes the trajectory before t = 2 s, the time up to which
-//! `reference/paper-preset.json` marks FTSMC's samples as comparable (e2(2 s) even changes
-//! sign). With 1e-12 the samples agree with the reference to 1e-12 rad at 2 s; without any
-//! floor, |e|^{α−1} overflows for |e| near the smallest subnormal and α near 0.
+//! than 1e-6, but in the chattering sliding phase e crosses zero every few steps and a floor of
+//! 1e-10 or more visibly changes the trajectory (e2 at t = 2 s flips sign). 1e-12 is about the
+//! smallest floor that keeps |e|^{α−1} finite for every valid α (without one it overflows for
+//! |e| near the smallest subnormal and α near 0), so it departs least from the unguarded law.
 //! The exponentials are evaluated in overflow-free form
 //! (see [`crate::math`]) so that a large |e| gives B → 0 rather than ∞/∞.
 
 use crate::controller::{Command, Controller, ControllerId};
-use crate::math::{exp_over_one_plus_exp_sq, inv_one_plus_exp, sgn};
+use crate::math::{logistic_pair, sgn};
 use crate::params::{check, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
@@ -72,13 +71,43 @@ impl FtsmcGains {
     }
 
     pub fn validate(&self, errs: &mut Vec<ParamError>) {
-        check(errs, "ftsmc.gamma1", &self.gamma1, |x| x > 0.0, "must be > 0");
-        check(errs, "ftsmc.gamma2", &self.gamma2, |x| x > 0.0, "must be > 0");
+        check(
+            errs,
+            "ftsmc.gamma1",
+            &self.gamma1,
+            |x| x > 0.0,
+            "must be > 0",
+        );
+        check(
+            errs,
+            "ftsmc.gamma2",
+            &self.gamma2,
+            |x| x > 0.0,
+            "must be > 0",
+        );
         check(errs, "ftsmc.mu1", &self.mu1, |x| x > 0.0, "must be > 0");
         check(errs, "ftsmc.mu2", &self.mu2, |x| x > 0.0, "must be > 0");
-        check(errs, "ftsmc.alpha", &self.alpha, |x| x > 0.0 && x < 1.0, "must satisfy 0 < α < 1");
-        check(errs, "ftsmc.sigma1", &self.sigma1, |x| x >= 0.0, "must be ≥ 0");
-        check(errs, "ftsmc.sigma2", &self.sigma2, |x| x >= 0.0, "must be ≥ 0");
+        check(
+            errs,
+            "ftsmc.alpha",
+            &self.alpha,
+            |x| x > 0.0 && x < 1.0,
+            "must satisfy 0 < α < 1",
+        );
+        check(
+            errs,
+            "ftsmc.sigma1",
+            &self.sigma1,
+            |x| x >= 0.0,
+            "must be ≥ 0",
+        );
+        check(
+            errs,
+            "ftsmc.sigma2",
+            &self.sigma2,
+            |x| x >= 0.0,
+            "must be ≥ 0",
+        );
         if errs.iter().all(|e| !e.key.starts_with("ftsmc.")) {
             for i in 0..NJ {
                 if !self.phi()[i].is_finite() {
@@ -100,7 +129,8 @@ impl FtsmcGains {
     /// The smallest Σ1 and Σ2 that satisfy eq. 23 for a bound |D_i| ≤ K |s_i|^{1/2}:
     /// Σ1 > 2K, Σ2 > Σ1 (5KΣ1 + 4K²) / (2(Σ1 − 2K)). Returns `None` when Σ1 ≤ 2K.
     pub fn eq23_sigma2_bound(sigma1: f64, k: f64) -> Option<f64> {
-        (sigma1 > 2.0 * k).then(|| sigma1 * (5.0 * k * sigma1 + 4.0 * k * k) / (2.0 * (sigma1 - 2.0 * k)))
+        (sigma1 > 2.0 * k)
+            .then(|| sigma1 * (5.0 * k * sigma1 + 4.0 * k * k) / (2.0 * (sigma1 - 2.0 * k)))
     }
 
     /// Does joint i satisfy the super-twisting condition (eq. 23) for the bound K?
@@ -113,7 +143,8 @@ impl FtsmcGains {
     pub fn eq15_sliding_time_bound(&self, i: usize, e0: f64) -> Option<f64> {
         let phi = self.phi()[i];
         let (g1, g2, a) = (self.gamma1[i], self.gamma2[i], self.alpha[i]);
-        (e0.abs() > phi).then(|| (e0.abs().ln() - phi.ln()) / g1 + phi.powf(1.0 - a) / (g2 * (1.0 - a)))
+        (e0.abs() > phi)
+            .then(|| (e0.abs().ln() - phi.ln()) / g1 + phi.powf(1.0 - a) / (g2 * (1.0 - a)))
     }
 }
 
@@ -129,7 +160,11 @@ impl Ftsmc {
     pub fn new(gains: FtsmcGains) -> Self {
         let phi = gains.phi();
         let floor_pow = std::array::from_fn(|i| E_FLOOR.powf(gains.alpha[i] - 1.0));
-        Ftsmc { gains, phi, floor_pow }
+        Ftsmc {
+            gains,
+            phi,
+            floor_pow,
+        }
     }
 
     /// ϕ per joint.
@@ -156,15 +191,18 @@ impl Controller for Ftsmc {
             let (ei, dei) = (e[i], de[i]);
             let ae = ei.abs();
             let se = sgn(ei);
-            let (g1, g2, mu1, mu2, alpha) = (g.gamma1[i], g.gamma2[i], g.mu1[i], g.mu2[i], g.alpha[i]);
+            let (g1, g2, mu1, mu2, alpha) =
+                (g.gamma1[i], g.gamma2[i], g.mu1[i], g.mu2[i], g.alpha[i]);
             // E1 = exp(x1), E2 = exp(x2)
             let x1 = -mu1 * (ae - self.phi[i]);
             let x2 = mu2 * (ae - self.phi[i]);
             // A(e) = 2γ1/(1+E1),  B(e) = 2γ2/(1+E2)
-            let a = 2.0 * g1 * inv_one_plus_exp(x1);
-            let b = 2.0 * g2 * inv_one_plus_exp(x2);
+            let (l1, q1) = logistic_pair(x1); // 1/(1+E1), E1/(1+E1)²
+            let (l2, q2) = logistic_pair(x2);
+            let a = 2.0 * g1 * l1;
+            let b = 2.0 * g2 * l2;
             let ea = ae.powf(alpha); // |e|^α
-            // s = ė + A e + B |e|^α sgn(e)                                        (eq. 8)
+                                     // s = ė + A e + B |e|^α sgn(e)                                        (eq. 8)
             let s = dei + a * ei + b * ea * se;
             // α B |e|^{α−1} ė, guarded (module docs)
             let singular = if ae == 0.0 {
@@ -176,8 +214,8 @@ impl Controller for Ftsmc {
             };
             // N = A ė + 2γ1μ1 ė sgn(e) e E1/(1+E1)² + α B |e|^{α−1} ė
             //     − 2γ2μ2 ė |e|^α E2/(1+E2)²                                         (eq. 17)
-            let n = a * dei + 2.0 * g1 * mu1 * dei * ae * exp_over_one_plus_exp_sq(x1) + singular
-                - 2.0 * g2 * mu2 * dei * ea * exp_over_one_plus_exp_sq(x2);
+            let n = a * dei + 2.0 * g1 * mu1 * dei * ae * q1 + singular
+                - 2.0 * g2 * mu2 * dei * ea * q2;
             // w = θ̈d − N − Σ1 |s|^{1/2} sgn(s) + v,   v̇ = −Σ2 sgn(s)              (eqs. 20–22)
             out.w[i] = ddqd[i] - n - g.sigma1[i] * s.abs().sqrt() * sgn(s) + z[i];
             out.dz[i] = -g.sigma2[i] * sgn(s);

@@ -4,6 +4,8 @@
 //!     y⁺ = y + h (2k1/9 + k2/3 + 4k3/9)
 //! The caller supplies k1 (it evaluated f at the major step to log the sample), so the
 //! controller, friction and disturbance run at every stage and nothing is evaluated twice.
+//! f is called as f(c, y) with c the stage's fraction of the step (t = t0 + c·h, c ∈ {½, ¾, 1}),
+//! so that the caller can reuse per-step work (the desired trajectory) across stages.
 
 use serde::{Deserialize, Serialize};
 
@@ -31,7 +33,9 @@ impl Integrator {
     }
 
     pub fn parse(s: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|i| i.as_str().eq_ignore_ascii_case(s.trim()))
+        Self::ALL
+            .into_iter()
+            .find(|i| i.as_str().eq_ignore_ascii_case(s.trim()))
     }
 
     /// Order of accuracy.
@@ -43,12 +47,11 @@ impl Integrator {
         }
     }
 
-    /// Advances y by one step h from t, given k1 = f(t, y).
+    /// Advances y by one step h from t0, given k1 = f(0, y); f(c, y) is ẏ at t0 + c·h.
     #[inline]
     pub fn step<const N: usize>(
         self,
         f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
-        t: f64,
         y: &[f64; N],
         k1: &[f64; N],
         h: f64,
@@ -57,15 +60,19 @@ impl Integrator {
         match self {
             Integrator::Euler => axpy(h, k1),
             Integrator::Ode3 => {
-                let k2 = f(t + 0.5 * h, &axpy(0.5 * h, k1));
-                let k3 = f(t + 0.75 * h, &axpy(0.75 * h, &k2));
-                std::array::from_fn(|i| y[i] + h * (2.0 / 9.0 * k1[i] + 1.0 / 3.0 * k2[i] + 4.0 / 9.0 * k3[i]))
+                let k2 = f(0.5, &axpy(0.5 * h, k1));
+                let k3 = f(0.75, &axpy(0.75 * h, &k2));
+                std::array::from_fn(|i| {
+                    y[i] + h * (2.0 / 9.0 * k1[i] + 1.0 / 3.0 * k2[i] + 4.0 / 9.0 * k3[i])
+                })
             }
             Integrator::Rk4 => {
-                let k2 = f(t + 0.5 * h, &axpy(0.5 * h, k1));
-                let k3 = f(t + 0.5 * h, &axpy(0.5 * h, &k2));
-                let k4 = f(t + h, &axpy(h, &k3));
-                std::array::from_fn(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+                let k2 = f(0.5, &axpy(0.5 * h, k1));
+                let k3 = f(0.5, &axpy(0.5 * h, &k2));
+                let k4 = f(1.0, &axpy(h, &k3));
+                std::array::from_fn(|i| {
+                    y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+                })
             }
         }
     }
@@ -81,19 +88,22 @@ mod tests {
         let exact = |t: f64| 0.5 * (t.sin() - t.cos()) + 1.5 * (-t).exp();
         for integ in Integrator::ALL {
             let err = |h: f64| {
-                let mut f = |t: f64, y: &[f64; 1]| [-y[0] + t.sin()];
+                let f = |t: f64, y: &[f64; 1]| [-y[0] + t.sin()];
                 let mut y = [1.0];
                 let n = (2.0 / h).round() as usize;
                 for k in 0..n {
                     let t = k as f64 * h;
                     let k1 = f(t, &y);
-                    y = integ.step(&mut f, t, &y, &k1, h);
+                    y = integ.step(&mut |c, y| f(t + c * h, y), &y, &k1, h);
                 }
                 (y[0] - exact(2.0)).abs()
             };
             let ratio = err(0.02) / err(0.01);
             let want = 2f64.powi(integ.order() as i32);
-            assert!((ratio / want - 1.0).abs() < 0.1, "{integ:?}: ratio {ratio}, want {want}");
+            assert!(
+                (ratio / want - 1.0).abs() < 0.1,
+                "{integ:?}: ratio {ratio}, want {want}"
+            );
         }
     }
 }

@@ -13,7 +13,12 @@ pub const DH_D: [f64; 4] = [0.0, 0.2435, -0.0934, 0.4331];
 /// a_{i−1} (m) for frames 1..4.
 pub const DH_A: [f64; 4] = [0.0, 0.0, 0.4318, -0.0203];
 /// α_{i−1} (rad) for frames 1..4.
-pub const DH_ALPHA: [f64; 4] = [0.0, -std::f64::consts::FRAC_PI_2, 0.0, std::f64::consts::FRAC_PI_2];
+pub const DH_ALPHA: [f64; 4] = [
+    0.0,
+    -std::f64::consts::FRAC_PI_2,
+    0.0,
+    std::f64::consts::FRAC_PI_2,
+];
 /// Height of the shoulder (frames 0 and 1) above the floor (m).
 pub const SHOULDER_HEIGHT: f64 = 0.6718;
 /// Distance from the wrist centre to the tool flange along the last axis (m), for drawing.
@@ -24,10 +29,22 @@ pub fn mdh(alpha: f64, a: f64, theta: f64, d: f64) -> Matrix4<f64> {
     let (sa, ca) = alpha.sin_cos();
     let (st, ct) = theta.sin_cos();
     Matrix4::new(
-        ct, -st, 0.0, a, //
-        st * ca, ct * ca, -sa, -sa * d, //
-        st * sa, ct * sa, ca, ca * d, //
-        0.0, 0.0, 0.0, 1.0,
+        ct,
+        -st,
+        0.0,
+        a, //
+        st * ca,
+        ct * ca,
+        -sa,
+        -sa * d, //
+        st * sa,
+        ct * sa,
+        ca,
+        ca * d, //
+        0.0,
+        0.0,
+        0.0,
+        1.0,
     )
 }
 
@@ -68,9 +85,17 @@ mod tests {
         assert!((p(1) - Point3::new(0.0, 0.0, SHOULDER_HEIGHT)).norm() < 1e-12);
         // shoulder offset d2 sideways (+y), then along the upper arm a2 (+x), back by d3.
         let elbow = p(3);
-        assert!((elbow - Point3::new(0.4318, 0.2435 - 0.0934, SHOULDER_HEIGHT)).norm() < 1e-12, "{elbow}");
+        assert!(
+            (elbow - Point3::new(0.4318, 0.2435 - 0.0934, SHOULDER_HEIGHT)).norm() < 1e-12,
+            "{elbow}"
+        );
         let wrist = p(4);
-        assert!((wrist - Point3::new(0.4318 - 0.0203, 0.2435 - 0.0934, SHOULDER_HEIGHT + 0.4331)).norm() < 1e-12, "{wrist}");
+        assert!(
+            (wrist - Point3::new(0.4318 - 0.0203, 0.2435 - 0.0934, SHOULDER_HEIGHT + 0.4331))
+                .norm()
+                < 1e-12,
+            "{wrist}"
+        );
     }
 
     #[test]

@@ -31,7 +31,7 @@ pub use integrator::Integrator;
 pub use metrics::{JointStats, Summary};
 pub use model::{Dynamics, Puma560};
 pub use run::{Run, RunStatus};
-pub use scenario::{J3, Scenario};
+pub use scenario::{Scenario, J3};
 pub use sim::{simulate, Simulator};
 
 /// Number of actuated joints of the model (PUMA560 joints 1–3; the wrist is locked at 0).

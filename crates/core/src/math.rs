@@ -36,6 +36,15 @@ pub fn exp_over_one_plus_exp_sq(x: f64) -> f64 {
     em / ((1.0 + em) * (1.0 + em))
 }
 
+/// Both logistic forms of x at the cost of one exp: (1/(1+eˣ), eˣ/(1+eˣ)²).
+#[inline]
+pub fn logistic_pair(x: f64) -> (f64, f64) {
+    let em = (-x.abs()).exp();
+    let inv = 1.0 / (1.0 + em);
+    let lo = if x > 0.0 { em * inv } else { inv };
+    (lo, em * inv * inv)
+}
+
 /// Component-wise helpers on `[f64; 3]`.
 #[inline]
 pub fn all_finite(v: &[f64]) -> bool {
@@ -69,9 +78,23 @@ mod tests {
             assert!((inv_one_plus_exp(x) - 1.0 / (1.0 + e)).abs() < 1e-15);
             assert!((exp_over_one_plus_exp_sq(x) - e / ((1.0 + e) * (1.0 + e))).abs() < 1e-15);
         }
-        for &x in &[-1e308, -800.0, 800.0, 1e308, f64::INFINITY, f64::NEG_INFINITY] {
+        for &x in &[
+            -1e308,
+            -800.0,
+            800.0,
+            1e308,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ] {
             assert!(inv_one_plus_exp(x).is_finite());
             assert!(exp_over_one_plus_exp_sq(x).is_finite());
+        }
+        for &x in &[-30.0, -2.0, -0.3, 0.0, 0.7, 5.0, 30.0, 800.0, -800.0] {
+            let (a, b) = logistic_pair(x);
+            assert!(
+                (a - inv_one_plus_exp(x)).abs() < 1e-16
+                    && (b - exp_over_one_plus_exp_sq(x)).abs() < 1e-16
+            );
         }
         assert_eq!(inv_one_plus_exp(800.0), 0.0);
         assert_eq!(inv_one_plus_exp(-800.0), 1.0);

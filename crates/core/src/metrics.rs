@@ -37,7 +37,13 @@ pub fn error_stats(run: &Run, t0: f64, t1: f64) -> Option<JointStats> {
     if n == 0 {
         return None;
     }
-    let mut st = JointStats { mean_abs: [0.0; NJ], mean_square: [0.0; NJ], rms: [0.0; NJ], max_abs: [0.0; NJ], samples: n };
+    let mut st = JointStats {
+        mean_abs: [0.0; NJ],
+        mean_square: [0.0; NJ],
+        rms: [0.0; NJ],
+        max_abs: [0.0; NJ],
+        samples: n,
+    };
     for e in &run.e[r] {
         for j in 0..NJ {
             let a = e[j].abs();
@@ -77,7 +83,11 @@ pub fn torque_total_variation(run: &Run, t0: f64, t1: f64) -> [f64; NJ] {
 /// max |τ_j| over [t0, t1] (N·m).
 pub fn peak_torque(run: &Run, t0: f64, t1: f64) -> [f64; NJ] {
     let r = window(run, t0, t1);
-    std::array::from_fn(|j| run.tau[r.clone()].iter().fold(0.0, |m, t| f64::max(m, t[j].abs())))
+    std::array::from_fn(|j| {
+        run.tau[r.clone()]
+            .iter()
+            .fold(0.0, |m, t| f64::max(m, t[j].abs()))
+    })
 }
 
 /// The tolerance of [`Summary::settling_time`] (rad).

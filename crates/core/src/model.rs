@@ -10,8 +10,8 @@ use nalgebra::{Matrix3, Vector3};
 /// Inertial constants I1..I23 (kg·m²), EQUATIONS.md.
 pub const I_AKB: [f64; 23] = [
     1.43, 1.75, 1.38, 0.69, 0.372, 0.333, 0.298, -0.134, 0.0238, -0.0213, -0.0142, -0.011,
-    -0.00379, 0.00164, 0.00125, 0.00124, 0.000642, 0.000431, 0.0003, -0.000202, -0.0001,
-    -0.000058, 0.00004,
+    -0.00379, 0.00164, 0.00125, 0.00124, 0.000642, 0.000431, 0.0003, -0.000202, -0.0001, -0.000058,
+    0.00004,
 ];
 /// Motor (reflected rotor) inertias Im1..Im3 (kg·m²).
 pub const IM_AKB: [f64; NJ] = [1.14, 4.71, 0.827];
@@ -60,7 +60,16 @@ impl Trig {
         let c23 = c2 * c3 - s2 * s3;
         let s223 = s2 * c23 + c2 * s23;
         let c223 = c2 * c23 - s2 * s23;
-        Trig { s2, c2, s3, c3, s23, c23, s223, c223 }
+        Trig {
+            s2,
+            c2,
+            s3,
+            c3,
+            s23,
+            c23,
+            s223,
+            c223,
+        }
     }
 }
 
@@ -75,7 +84,11 @@ pub struct Dynamics {
 impl Puma560 {
     /// The AKB constants of EQUATIONS.md.
     pub const fn nominal() -> Self {
-        Puma560 { i: I_AKB, im: IM_AKB, g: G_AKB }
+        Puma560 {
+            i: I_AKB,
+            im: IM_AKB,
+            g: G_AKB,
+        }
     }
 
     /// The constants with inertias scaled by `inertia_scale` and gravity by `gravity_scale`.
@@ -95,12 +108,27 @@ impl Puma560 {
     /// Inertia matrix M(θ) (symmetric positive definite).
     pub fn mass_matrix(&self, t: &Trig) -> Matrix3<f64> {
         let i = |n| self.ii(n);
-        let Trig { s2, c2, s3, c3, s23, c23, .. } = *t;
-        let a11 = self.im[0] + i(1) + i(3) * c2 * c2 + i(7) * s23 * s23 + i(10) * s23 * c23
+        let Trig {
+            s2,
+            c2,
+            s3,
+            c3,
+            s23,
+            c23,
+            ..
+        } = *t;
+        let a11 = self.im[0]
+            + i(1)
+            + i(3) * c2 * c2
+            + i(7) * s23 * s23
+            + i(10) * s23 * c23
             + i(11) * s2 * c2
             + i(21) * s23 * s23
             + 2.0
-                * (i(5) * c2 * s23 + i(12) * c2 * c23 + i(15) * s23 * s23 + i(16) * c2 * s23
+                * (i(5) * c2 * s23
+                    + i(12) * c2 * c23
+                    + i(15) * s23 * s23
+                    + i(16) * c2 * s23
                     + i(22) * s23 * c23);
         let a12 = i(4) * s2 + i(8) * c23 + i(9) * c2 + i(13) * s23 - i(18) * c23;
         let a13 = i(8) * c23 + i(13) * s23 - i(18) * c23;
@@ -113,7 +141,16 @@ impl Puma560 {
     /// Coriolis and centrifugal torques h = Q(θ,θ̇)θ̇ (the b and c terms of EQUATIONS.md).
     pub fn coriolis(&self, t: &Trig, dq: &[f64; NJ]) -> Vector3<f64> {
         let i = |n| self.ii(n);
-        let Trig { s2, c2, s3, c3, s23, c23, s223, c223 } = *t;
+        let Trig {
+            s2,
+            c2,
+            s3,
+            c3,
+            s23,
+            c23,
+            s223,
+            c223,
+        } = *t;
         let one_m_2s23sq = 1.0 - 2.0 * s23 * s23;
         let b112 = 2.0
             * (-i(3) * s2 * c2 + i(5) * c223 + i(7) * s23 * c23 - i(12) * s223
@@ -124,7 +161,8 @@ impl Puma560 {
             + i(10) * one_m_2s23sq
             + i(11) * (1.0 - 2.0 * s2 * s2);
         let b113 = 2.0
-            * (i(5) * c2 * c23 + i(7) * s23 * c23 - i(12) * c2 * s23 + 2.0 * i(15) * s23 * c23
+            * (i(5) * c2 * c23 + i(7) * s23 * c23 - i(12) * c2 * s23
+                + 2.0 * i(15) * s23 * c23
                 + i(16) * c2 * c23
                 + i(21) * s23 * c23
                 + i(22) * one_m_2s23sq)
@@ -148,7 +186,9 @@ impl Puma560 {
     /// Gravity torques G(θ).
     pub fn gravity(&self, t: &Trig) -> Vector3<f64> {
         let [g1, g2, g3, g4, g5] = self.g;
-        let Trig { s2, c2, s23, c23, .. } = *t;
+        let Trig {
+            s2, c2, s23, c23, ..
+        } = *t;
         let g3j = g2 * s23 + g4 * c23 + g5 * s23;
         Vector3::new(0.0, g1 * c2 + g3 * s2 + g3j, g3j)
     }
@@ -164,7 +204,11 @@ impl Puma560 {
     /// M, h and G at (θ, θ̇).
     pub fn dynamics(&self, q: &[f64; NJ], dq: &[f64; NJ]) -> Dynamics {
         let t = Trig::new(q);
-        Dynamics { m: self.mass_matrix(&t), h: self.coriolis(&t, dq), g: self.gravity(&t) }
+        Dynamics {
+            m: self.mass_matrix(&t),
+            h: self.coriolis(&t, dq),
+            g: self.gravity(&t),
+        }
     }
 }
 

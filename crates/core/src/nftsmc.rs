@@ -2,7 +2,7 @@
 //! Table 1: l = 5, q = 3, ϖ = 2, ξ = 0.01, Σ = 20.
 
 use crate::controller::{Command, Controller, ControllerId};
-use crate::math::{sgn, sig};
+use crate::math::sgn;
 use crate::params::{check, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
@@ -29,31 +29,71 @@ pub struct NftsmcGains {
 }
 
 fn is_odd_positive_integer(x: f64) -> bool {
-    x.is_finite() && x >= 1.0 && x.fract() == 0.0 && x <= 1e9 && (x as i64) % 2 == 1
+    x.is_finite() && x >= 1.0 && x.fract() == 0.0 && x <= 999.0 && (x as i64) % 2 == 1
 }
 
 impl NftsmcGains {
     pub fn paper() -> Self {
-        NftsmcGains { l: [5.0; NJ], q: [3.0; NJ], varpi: [2.0; NJ], sigma: [20.0; NJ], xi: [0.01; NJ] }
+        NftsmcGains {
+            l: [5.0; NJ],
+            q: [3.0; NJ],
+            varpi: [2.0; NJ],
+            sigma: [20.0; NJ],
+            xi: [0.01; NJ],
+        }
     }
 
     pub fn validate(&self, errs: &mut Vec<ParamError>) {
-        check(errs, "nftsmc.l", &self.l, is_odd_positive_integer, "must be an odd positive integer");
-        check(errs, "nftsmc.q", &self.q, is_odd_positive_integer, "must be an odd positive integer");
-        if self.l.iter().chain(&self.q).all(|&x| is_odd_positive_integer(x)) {
+        check(
+            errs,
+            "nftsmc.l",
+            &self.l,
+            is_odd_positive_integer,
+            "must be an odd integer in [1, 999]",
+        );
+        check(
+            errs,
+            "nftsmc.q",
+            &self.q,
+            is_odd_positive_integer,
+            "must be an odd integer in [1, 999]",
+        );
+        if self
+            .l
+            .iter()
+            .chain(&self.q)
+            .all(|&x| is_odd_positive_integer(x))
+        {
             for i in 0..NJ {
                 let r = self.l[i] / self.q[i];
                 if !(r > 1.0 && r < 2.0) {
                     errs.push(ParamError::new(
                         "nftsmc.l",
-                        format!("l/q = {}/{} = {r:.4} on joint {} must satisfy 1 < l/q < 2", self.l[i], self.q[i], i + 1),
+                        format!(
+                            "l/q = {}/{} = {r:.4} on joint {} must satisfy 1 < l/q < 2",
+                            self.l[i],
+                            self.q[i],
+                            i + 1
+                        ),
                     ));
                     break;
                 }
             }
         }
-        check(errs, "nftsmc.varpi", &self.varpi, |x| x > 0.0, "must be > 0");
-        check(errs, "nftsmc.sigma", &self.sigma, |x| x >= 0.0, "must be ≥ 0");
+        check(
+            errs,
+            "nftsmc.varpi",
+            &self.varpi,
+            |x| x > 0.0,
+            "must be > 0",
+        );
+        check(
+            errs,
+            "nftsmc.sigma",
+            &self.sigma,
+            |x| x >= 0.0,
+            "must be ≥ 0",
+        );
         check(errs, "nftsmc.xi", &self.xi, |x| x >= 0.0, "must be ≥ 0");
     }
 }
@@ -61,6 +101,19 @@ impl NftsmcGains {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Nftsmc {
     pub gains: NftsmcGains,
+    l: [i32; NJ],
+    q: [i32; NJ],
+}
+
+impl Nftsmc {
+    /// The controller for validated gains (l, q odd positive integers).
+    pub fn new(gains: NftsmcGains) -> Self {
+        Nftsmc {
+            gains,
+            l: gains.l.map(|x| x as i32),
+            q: gains.q.map(|x| x as i32),
+        }
+    }
 }
 
 impl Controller for Nftsmc {
@@ -73,11 +126,24 @@ impl Controller for Nftsmc {
         let g = &self.gains;
         let mut out = Command::default();
         for i in 0..NJ {
-            let p = g.l[i] / g.q[i];
-            // s = e + ϖ⁻¹ sig(ė)^{l/q}   (real odd root: never complex for ė < 0)
-            let s = e[i] + sig(de[i], p) / g.varpi[i];
+            // Real odd roots (never complex for ė < 0): with r = |ė|^{1/q},
+            // |ė|^{l/q} = r^l and |ė|^{2−l/q} = r^{2q−l}; l, q are validated odd integers.
+            let (l, q) = (self.l[i], self.q[i]);
+            let a = de[i].abs();
+            let r = if q == 3 {
+                a.cbrt()
+            } else if q == 1 {
+                a
+            } else {
+                a.powf(1.0 / q as f64)
+            };
+            let sd = sgn(de[i]);
+            // s = e + ϖ⁻¹ sig(ė)^{l/q}
+            let s = e[i] + sd * r.powi(l) / g.varpi[i];
             // w = θ̈d − ϖ (q/l) sig(ė)^{2−l/q} − (Σ+ξ) sgn(s)
-            out.w[i] = ddqd[i] - g.varpi[i] / p * sig(de[i], 2.0 - p) - (g.sigma[i] + g.xi[i]) * sgn(s);
+            out.w[i] = ddqd[i]
+                - g.varpi[i] * (q as f64 / l as f64) * sd * r.powi(2 * q - l)
+                - (g.sigma[i] + g.xi[i]) * sgn(s);
             out.s[i] = s;
         }
         out

@@ -14,7 +14,10 @@ pub struct ParamError {
 
 impl ParamError {
     pub fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
-        ParamError { key: key.into(), message: message.into() }
+        ParamError {
+            key: key.into(),
+            message: message.into(),
+        }
     }
 }
 
@@ -28,13 +31,26 @@ impl std::error::Error for ParamError {}
 
 /// Formats a list of errors one per line.
 pub fn join_errors(errs: &[ParamError]) -> String {
-    errs.iter().map(ToString::to_string).collect::<Vec<_>>().join("\n")
+    errs.iter()
+        .map(ToString::to_string)
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 /// Pushes an error for `key` if any joint value fails `ok`.
-pub fn check(errs: &mut Vec<ParamError>, key: &str, v: &[f64], ok: impl Fn(f64) -> bool, what: &str) {
+pub fn check(
+    errs: &mut Vec<ParamError>,
+    key: &str,
+    v: &[f64],
+    ok: impl Fn(f64) -> bool,
+    what: &str,
+) {
     if let Some((i, x)) = v.iter().enumerate().find(|(_, &x)| !ok(x)) {
-        let joint = if v.len() > 1 { format!(" (joint {}: {})", i + 1, fmt_num(*x)) } else { format!(" (got {})", fmt_num(*x)) };
+        let joint = if v.len() > 1 {
+            format!(" (joint {}: {})", i + 1, fmt_num(*x))
+        } else {
+            format!(" (got {})", fmt_num(*x))
+        };
         errs.push(ParamError::new(key, format!("{what}{joint}")));
     }
 }
@@ -88,7 +104,16 @@ const fn p(
     log: bool,
     doc: &'static str,
 ) -> ParamSpec {
-    ParamSpec { key, symbol, unit, kind, group, doc, slider, log }
+    ParamSpec {
+        key,
+        symbol,
+        unit,
+        kind,
+        group,
+        doc,
+        slider,
+        log,
+    }
 }
 
 use Group as G;
@@ -96,37 +121,316 @@ use Kind as K;
 
 /// Every key of PARAMETERS.md, in its order.
 pub const PARAMS: &[ParamSpec] = &[
-    p("preset", "", "", K::Text, G::Run, (0.0, 0.0), false, "Built-in scenario the other values are applied on top of."),
-    p("controllers", "", "", K::Text, G::Run, (0.0, 0.0), false, "Which controllers run and are compared: any of smc, nftsmc, ftsmc, comma-separated."),
-    p("t_end", "T", "s", K::Scalar, G::Run, (1.0, 60.0), false, "Simulated horizon."),
-    p("dt", "h", "s", K::Scalar, G::Run, (1e-4, 1e-2), true, "Fixed integration step (the paper: 1 ms)."),
-    p("integrator", "", "", K::Text, G::Run, (0.0, 0.0), false, "ode3 (Bogacki–Shampine, as Simulink; the paper's), rk4 or euler."),
-    p("q0", "θ(0)", "rad", K::Joint, G::Initial, (-1.5, 1.5), false, "Initial joint angles (the paper does not state them; 0 here)."),
-    p("dq0", "θ̇(0)", "rad/s", K::Joint, G::Initial, (-2.0, 2.0), false, "Initial joint rates."),
-    p("traj.offset", "c", "rad", K::Joint, G::Trajectory, (-2.0, 2.0), false, "Centre of the desired sinusoid θd = c + A sin(ωt + φ)."),
-    p("traj.amplitude", "A", "rad", K::Joint, G::Trajectory, (0.0, 2.0), false, "Amplitude of the desired sinusoid."),
-    p("traj.omega", "ω", "rad/s", K::Joint, G::Trajectory, (0.0, 6.0), false, "Angular frequency of the desired sinusoid (faster is harder to track)."),
-    p("traj.phase", "φ", "rad", K::Joint, G::Trajectory, (-3.2, 3.2), false, "Phase of the desired sinusoid."),
-    p("friction.viscous", "a", "N·m·s/rad", K::Joint, G::Plant, (0.0, 20.0), false, "Viscous friction fr = a θ̇ + b sgn(θ̇), unknown to the controllers."),
-    p("friction.coulomb", "b", "N·m", K::Joint, G::Plant, (0.0, 20.0), false, "Coulomb friction, unknown to the controllers."),
-    p("disturbance.amplitude", "d", "N·m", K::Joint, G::Plant, (0.0, 50.0), false, "External disturbance δd = d sin(θ̇), unknown to the controllers."),
-    p("plant.inertia_scale", "k_I", "", K::Scalar, G::Plant, (0.5, 2.0), false, "True plant inertias = nominal × this; the controllers keep the nominal model (ΔM, ΔQ)."),
-    p("plant.gravity_scale", "k_G", "", K::Scalar, G::Plant, (0.5, 2.0), false, "True plant gravity constants = nominal × this (ΔG)."),
-    p("smc.c", "c", "1/s", K::Joint, G::Smc, (0.1, 20.0), false, "Slope of the linear surface s = ė + c e: larger converges faster on the surface."),
-    p("smc.sigma", "Σ", "rad/s²", K::Joint, G::Smc, (0.0, 100.0), false, "Switching gain: must dominate the unmodelled terms; larger chatters more."),
-    p("smc.xi", "ξ", "rad/s²", K::Joint, G::Smc, (0.0, 1.0), false, "Switching margin added to Σ (reaching speed)."),
-    p("nftsmc.l", "l", "", K::Joint, G::Nftsmc, (1.0, 15.0), false, "Numerator of the exponent l/q (odd, 1 < l/q < 2)."),
-    p("nftsmc.q", "q", "", K::Joint, G::Nftsmc, (1.0, 15.0), false, "Denominator of the exponent l/q (odd)."),
-    p("nftsmc.varpi", "ϖ", "", K::Joint, G::Nftsmc, (0.1, 10.0), false, "Weight of the terminal term in s = e + ϖ⁻¹ sig(ė)^(l/q)."),
-    p("nftsmc.sigma", "Σ", "rad/s²", K::Joint, G::Nftsmc, (0.0, 100.0), false, "Switching gain: must dominate the unmodelled terms; larger chatters more."),
-    p("nftsmc.xi", "ξ", "rad/s²", K::Joint, G::Nftsmc, (0.0, 1.0), false, "Switching margin added to Σ."),
-    p("ftsmc.gamma1", "γ1", "1/s", K::Joint, G::Ftsmc, (0.1, 10.0), false, "Gain of the linear part of the manifold, dominant far from the origin (eq. 8)."),
-    p("ftsmc.gamma2", "γ2", "", K::Joint, G::Ftsmc, (0.1, 10.0), false, "Gain of the terminal part |e|^α, dominant near the origin (eq. 8)."),
-    p("ftsmc.mu1", "μ1", "1/rad", K::Joint, G::Ftsmc, (0.1, 10.0), false, "Steepness of the blend A(e) toward the linear part."),
-    p("ftsmc.mu2", "μ2", "1/rad", K::Joint, G::Ftsmc, (0.1, 10.0), false, "Steepness of the blend B(e) toward the terminal part."),
-    p("ftsmc.alpha", "α", "", K::Joint, G::Ftsmc, (0.01, 0.99), false, "Terminal exponent, 0 < α < 1: smaller is faster near e = 0 but stiffer."),
-    p("ftsmc.sigma1", "Σ1", "", K::Joint, G::Ftsmc, (0.0, 200.0), false, "Super-twisting proportional gain (eq. 20); eq. 23 asks Σ1 > 2K."),
-    p("ftsmc.sigma2", "Σ2", "", K::Joint, G::Ftsmc, (0.0, 200.0), false, "Super-twisting integral gain (eqs. 21–22); eq. 23 gives its lower bound."),
+    p(
+        "preset",
+        "",
+        "",
+        K::Text,
+        G::Run,
+        (0.0, 0.0),
+        false,
+        "Built-in scenario the other values are applied on top of.",
+    ),
+    p(
+        "controllers",
+        "",
+        "",
+        K::Text,
+        G::Run,
+        (0.0, 0.0),
+        false,
+        "Which controllers run and are compared: any of smc, nftsmc, ftsmc, comma-separated.",
+    ),
+    p(
+        "t_end",
+        "T",
+        "s",
+        K::Scalar,
+        G::Run,
+        (1.0, 60.0),
+        false,
+        "Simulated horizon.",
+    ),
+    p(
+        "dt",
+        "h",
+        "s",
+        K::Scalar,
+        G::Run,
+        (1e-4, 1e-2),
+        true,
+        "Fixed integration step (the paper: 1 ms).",
+    ),
+    p(
+        "integrator",
+        "",
+        "",
+        K::Text,
+        G::Run,
+        (0.0, 0.0),
+        false,
+        "ode3 (Bogacki–Shampine, as Simulink; the paper's), rk4 or euler.",
+    ),
+    p(
+        "q0",
+        "θ(0)",
+        "rad",
+        K::Joint,
+        G::Initial,
+        (-1.5, 1.5),
+        false,
+        "Initial joint angles (the paper does not state them; 0 here).",
+    ),
+    p(
+        "dq0",
+        "θ̇(0)",
+        "rad/s",
+        K::Joint,
+        G::Initial,
+        (-2.0, 2.0),
+        false,
+        "Initial joint rates.",
+    ),
+    p(
+        "traj.offset",
+        "c",
+        "rad",
+        K::Joint,
+        G::Trajectory,
+        (-2.0, 2.0),
+        false,
+        "Centre of the desired sinusoid θd = c + A sin(ωt + φ).",
+    ),
+    p(
+        "traj.amplitude",
+        "A",
+        "rad",
+        K::Joint,
+        G::Trajectory,
+        (0.0, 2.0),
+        false,
+        "Amplitude of the desired sinusoid.",
+    ),
+    p(
+        "traj.omega",
+        "ω",
+        "rad/s",
+        K::Joint,
+        G::Trajectory,
+        (0.0, 6.0),
+        false,
+        "Angular frequency of the desired sinusoid (faster is harder to track).",
+    ),
+    p(
+        "traj.phase",
+        "φ",
+        "rad",
+        K::Joint,
+        G::Trajectory,
+        (-3.2, 3.2),
+        false,
+        "Phase of the desired sinusoid.",
+    ),
+    p(
+        "friction.viscous",
+        "a",
+        "N·m·s/rad",
+        K::Joint,
+        G::Plant,
+        (0.0, 20.0),
+        false,
+        "Viscous friction fr = a θ̇ + b sgn(θ̇), unknown to the controllers.",
+    ),
+    p(
+        "friction.coulomb",
+        "b",
+        "N·m",
+        K::Joint,
+        G::Plant,
+        (0.0, 20.0),
+        false,
+        "Coulomb friction, unknown to the controllers.",
+    ),
+    p(
+        "disturbance.amplitude",
+        "d",
+        "N·m",
+        K::Joint,
+        G::Plant,
+        (0.0, 50.0),
+        false,
+        "External disturbance δd = d sin(θ̇), unknown to the controllers.",
+    ),
+    p(
+        "plant.inertia_scale",
+        "k_I",
+        "",
+        K::Scalar,
+        G::Plant,
+        (0.5, 2.0),
+        false,
+        "True plant inertias = nominal × this; the controllers keep the nominal model (ΔM, ΔQ).",
+    ),
+    p(
+        "plant.gravity_scale",
+        "k_G",
+        "",
+        K::Scalar,
+        G::Plant,
+        (0.5, 2.0),
+        false,
+        "True plant gravity constants = nominal × this (ΔG).",
+    ),
+    p(
+        "smc.c",
+        "c",
+        "1/s",
+        K::Joint,
+        G::Smc,
+        (0.1, 20.0),
+        false,
+        "Slope of the linear surface s = ė + c e: larger converges faster on the surface.",
+    ),
+    p(
+        "smc.sigma",
+        "Σ",
+        "rad/s²",
+        K::Joint,
+        G::Smc,
+        (0.0, 100.0),
+        false,
+        "Switching gain: must dominate the unmodelled terms; larger chatters more.",
+    ),
+    p(
+        "smc.xi",
+        "ξ",
+        "rad/s²",
+        K::Joint,
+        G::Smc,
+        (0.0, 1.0),
+        false,
+        "Switching margin added to Σ (reaching speed).",
+    ),
+    p(
+        "nftsmc.l",
+        "l",
+        "",
+        K::Joint,
+        G::Nftsmc,
+        (1.0, 15.0),
+        false,
+        "Numerator of the exponent l/q (odd, 1 < l/q < 2).",
+    ),
+    p(
+        "nftsmc.q",
+        "q",
+        "",
+        K::Joint,
+        G::Nftsmc,
+        (1.0, 15.0),
+        false,
+        "Denominator of the exponent l/q (odd).",
+    ),
+    p(
+        "nftsmc.varpi",
+        "ϖ",
+        "",
+        K::Joint,
+        G::Nftsmc,
+        (0.1, 10.0),
+        false,
+        "Weight of the terminal term in s = e + ϖ⁻¹ sig(ė)^(l/q).",
+    ),
+    p(
+        "nftsmc.sigma",
+        "Σ",
+        "rad/s²",
+        K::Joint,
+        G::Nftsmc,
+        (0.0, 100.0),
+        false,
+        "Switching gain: must dominate the unmodelled terms; larger chatters more.",
+    ),
+    p(
+        "nftsmc.xi",
+        "ξ",
+        "rad/s²",
+        K::Joint,
+        G::Nftsmc,
+        (0.0, 1.0),
+        false,
+        "Switching margin added to Σ.",
+    ),
+    p(
+        "ftsmc.gamma1",
+        "γ1",
+        "1/s",
+        K::Joint,
+        G::Ftsmc,
+        (0.1, 10.0),
+        false,
+        "Gain of the linear part of the manifold, dominant far from the origin (eq. 8).",
+    ),
+    p(
+        "ftsmc.gamma2",
+        "γ2",
+        "",
+        K::Joint,
+        G::Ftsmc,
+        (0.1, 10.0),
+        false,
+        "Gain of the terminal part |e|^α, dominant near the origin (eq. 8).",
+    ),
+    p(
+        "ftsmc.mu1",
+        "μ1",
+        "1/rad",
+        K::Joint,
+        G::Ftsmc,
+        (0.1, 10.0),
+        false,
+        "Steepness of the blend A(e) toward the linear part.",
+    ),
+    p(
+        "ftsmc.mu2",
+        "μ2",
+        "1/rad",
+        K::Joint,
+        G::Ftsmc,
+        (0.1, 10.0),
+        false,
+        "Steepness of the blend B(e) toward the terminal part.",
+    ),
+    p(
+        "ftsmc.alpha",
+        "α",
+        "",
+        K::Joint,
+        G::Ftsmc,
+        (0.01, 0.99),
+        false,
+        "Terminal exponent, 0 < α < 1: smaller is faster near e = 0 but stiffer.",
+    ),
+    p(
+        "ftsmc.sigma1",
+        "Σ1",
+        "",
+        K::Joint,
+        G::Ftsmc,
+        (0.0, 200.0),
+        false,
+        "Super-twisting proportional gain (eq. 20); eq. 23 asks Σ1 > 2K.",
+    ),
+    p(
+        "ftsmc.sigma2",
+        "Σ2",
+        "",
+        K::Joint,
+        G::Ftsmc,
+        (0.0, 200.0),
+        false,
+        "Super-twisting integral gain (eqs. 21–22); eq. 23 gives its lower bound.",
+    ),
 ];
 
 /// The spec of a key.
@@ -181,7 +485,11 @@ pub fn parse_number(text: &str) -> Result<f64, String> {
 
 /// A plain decimal. Rust's parser also takes "inf" and "nan"; those are refused here.
 fn plain(s: &str) -> Result<f64, ()> {
-    if s.is_empty() || !s.bytes().all(|b| b.is_ascii_digit() || matches!(b, b'.' | b'-' | b'+' | b'e' | b'E')) {
+    if s.is_empty()
+        || !s
+            .bytes()
+            .all(|b| b.is_ascii_digit() || matches!(b, b'.' | b'-' | b'+' | b'e' | b'E'))
+    {
         return Err(());
     }
     s.parse::<f64>().map_err(|_| ())
@@ -202,7 +510,9 @@ pub fn parse_joint(text: &str) -> Result<[f64; 3], String> {
             }
             Ok(out)
         }
-        n => Err(format!("expected one number or three comma-separated numbers, got {n} values")),
+        n => Err(format!(
+            "expected one number or three comma-separated numbers, got {n} values"
+        )),
     }
 }
 
@@ -246,10 +556,24 @@ mod tests {
 
     #[test]
     fn bad_numbers_are_refused_with_a_reason() {
-        for bad in ["banana", "", "1e400", "inf", "NaN", "-infinity", "1/0", "pi/0", "2pix", "0x10", "1,2"] {
+        for bad in [
+            "banana",
+            "",
+            "1e400",
+            "inf",
+            "NaN",
+            "-infinity",
+            "1/0",
+            "pi/0",
+            "2pix",
+            "0x10",
+            "1,2",
+        ] {
             assert!(parse_number(bad).is_err(), "{bad} accepted");
         }
-        assert!(parse_number(&"9".repeat(1000)).unwrap_err().contains("too long"));
+        assert!(parse_number(&"9".repeat(1000))
+            .unwrap_err()
+            .contains("too long"));
     }
 
     #[test]

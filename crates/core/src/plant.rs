@@ -43,25 +43,38 @@ pub struct PlantError {
 
 impl Friction {
     pub fn paper() -> Self {
-        Friction { viscous: [2.3, 4.5, 1.7], coulomb: [2.14, 2.35, 1.24] }
+        Friction {
+            viscous: [2.3, 4.5, 1.7],
+            coulomb: [2.14, 2.35, 1.24],
+        }
     }
     pub fn none() -> Self {
-        Friction { viscous: [0.0; NJ], coulomb: [0.0; NJ] }
+        Friction {
+            viscous: [0.0; NJ],
+            coulomb: [0.0; NJ],
+        }
     }
 }
 
 impl Disturbance {
     pub fn paper() -> Self {
-        Disturbance { amplitude: [7.6, 6.6, 4.23] }
+        Disturbance {
+            amplitude: [7.6, 6.6, 4.23],
+        }
     }
     pub fn none() -> Self {
-        Disturbance { amplitude: [0.0; NJ] }
+        Disturbance {
+            amplitude: [0.0; NJ],
+        }
     }
 }
 
 impl Default for PlantError {
     fn default() -> Self {
-        PlantError { inertia_scale: 1.0, gravity_scale: 1.0 }
+        PlantError {
+            inertia_scale: 1.0,
+            gravity_scale: 1.0,
+        }
     }
 }
 

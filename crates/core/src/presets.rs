@@ -37,22 +37,36 @@ fn load() -> Vec<Preset> {
     let mut out: Vec<Preset> = Vec::new();
     for (name, text) in FILES {
         // The files are part of the build and checked by the tests: a broken one is a bug.
-        let file: PresetFile = serde_json::from_str(text).unwrap_or_else(|e| panic!("assets/presets/{name}.json: {e}"));
+        let file: PresetFile = serde_json::from_str(text)
+            .unwrap_or_else(|e| panic!("assets/presets/{name}.json: {e}"));
         let scenario = if out.is_empty() {
-            let s: Scenario = serde_json::from_value(file.scenario).unwrap_or_else(|e| panic!("assets/presets/{name}.json: {e}"));
+            let s: Scenario = serde_json::from_value(file.scenario)
+                .unwrap_or_else(|e| panic!("assets/presets/{name}.json: {e}"));
             s
         } else {
             let mut s = out[0].scenario();
             let mut errs = Vec::new();
             s.apply_json_value(&file.scenario, &mut errs);
             s.preset = name.to_string();
-            assert!(errs.is_empty(), "assets/presets/{name}.json: {}", crate::params::join_errors(&errs));
+            assert!(
+                errs.is_empty(),
+                "assets/presets/{name}.json: {}",
+                crate::params::join_errors(&errs)
+            );
             s
         };
         if let Err(errs) = scenario.validate() {
-            panic!("assets/presets/{name}.json: {}", crate::params::join_errors(&errs));
+            panic!(
+                "assets/presets/{name}.json: {}",
+                crate::params::join_errors(&errs)
+            );
         }
-        out.push(Preset { name: name.to_string(), title: file.title, description: file.description, scenario });
+        out.push(Preset {
+            name: name.to_string(),
+            title: file.title,
+            description: file.description,
+            scenario,
+        });
     }
     out
 }

@@ -140,8 +140,17 @@ pub enum Signal {
 }
 
 impl Signal {
-    pub const ALL: [Signal; 9] =
-        [Signal::Qd, Signal::Dqd, Signal::Q, Signal::Dq, Signal::E, Signal::De, Signal::Tau, Signal::S, Signal::Z];
+    pub const ALL: [Signal; 9] = [
+        Signal::Qd,
+        Signal::Dqd,
+        Signal::Q,
+        Signal::Dq,
+        Signal::E,
+        Signal::De,
+        Signal::Tau,
+        Signal::S,
+        Signal::Z,
+    ];
 
     /// Column name stem and unit (CSV headers).
     pub fn name_unit(self) -> (&'static str, &'static str) {
@@ -159,11 +168,10 @@ impl Signal {
     }
 }
 
-/// Writes a run as CSV: one row per sample, headers with units (`t [s]`, `theta1 [rad]`, …).
-/// Numbers use the shortest text that reads back to the same f64.
-pub fn write_csv(run: &Run, out: &mut String) {
+/// The CSV header of [`write_csv_rows`]: `controller,t [s],theta_d1 [rad],…` (units in brackets).
+pub fn csv_header() -> String {
     use std::fmt::Write;
-    out.push_str("controller,t [s]");
+    let mut out = String::from("controller,t [s]");
     for s in Signal::ALL {
         let (n, u) = s.name_unit();
         for j in 1..=NJ {
@@ -171,8 +179,20 @@ pub fn write_csv(run: &Run, out: &mut String) {
         }
     }
     out.push('\n');
+    out
+}
+
+/// Appends one CSV row per logged sample of `run` (see [`csv_header`]). Numbers use text that
+/// reads back to the same f64.
+pub fn write_csv_rows(run: &Run, out: &mut String) {
+    use std::fmt::Write;
     for k in 0..run.len() {
-        let _ = write!(out, "{},{}", run.controller, crate::params::fmt_num(run.t[k]));
+        let _ = write!(
+            out,
+            "{},{}",
+            run.controller,
+            crate::params::fmt_num(run.t[k])
+        );
         for s in Signal::ALL {
             for v in run.signal(s)[k] {
                 out.push(',');
@@ -181,4 +201,13 @@ pub fn write_csv(run: &Run, out: &mut String) {
         }
         out.push('\n');
     }
+}
+
+/// Several runs as one CSV document.
+pub fn runs_to_csv<'a>(runs: impl IntoIterator<Item = &'a Run>) -> String {
+    let mut out = csv_header();
+    for r in runs {
+        write_csv_rows(r, &mut out);
+    }
+    out
 }

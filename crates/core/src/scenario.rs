@@ -133,13 +133,21 @@ impl Scenario {
             FieldMut::Number(x) => *x = parse_number(value).map_err(err)?,
             FieldMut::Joint(v) => *v = parse_joint(value).map_err(err)?,
             FieldMut::Integrator(i) => {
-                *i = Integrator::parse(value)
-                    .ok_or_else(|| err(format!("unknown integrator '{}' (ode3, rk4 or euler)", clip(value))))?
+                *i = Integrator::parse(value).ok_or_else(|| {
+                    err(format!(
+                        "unknown integrator '{}' (ode3, rk4 or euler)",
+                        clip(value)
+                    ))
+                })?
             }
             FieldMut::Controllers(c) => *c = parse_controllers(value).map_err(err)?,
             FieldMut::Text(s) => {
                 if crate::presets::get(value.trim()).is_none() {
-                    return Err(err(format!("unknown preset '{}' (one of: {})", clip(value), crate::presets::names().join(", "))));
+                    return Err(err(format!(
+                        "unknown preset '{}' (one of: {})",
+                        clip(value),
+                        crate::presets::names().join(", ")
+                    )));
                 }
                 *s = value.trim().to_string()
             }
@@ -152,36 +160,126 @@ impl Scenario {
         let mut errs = Vec::new();
         let e = &mut errs;
         if self.controllers.is_empty() {
-            e.push(ParamError::new("controllers", "choose at least one of smc, nftsmc, ftsmc"));
+            e.push(ParamError::new(
+                "controllers",
+                "choose at least one of smc, nftsmc, ftsmc",
+            ));
         }
-        check(e, "t_end", &[self.t_end], |x| x > 0.0 && x <= 3600.0, "must be in (0, 3600] s");
-        check(e, "dt", &[self.dt], |x| (1e-6..=0.05).contains(&x), "must be in [1e-6, 0.05] s");
+        check(
+            e,
+            "t_end",
+            &[self.t_end],
+            |x| x > 0.0 && x <= 3600.0,
+            "must be in (0, 3600] s",
+        );
+        check(
+            e,
+            "dt",
+            &[self.dt],
+            |x| (1e-6..=0.05).contains(&x),
+            "must be in [1e-6, 0.05] s",
+        );
         if e.is_empty() {
             if self.steps() == 0 {
-                e.push(ParamError::new("t_end", "the horizon is shorter than half a step"));
+                e.push(ParamError::new(
+                    "t_end",
+                    "the horizon is shorter than half a step",
+                ));
             } else if self.steps() > MAX_STEPS {
                 e.push(ParamError::new(
                     "t_end",
-                    format!("T/h = {} steps exceeds the limit of {MAX_STEPS}: shorten T or enlarge h", self.steps()),
+                    format!(
+                        "T/h = {} steps exceeds the limit of {MAX_STEPS}: shorten T or enlarge h",
+                        self.steps()
+                    ),
                 ));
             }
         }
-        check(e, "q0", &self.q0, |x| x.abs() <= 10.0, "must be within ±10 rad");
-        check(e, "dq0", &self.dq0, |x| x.abs() <= 100.0, "must be within ±100 rad/s");
-        check(e, "traj.offset", &self.traj.offset, |x| x.abs() <= 10.0, "must be within ±10 rad");
-        check(e, "traj.amplitude", &self.traj.amplitude, |x| x.abs() <= 10.0, "must be within ±10 rad");
-        check(e, "traj.omega", &self.traj.omega, |x| x.abs() <= 100.0, "must be within ±100 rad/s");
-        check(e, "traj.phase", &self.traj.phase, |x| x.abs() <= 1000.0, "must be within ±1000 rad");
-        check(e, "friction.viscous", &self.friction.viscous, |x| (0.0..=1e4).contains(&x), "must be in [0, 1e4]");
-        check(e, "friction.coulomb", &self.friction.coulomb, |x| (0.0..=1e4).contains(&x), "must be in [0, 1e4]");
-        check(e, "disturbance.amplitude", &self.disturbance.amplitude, |x| x.abs() <= 1e4, "must be within ±1e4 N·m");
-        check(e, "plant.inertia_scale", &[self.plant.inertia_scale], |x| (0.1..=10.0).contains(&x), "must be in [0.1, 10]");
-        check(e, "plant.gravity_scale", &[self.plant.gravity_scale], |x| (0.0..=10.0).contains(&x), "must be in [0, 10]");
+        check(
+            e,
+            "q0",
+            &self.q0,
+            |x| x.abs() <= 10.0,
+            "must be within ±10 rad",
+        );
+        check(
+            e,
+            "dq0",
+            &self.dq0,
+            |x| x.abs() <= 100.0,
+            "must be within ±100 rad/s",
+        );
+        check(
+            e,
+            "traj.offset",
+            &self.traj.offset,
+            |x| x.abs() <= 10.0,
+            "must be within ±10 rad",
+        );
+        check(
+            e,
+            "traj.amplitude",
+            &self.traj.amplitude,
+            |x| x.abs() <= 10.0,
+            "must be within ±10 rad",
+        );
+        check(
+            e,
+            "traj.omega",
+            &self.traj.omega,
+            |x| x.abs() <= 100.0,
+            "must be within ±100 rad/s",
+        );
+        check(
+            e,
+            "traj.phase",
+            &self.traj.phase,
+            |x| x.abs() <= 1000.0,
+            "must be within ±1000 rad",
+        );
+        check(
+            e,
+            "friction.viscous",
+            &self.friction.viscous,
+            |x| (0.0..=1e4).contains(&x),
+            "must be in [0, 1e4]",
+        );
+        check(
+            e,
+            "friction.coulomb",
+            &self.friction.coulomb,
+            |x| (0.0..=1e4).contains(&x),
+            "must be in [0, 1e4]",
+        );
+        check(
+            e,
+            "disturbance.amplitude",
+            &self.disturbance.amplitude,
+            |x| x.abs() <= 1e4,
+            "must be within ±1e4 N·m",
+        );
+        check(
+            e,
+            "plant.inertia_scale",
+            &[self.plant.inertia_scale],
+            |x| (0.1..=10.0).contains(&x),
+            "must be in [0.1, 10]",
+        );
+        check(
+            e,
+            "plant.gravity_scale",
+            &[self.plant.gravity_scale],
+            |x| (0.0..=10.0).contains(&x),
+            "must be in [0, 10]",
+        );
         self.smc.validate(e);
         self.nftsmc.validate(e);
         self.ftsmc.validate(e);
         // A guard on the gains' magnitude: keeps every product in the laws finite.
-        for spec in crate::params::PARAMS.iter().filter(|p| p.key.contains('.') && !p.key.starts_with("traj")) {
+        for spec in crate::params::PARAMS
+            .iter()
+            .filter(|p| p.key.contains('.') && !p.key.starts_with("traj"))
+        {
             let mut c = self.clone();
             if let Some(FieldMut::Joint(v)) = c.field_mut(spec.key) {
                 if e.iter().all(|x| x.key != spec.key) {
@@ -208,7 +306,14 @@ impl Scenario {
             let (_, name) = pairs.remove(pos);
             match crate::presets::get(name.trim()) {
                 Some(p) => *self = p.scenario(),
-                None => errs.push(ParamError::new("preset", format!("unknown preset '{}' (one of: {})", clip(&name), crate::presets::names().join(", ")))),
+                None => errs.push(ParamError::new(
+                    "preset",
+                    format!(
+                        "unknown preset '{}' (one of: {})",
+                        clip(&name),
+                        crate::presets::names().join(", ")
+                    ),
+                )),
             }
         }
         for (k, v) in pairs {
@@ -226,7 +331,10 @@ impl Scenario {
         let mut scn = Scenario::paper();
         match serde_json::from_str::<serde_json::Value>(text) {
             Ok(v @ serde_json::Value::Object(_)) => scn.apply_json_value(&v, &mut errs),
-            Ok(_) => errs.push(ParamError::new("json", "expected a JSON object of keys and values")),
+            Ok(_) => errs.push(ParamError::new(
+                "json",
+                "expected a JSON object of keys and values",
+            )),
             Err(e) => errs.push(ParamError::new("json", format!("malformed JSON: {e}"))),
         }
         let scn = scn.repaired(&mut errs);
@@ -251,9 +359,13 @@ impl Scenario {
     /// Returns a valid scenario: every key that fails validation is reset to its value in the
     /// scenario's preset (or the paper's), and the failures are appended to `errs`.
     pub fn repaired(mut self, errs: &mut Vec<ParamError>) -> Scenario {
-        let base = crate::presets::get(&self.preset).map(|p| p.scenario()).unwrap_or_else(Scenario::paper);
+        let base = crate::presets::get(&self.preset)
+            .map(|p| p.scenario())
+            .unwrap_or_else(Scenario::paper);
         for _ in 0..4 {
-            let Err(bad) = self.validate() else { return self };
+            let Err(bad) = self.validate() else {
+                return self;
+            };
             for e in &bad {
                 if let Some(v) = base.get(&e.key) {
                     let _ = self.set(&e.key, &v);
@@ -299,7 +411,11 @@ fn clip(s: &str) -> String {
 
 fn unknown_key(key: &str) -> ParamError {
     let mut msg = "unknown key".to_string();
-    if let Some(close) = crate::params::PARAMS.iter().map(|p| p.key).find(|k| k.eq_ignore_ascii_case(key) || k.ends_with(&format!(".{key}"))) {
+    if let Some(close) = crate::params::PARAMS
+        .iter()
+        .map(|p| p.key)
+        .find(|k| k.eq_ignore_ascii_case(key) || k.ends_with(&format!(".{key}")))
+    {
         msg.push_str(&format!(" (did you mean '{close}'?)"));
     }
     ParamError::new(clip(key), msg)
@@ -309,7 +425,8 @@ fn unknown_key(key: &str) -> ParamError {
 pub fn parse_controllers(text: &str) -> Result<Vec<ControllerId>, String> {
     let mut out = Vec::new();
     for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-        let id = ControllerId::parse(part).ok_or_else(|| format!("unknown controller '{}' (smc, nftsmc or ftsmc)", clip(part)))?;
+        let id = ControllerId::parse(part)
+            .ok_or_else(|| format!("unknown controller '{}' (smc, nftsmc or ftsmc)", clip(part)))?;
         if !out.contains(&id) {
             out.push(id);
         }
@@ -317,13 +434,22 @@ pub fn parse_controllers(text: &str) -> Result<Vec<ControllerId>, String> {
     Ok(out)
 }
 
-fn flatten(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, String)>, errs: &mut Vec<ParamError>) {
+fn flatten(
+    prefix: &str,
+    v: &serde_json::Value,
+    out: &mut Vec<(String, String)>,
+    errs: &mut Vec<ParamError>,
+) {
     use serde_json::Value as V;
     let key = prefix.to_string();
     match v {
         V::Object(map) => {
             for (k, v) in map {
-                let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
                 flatten(&key, v, out, errs);
             }
         }
@@ -336,14 +462,20 @@ fn flatten(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, String)>,
                     V::Number(n) => parts.push(n.to_string()),
                     V::String(s) => parts.push(s.clone()),
                     _ => {
-                        errs.push(ParamError::new(clip(&key), "array items must be numbers or strings"));
+                        errs.push(ParamError::new(
+                            clip(&key),
+                            "array items must be numbers or strings",
+                        ));
                         return;
                     }
                 }
             }
             out.push((key, parts.join(",")));
         }
-        V::Bool(_) | V::Null => errs.push(ParamError::new(clip(&key), "expected a number, a list of numbers or a string")),
+        V::Bool(_) | V::Null => errs.push(ParamError::new(
+            clip(&key),
+            "expected a number, a list of numbers or a string",
+        )),
     }
 }
 
@@ -368,7 +500,9 @@ pub mod j3 {
     }
 
     pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<J3, D::Error> {
-        match OneOrThree::deserialize(d).map_err(|_| D::Error::custom("expected a number or an array of three numbers"))? {
+        match OneOrThree::deserialize(d)
+            .map_err(|_| D::Error::custom("expected a number or an array of three numbers"))?
+        {
             OneOrThree::One(x) => Ok([x; 3]),
             OneOrThree::Three(v) => Ok(v),
         }

@@ -11,7 +11,7 @@ use crate::plant::{friction_and_disturbance, Disturbance, Friction};
 use crate::run::{Run, RunStatus};
 use crate::scenario::Scenario;
 use crate::smc::Smc;
-use crate::trajectory::Trajectory;
+use crate::trajectory::{Desired, Phase, StageRotations, Trajectory};
 use crate::NJ;
 use nalgebra::Vector3;
 
@@ -50,7 +50,7 @@ impl ClosedLoop {
     pub fn new(scn: &Scenario, id: ControllerId) -> ClosedLoop {
         let controller = match id {
             ControllerId::Smc => AnyController::Smc(Smc { gains: scn.smc }),
-            ControllerId::Nftsmc => AnyController::Nftsmc(Nftsmc { gains: scn.nftsmc }),
+            ControllerId::Nftsmc => AnyController::Nftsmc(Nftsmc::new(scn.nftsmc)),
             ControllerId::Ftsmc => AnyController::Ftsmc(Ftsmc::new(scn.ftsmc)),
         };
         ClosedLoop {
@@ -64,13 +64,12 @@ impl ClosedLoop {
         }
     }
 
-    /// ẏ = f(t, y), plus what gets logged.
+    /// ẏ = f(t, y) for the desired values at t, plus what gets logged.
     #[inline]
-    fn eval(&self, t: f64, y: &State) -> (State, Aux) {
+    fn eval(&self, des: &Desired, y: &State) -> (State, Aux) {
         let q = [y[0], y[1], y[2]];
         let dq = [y[3], y[4], y[5]];
         let z = [y[6], y[7], y[8]];
-        let des = self.traj.at(t);
         let e: [f64; NJ] = std::array::from_fn(|i| q[i] - des.q[i]);
         let de: [f64; NJ] = std::array::from_fn(|i| dq[i] - des.dq[i]);
         let cmd = self.controller.command(&e, &de, &des.ddq, &z);
@@ -87,13 +86,23 @@ impl ClosedLoop {
         let fd = friction_and_disturbance(&self.friction, &self.disturbance, &dq);
         let rhs = mw + (1.0 - self.inertia_scale) * h + (1.0 - self.gravity_scale) * g - fd;
         let ddq = solve_sym3(&m, &rhs) / self.inertia_scale;
-        let dy = [dq[0], dq[1], dq[2], ddq[0], ddq[1], ddq[2], cmd.dz[0], cmd.dz[1], cmd.dz[2]];
-        (dy, Aux { qd: des.q, dqd: des.dq, tau: tau.into(), s: cmd.s })
+        let dy = [
+            dq[0], dq[1], dq[2], ddq[0], ddq[1], ddq[2], cmd.dz[0], cmd.dz[1], cmd.dz[2],
+        ];
+        (
+            dy,
+            Aux {
+                qd: des.q,
+                dqd: des.dq,
+                tau: tau.into(),
+                s: cmd.s,
+            },
+        )
     }
 
     /// ẏ = f(t, y).
     pub fn derivative(&self, t: f64, y: &State) -> State {
-        self.eval(t, y).0
+        self.eval(&self.traj.at(t), y).0
     }
 }
 
@@ -108,6 +117,9 @@ pub struct Simulator {
     k: usize,
     y: State,
     k1: State,
+    /// sin/cos of the trajectory's arguments at the current major step.
+    phase: Phase,
+    rotations: StageRotations,
     run: Run,
 }
 
@@ -117,7 +129,9 @@ impl Simulator {
         scn.validate()?;
         let closed_loop = ClosedLoop::new(scn, id);
         let steps = scn.steps();
-        let y = [scn.q0[0], scn.q0[1], scn.q0[2], scn.dq0[0], scn.dq0[1], scn.dq0[2], 0.0, 0.0, 0.0];
+        let y = [
+            scn.q0[0], scn.q0[1], scn.q0[2], scn.dq0[0], scn.dq0[1], scn.dq0[2], 0.0, 0.0, 0.0,
+        ];
         let mut sim = Simulator {
             closed_loop,
             integrator: scn.integrator,
@@ -126,9 +140,19 @@ impl Simulator {
             k: 0,
             y,
             k1: [0.0; 3 * NJ],
+            phase: closed_loop_phase(scn, 0.0),
+            rotations: StageRotations::new(&scn.traj, scn.dt),
             run: Run::with_capacity(id, scn.dt, steps + 1),
         };
-        if log_sample(&sim.closed_loop, 0.0, &sim.y, &mut sim.k1, &mut sim.run) && steps == 0 {
+        if log_sample(
+            &sim.closed_loop,
+            0.0,
+            &sim.phase,
+            &sim.y,
+            &mut sim.k1,
+            &mut sim.run,
+        ) && steps == 0
+        {
             sim.run.status = RunStatus::Finished;
         }
         Ok(sim)
@@ -138,11 +162,19 @@ impl Simulator {
     /// diverged). No allocation: the run's buffers were reserved up front.
     pub fn advance(&mut self, max_steps: usize) -> bool {
         let cl = &self.closed_loop;
-        let mut f = |t: f64, y: &State| cl.eval(t, y).0;
+        let (h, rot) = (self.dt, &self.rotations);
         let mut todo = max_steps;
         while todo > 0 && matches!(self.run.status, RunStatus::Running) {
-            let t = self.k as f64 * self.dt;
-            let next = self.integrator.step(&mut f, t, &self.y, &self.k1, self.dt);
+            let t = self.k as f64 * h;
+            let base = self.phase;
+            let mut f = |c: f64, y: &State| {
+                cl.eval(
+                    &cl.traj.from_phase(&rot.advance(&cl.traj, &base, t, h, c)),
+                    y,
+                )
+                .0
+            };
+            let next = self.integrator.step(&mut f, &self.y, &self.k1, h);
             let t_next = (self.k + 1) as f64 * self.dt;
             if let Some(reason) = divergence(&next) {
                 self.run.status = RunStatus::Diverged { t: t_next, reason };
@@ -151,7 +183,15 @@ impl Simulator {
             self.y = next;
             self.k += 1;
             todo -= 1;
-            if !log_sample(cl, t_next, &self.y, &mut self.k1, &mut self.run) {
+            self.phase = cl.traj.phase_at(t_next);
+            if !log_sample(
+                cl,
+                t_next,
+                &self.phase,
+                &self.y,
+                &mut self.k1,
+                &mut self.run,
+            ) {
                 break;
             }
             if self.k == self.steps {
@@ -180,10 +220,20 @@ impl Simulator {
 
 /// Evaluates f at a major step, logs the sample and keeps k1 for the next step. Returns false
 /// (and marks the run diverged) when the torque is not finite.
-fn log_sample(cl: &ClosedLoop, t: f64, y: &State, k1: &mut State, r: &mut Run) -> bool {
-    let (dy, aux) = cl.eval(t, y);
+fn log_sample(
+    cl: &ClosedLoop,
+    t: f64,
+    phase: &Phase,
+    y: &State,
+    k1: &mut State,
+    r: &mut Run,
+) -> bool {
+    let (dy, aux) = cl.eval(&cl.traj.from_phase(phase), y);
     if !aux.tau.iter().chain(&dy).all(|x| x.is_finite()) {
-        r.status = RunStatus::Diverged { t, reason: "the control torque is not finite".into() };
+        r.status = RunStatus::Diverged {
+            t,
+            reason: "the control torque is not finite".into(),
+        };
         return false;
     }
     *k1 = dy;
@@ -202,6 +252,10 @@ fn log_sample(cl: &ClosedLoop, t: f64, y: &State, k1: &mut State, r: &mut Run) -
     true
 }
 
+fn closed_loop_phase(scn: &Scenario, t: f64) -> Phase {
+    scn.traj.phase_at(t)
+}
+
 /// Why a state is not acceptable, if it is not.
 fn divergence(y: &State) -> Option<String> {
     if let Some(i) = y.iter().position(|x| !x.is_finite()) {
@@ -210,10 +264,20 @@ fn divergence(y: &State) -> Option<String> {
     }
     for i in 0..NJ {
         if y[NJ + i].abs() > RATE_LIMIT {
-            return Some(format!("joint {} rate |θ̇{}| = {:.3e} rad/s exceeded {RATE_LIMIT:.0} rad/s", i + 1, i + 1, y[NJ + i].abs()));
+            return Some(format!(
+                "joint {} rate |θ̇{}| = {:.3e} rad/s exceeded {RATE_LIMIT:.0} rad/s",
+                i + 1,
+                i + 1,
+                y[NJ + i].abs()
+            ));
         }
         if y[i].abs() > ANGLE_LIMIT {
-            return Some(format!("joint {} angle |θ{}| = {:.3e} rad exceeded {ANGLE_LIMIT:.0} rad", i + 1, i + 1, y[i].abs()));
+            return Some(format!(
+                "joint {} angle |θ{}| = {:.3e} rad exceeded {ANGLE_LIMIT:.0} rad",
+                i + 1,
+                i + 1,
+                y[i].abs()
+            ));
         }
     }
     None

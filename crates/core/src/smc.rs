@@ -24,11 +24,21 @@ pub struct SmcGains {
 
 impl SmcGains {
     pub fn paper() -> Self {
-        SmcGains { c: [2.0; NJ], sigma: [20.0; NJ], xi: [0.01; NJ] }
+        SmcGains {
+            c: [2.0; NJ],
+            sigma: [20.0; NJ],
+            xi: [0.01; NJ],
+        }
     }
 
     pub fn validate(&self, errs: &mut Vec<ParamError>) {
-        check(errs, "smc.c", &self.c, |x| x > 0.0, "must be > 0 (s = ė + c e needs a stable slope)");
+        check(
+            errs,
+            "smc.c",
+            &self.c,
+            |x| x > 0.0,
+            "must be > 0 (s = ė + c e needs a stable slope)",
+        );
         check(errs, "smc.sigma", &self.sigma, |x| x >= 0.0, "must be ≥ 0");
         check(errs, "smc.xi", &self.xi, |x| x >= 0.0, "must be ≥ 0");
     }

@@ -43,11 +43,28 @@ impl Trajectory {
         }
     }
 
+    /// θd, θ̇d, θ̈d at t.
     #[inline]
     pub fn at(&self, t: f64) -> Desired {
+        self.from_phase(&self.phase_at(t))
+    }
+
+    /// sin and cos of ω_i t + φ_i.
+    #[inline]
+    pub fn phase_at(&self, t: f64) -> Phase {
+        let mut p = Phase::default();
+        for i in 0..NJ {
+            (p.sin[i], p.cos[i]) = (self.omega[i] * t + self.phase[i]).sin_cos();
+        }
+        p
+    }
+
+    /// θd, θ̇d, θ̈d from sin and cos of ω_i t + φ_i.
+    #[inline]
+    pub fn from_phase(&self, p: &Phase) -> Desired {
         let mut d = Desired::default();
         for i in 0..NJ {
-            let (s, c) = (self.omega[i] * t + self.phase[i]).sin_cos();
+            let (s, c) = (p.sin[i], p.cos[i]);
             let a = self.amplitude[i];
             let w = self.omega[i];
             d.q[i] = self.offset[i] + a * s;
@@ -55,6 +72,57 @@ impl Trajectory {
             d.ddq[i] = -a * w * w * s;
         }
         d
+    }
+}
+
+/// sin and cos of the sinusoids' arguments ω_i t + φ_i at one time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Phase {
+    pub sin: [f64; NJ],
+    pub cos: [f64; NJ],
+}
+
+/// The rotations by ω_i·c·h for the integrators' stage fractions c ∈ {½, ¾, 1}: the desired
+/// values at a stage follow from those at the step's start by the angle-addition formula, so a
+/// step costs one sin_cos per joint instead of one per stage (the values agree with direct
+/// evaluation to a few ulps).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StageRotations {
+    rot: [Phase; 3],
+}
+
+impl StageRotations {
+    pub const FRACTIONS: [f64; 3] = [0.5, 0.75, 1.0];
+
+    pub fn new(traj: &Trajectory, h: f64) -> Self {
+        StageRotations {
+            rot: Self::FRACTIONS.map(|c| {
+                Trajectory {
+                    phase: [0.0; NJ],
+                    ..*traj
+                }
+                .phase_at(c * h)
+            }),
+        }
+    }
+
+    /// The phase at t0 + c·h from the phase at t0 (c = 0 or one of [`Self::FRACTIONS`]; any
+    /// other c falls back to direct evaluation).
+    #[inline]
+    pub fn advance(&self, traj: &Trajectory, base: &Phase, t0: f64, h: f64, c: f64) -> Phase {
+        let r = match c {
+            0.0 => return *base,
+            0.5 => &self.rot[0],
+            0.75 => &self.rot[1],
+            1.0 => &self.rot[2],
+            _ => return traj.phase_at(t0 + c * h),
+        };
+        let mut p = Phase::default();
+        for i in 0..NJ {
+            p.sin[i] = base.sin[i] * r.cos[i] + base.cos[i] * r.sin[i];
+            p.cos[i] = base.cos[i] * r.cos[i] - base.sin[i] * r.sin[i];
+        }
+        p
     }
 }
 
@@ -69,6 +137,24 @@ mod tests {
         for i in 0..NJ {
             assert!((d.q[i] - want[i]).abs() < 1e-15);
             assert!(d.dq[i].abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn stage_rotations_agree_with_direct_evaluation() {
+        let tr = Trajectory::paper();
+        let h = 1e-3;
+        let rot = StageRotations::new(&tr, h);
+        for k in [0usize, 1, 777, 29_999] {
+            let t0 = k as f64 * h;
+            let base = tr.phase_at(t0);
+            for c in [0.0, 0.5, 0.75, 1.0, 0.3] {
+                let a = tr.from_phase(&rot.advance(&tr, &base, t0, h, c));
+                let b = tr.at(t0 + c * h);
+                for i in 0..NJ {
+                    assert!((a.q[i] - b.q[i]).abs() < 1e-14 && (a.dq[i] - b.dq[i]).abs() < 1e-14);
+                }
+            }
         }
     }
 

@@ -30,19 +30,31 @@ fn every_law_drives_the_error_toward_zero_on_the_nominal_plant() {
         let start = error_stats(&run, 0.0, 0.0).unwrap().max_abs;
         let end = error_stats(&run, 6.0, 8.0).unwrap().max_abs;
         for j in 0..3 {
-            assert!(start[j] > 0.3, "{id}: the run must start off the trajectory");
-            assert!(end[j] < 1e-2 * start[j], "{id} joint {}: |e| {} → {}", j + 1, start[j], end[j]);
+            assert!(
+                start[j] > 0.3,
+                "{id}: the run must start off the trajectory"
+            );
+            assert!(
+                end[j] < 1e-2 * start[j],
+                "{id} joint {}: |e| {} → {}",
+                j + 1,
+                start[j],
+                end[j]
+            );
         }
     }
 }
 
 #[test]
 fn nftsmc_stays_real_for_negative_e_dot() {
-    let c = Nftsmc { gains: NftsmcGains::paper() };
+    let c = Nftsmc::new(NftsmcGains::paper());
     for de in [-1.0, -1e-3, -1e-12, -5.0] {
         let cmd = c.command(&[0.1, -0.2, 0.0], &[de; 3], &[0.0; 3], &[0.0; 3]);
         for j in 0..3 {
-            assert!(cmd.w[j].is_finite() && cmd.s[j].is_finite(), "ė = {de}: {cmd:?}");
+            assert!(
+                cmd.w[j].is_finite() && cmd.s[j].is_finite(),
+                "ė = {de}: {cmd:?}"
+            );
         }
         // s = e + ϖ⁻¹ sig(ė)^{5/3}: the real odd power keeps the sign of ė.
         let want = 0.0 - (-de).powf(5.0 / 3.0) / 2.0;
@@ -57,7 +69,11 @@ fn ftsmc_torque_is_finite_at_zero_error_and_for_alpha_near_its_limits() {
         let mut g = FtsmcGains::paper();
         g.alpha = [alpha; 3];
         let c = Ftsmc::new(g);
-        let mut cases = vec![([0.0; 3], [0.0; 3]), ([0.0; 3], [1.0, -1.0, 1e3]), ([1e-300, -1e-320, 5e-324], [1e3, -1e3, 1.0])];
+        let mut cases = vec![
+            ([0.0; 3], [0.0; 3]),
+            ([0.0; 3], [1.0, -1.0, 1e3]),
+            ([1e-300, -1e-320, 5e-324], [1e3, -1e3, 1.0]),
+        ];
         for _ in 0..200 {
             let scale = 10f64.powf(rng.range(-15.0, 1.0));
             cases.push((rng.v3(-scale, scale), rng.v3(-100.0, 100.0)));
@@ -65,7 +81,10 @@ fn ftsmc_torque_is_finite_at_zero_error_and_for_alpha_near_its_limits() {
         for (e, de) in cases {
             let cmd = c.command(&e, &de, &[1.0; 3], &[0.5; 3]);
             for j in 0..3 {
-                assert!(cmd.w[j].is_finite() && cmd.s[j].is_finite() && cmd.dz[j].is_finite(), "α={alpha} e={e:?} ė={de:?}: {cmd:?}");
+                assert!(
+                    cmd.w[j].is_finite() && cmd.s[j].is_finite() && cmd.dz[j].is_finite(),
+                    "α={alpha} e={e:?} ė={de:?}: {cmd:?}"
+                );
             }
         }
         // e = 0 exactly, ė = 0: s = 0, no switching, w = θ̈d + v.
@@ -81,7 +100,7 @@ fn ftsmc_surface_is_eq8_and_phi_is_derived() {
     let g = FtsmcGains::paper();
     let c = Ftsmc::new(g);
     assert_eq!(c.phi(), [1.0; 3]); // (γ2/γ1)^{1/(1−α)} = 1
-    // Direct evaluation of eq. 8 at a few points.
+                                   // Direct evaluation of eq. 8 at a few points.
     for &(e, de) in &[(0.3, -0.2), (-1.7, 0.4), (2e-4, 1e-3)] {
         let e1 = (-1.2 * (f64::abs(e) - 1.0)).exp();
         let e2 = (1.4 * (f64::abs(e) - 1.0)).exp();
@@ -140,6 +159,10 @@ fn divergence_is_a_result_with_a_time_and_a_reason() {
     assert!(t > 0.0 && t <= 30.0 && !reason.is_empty(), "{t} {reason}");
     assert!(run.len() >= 1 && run.t_last() < t);
     for k in 0..run.len() {
-        assert!(run.q[k].iter().chain(&run.tau[k]).chain(&run.s[k]).all(|x| x.is_finite()));
+        assert!(run.q[k]
+            .iter()
+            .chain(&run.tau[k])
+            .chain(&run.s[k])
+            .all(|x| x.is_finite()));
     }
 }

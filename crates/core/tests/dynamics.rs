@@ -24,9 +24,19 @@ fn matches_reference_dynamics_within_1e9() {
         for i in 0..3 {
             let mrow = v3(&c["M"][i]);
             for j in 0..3 {
-                assert!((d.m[(i, j)] - mrow[j]).abs() < 1e-9, "M[{i}][{j}] at {q:?}: {} vs {}", d.m[(i, j)], mrow[j]);
+                assert!(
+                    (d.m[(i, j)] - mrow[j]).abs() < 1e-9,
+                    "M[{i}][{j}] at {q:?}: {} vs {}",
+                    d.m[(i, j)],
+                    mrow[j]
+                );
             }
-            assert!((d.h[i] - v3(&c["h"])[i]).abs() < 1e-9, "h[{i}] at {q:?}: {} vs {}", d.h[i], v3(&c["h"])[i]);
+            assert!(
+                (d.h[i] - v3(&c["h"])[i]).abs() < 1e-9,
+                "h[{i}] at {q:?}: {} vs {}",
+                d.h[i],
+                v3(&c["h"])[i]
+            );
             assert!((d.g[i] - v3(&c["G"])[i]).abs() < 1e-9, "G[{i}] at {q:?}");
         }
     }
@@ -43,7 +53,10 @@ fn mass_matrix_is_symmetric_positive_definite() {
         // Sylvester's criterion.
         let m1 = m[(0, 0)];
         let m2 = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];
-        assert!(m1 > 0.0 && m2 > 0.0 && m.determinant() > 0.0, "not SPD at {q:?}: {m}");
+        assert!(
+            m1 > 0.0 && m2 > 0.0 && m.determinant() > 0.0,
+            "not SPD at {q:?}: {m}"
+        );
     }
 }
 
@@ -78,7 +91,10 @@ fn coriolis_equals_christoffel_symbols_of_m() {
             }
         }
         let got = model.coriolis(&Trig::new(&q), &dq);
-        assert!((got - h).norm() < 1e-7, "at q={q:?} dq={dq:?}: {got} vs {h}");
+        assert!(
+            (got - h).norm() < 1e-7,
+            "at q={q:?} dq={dq:?}: {got} vs {h}"
+        );
     }
 }
 
@@ -94,7 +110,12 @@ fn gravity_is_the_gradient_of_the_potential() {
             qp[k] += 1e-6;
             qm[k] -= 1e-6;
             let num = (model.potential(&qp) - model.potential(&qm)) / 2e-6;
-            assert!((num - g[k]).abs() < 1e-6, "∂V/∂θ{} = {num} vs G = {}", k + 1, g[k]);
+            assert!(
+                (num - g[k]).abs() < 1e-6,
+                "∂V/∂θ{} = {num} vs G = {}",
+                k + 1,
+                g[k]
+            );
         }
     }
 }
@@ -102,7 +123,7 @@ fn gravity_is_the_gradient_of_the_potential() {
 /// Free motion: M θ̈ + h + G = 0, state (θ, θ̇).
 fn free_motion(t_end: f64, h: f64, integ: Integrator, y0: [f64; 6]) -> [f64; 6] {
     let model = Puma560::nominal();
-    let mut f = |_t: f64, y: &[f64; 6]| -> [f64; 6] {
+    let mut f = |_c: f64, y: &[f64; 6]| -> [f64; 6] {
         let q = [y[0], y[1], y[2]];
         let dq = [y[3], y[4], y[5]];
         let d = model.dynamics(&q, &dq);
@@ -112,9 +133,9 @@ fn free_motion(t_end: f64, h: f64, integ: Integrator, y0: [f64; 6]) -> [f64; 6] 
     let mut y = y0;
     let n = (t_end / h).round() as usize;
     for k in 0..n {
-        let t = k as f64 * h;
-        let k1 = f(t, &y);
-        y = integ.step(&mut f, t, &y, &k1, h);
+        let _ = k;
+        let k1 = f(0.0, &y);
+        y = integ.step(&mut f, &y, &k1, h);
     }
     y
 }
@@ -148,5 +169,8 @@ fn ode3_error_falls_about_8x_when_h_halves() {
     };
     let (e1, e2) = (err(0.02), err(0.01));
     let ratio = e1 / e2;
-    assert!((6.5..10.0).contains(&ratio), "error ratio {ratio} ({e1:e} → {e2:e}), want ≈ 8");
+    assert!(
+        (6.5..10.0).contains(&ratio),
+        "error ratio {ratio} ({e1:e} → {e2:e}), want ≈ 8"
+    );
 }

@@ -13,6 +13,9 @@ fn reference_copies_match_the_spec() {
     for name in ["dynamics.json", "paper-preset.json"] {
         let a = std::fs::read(spec.join(name)).unwrap();
         let b = std::fs::read(here.join("tests/reference").join(name)).unwrap();
-        assert!(a == b, "tests/reference/{name} differs from shared/spec/reference/{name}: copy it again");
+        assert!(
+            a == b,
+            "tests/reference/{name} differs from shared/spec/reference/{name}: copy it again"
+        );
     }
 }

@@ -56,7 +56,9 @@ fn paper_preset_has_the_values_of_parameters_md() {
 fn every_key_can_be_read_and_written_back() {
     let mut s = Scenario::paper();
     for p in PARAMS {
-        let v = s.get(p.key).unwrap_or_else(|| panic!("{} has no field", p.key));
+        let v = s
+            .get(p.key)
+            .unwrap_or_else(|| panic!("{} has no field", p.key));
         s.set(p.key, &v).unwrap_or_else(|e| panic!("{e}"));
     }
     assert_eq!(s, Scenario::paper());
@@ -80,9 +82,17 @@ fn setting_by_key_reports_the_key() {
     assert!(e.message.contains("banana"));
     let e = s.set("q0", "1e400").unwrap_err();
     assert_eq!(e.key, "q0");
-    assert!(s.set("controllers", "smc,pid").unwrap_err().message.contains("pid"));
+    assert!(s
+        .set("controllers", "smc,pid")
+        .unwrap_err()
+        .message
+        .contains("pid"));
     assert!(s.set("preset", "nonesuch").is_err());
-    assert_eq!(s.q0, [0.2, -0.3, PI / 6.0], "a failed set leaves the value alone");
+    assert_eq!(
+        s.q0,
+        [0.2, -0.3, PI / 6.0],
+        "a failed set leaves the value alone"
+    );
 }
 
 #[test]
@@ -117,15 +127,24 @@ fn validation_names_the_field() {
 
 #[test]
 fn json_files_apply_on_top_of_their_preset_and_report_bad_keys() {
-    let s = Scenario::from_json(r#"{"ftsmc": {"alpha": 0.7}, "q0": [0.1, 0.2, 0.3], "t_end": 5}"#).unwrap();
+    let s = Scenario::from_json(r#"{"ftsmc": {"alpha": 0.7}, "q0": [0.1, 0.2, 0.3], "t_end": 5}"#)
+        .unwrap();
     assert_eq!(s.ftsmc.alpha, [0.7; 3]);
     assert_eq!(s.q0, [0.1, 0.2, 0.3]);
     assert_eq!(s.smc.c, [2.0; 3]);
-    let (s, errs) = Scenario::from_json_lenient(r#"{"ftsmc": {"alpha": 1.2, "gamma1": 2}, "bogus": 1, "smc": {"c": "x"}}"#);
+    let (s, errs) = Scenario::from_json_lenient(
+        r#"{"ftsmc": {"alpha": 1.2, "gamma1": 2}, "bogus": 1, "smc": {"c": "x"}}"#,
+    );
     let keys: Vec<_> = errs.iter().map(|e| e.key.as_str()).collect();
-    assert!(keys.contains(&"ftsmc.alpha") && keys.contains(&"bogus") && keys.contains(&"smc.c"), "{keys:?}");
+    assert!(
+        keys.contains(&"ftsmc.alpha") && keys.contains(&"bogus") && keys.contains(&"smc.c"),
+        "{keys:?}"
+    );
     assert_eq!(s.ftsmc.gamma1, [2.0; 3], "the valid rest applies");
-    assert_eq!(s.ftsmc.alpha, [0.6; 3], "the invalid value falls back to the preset");
+    assert_eq!(
+        s.ftsmc.alpha, [0.6; 3],
+        "the invalid value falls back to the preset"
+    );
     assert!(s.validate().is_ok());
     let (_, errs) = Scenario::from_json_lenient("{\"t_end\": ");
     assert_eq!(errs[0].key, "json");

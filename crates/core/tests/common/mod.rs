@@ -12,7 +12,11 @@ pub fn json(text: &str) -> Value {
 
 pub fn v3(v: &Value) -> [f64; 3] {
     let a = v.as_array().expect("array of 3");
-    [a[0].as_f64().unwrap(), a[1].as_f64().unwrap(), a[2].as_f64().unwrap()]
+    [
+        a[0].as_f64().unwrap(),
+        a[1].as_f64().unwrap(),
+        a[2].as_f64().unwrap(),
+    ]
 }
 
 /// A small deterministic generator (the same sequence natively and in the browser).
@@ -20,7 +24,10 @@ pub struct Lcg(pub u64);
 
 impl Lcg {
     pub fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
