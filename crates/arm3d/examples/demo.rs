@@ -7,7 +7,7 @@
 //! `DEMO_LIGHT=1` uses the light theme; `DEMO_SPREAD=0` puts both arms exactly at the desired
 //! pose; `DEMO_SIDE=1` looks along +y from the side (for checking proportions).
 
-use smclab_arm3d::{ArmPose, Arm3dView, Scene, Trail};
+use smclab_arm3d::{Arm3dView, ArmPose, Scene, Trail};
 use smclab_core::kinematics::end_effector;
 
 struct Demo {
@@ -21,7 +21,11 @@ struct Demo {
 }
 
 fn desired(t: f64) -> [f64; 3] {
-    [0.6 * (0.5 * t).sin(), -0.35 + 0.3 * (0.7 * t).sin(), 0.4 * (0.9 * t).cos()]
+    [
+        0.6 * (0.5 * t).sin(),
+        -0.35 + 0.3 * (0.7 * t).sin(),
+        0.4 * (0.9 * t).cos(),
+    ]
 }
 
 impl eframe::App for Demo {
@@ -33,7 +37,10 @@ impl eframe::App for Demo {
         let qd = self.fixed.unwrap_or_else(|| desired(t));
         // Two "controllers": one lagging, one offset.
         let k = self.spread;
-        let q_a = self.fixed.map_or_else(|| desired(t - 0.25 * k), |q| [q[0] + 0.25 * k, q[1] + 0.15 * k, q[2] - 0.2 * k]);
+        let q_a = self.fixed.map_or_else(
+            || desired(t - 0.25 * k),
+            |q| [q[0] + 0.25 * k, q[1] + 0.15 * k, q[2] - 0.2 * k],
+        );
         let q_b = self.fixed.map_or_else(
             || desired(t - 0.6 * k).map(|x| (1.0 - 0.1 * k) * x),
             |q| [q[0] - 0.35 * k, q[1] - 0.1 * k, q[2] + 0.3 * k],
@@ -59,10 +66,26 @@ impl eframe::App for Demo {
             }
         }
         self.scene.arms.clear();
-        self.scene.arms.push(ArmPose { q: q_a, color: colors[0], ghost: false });
-        self.scene.arms.push(ArmPose { q: q_b, color: colors[1], ghost: false });
-        self.scene.arms.push(ArmPose { q: [f64::NAN, 0.0, 0.0], color: [1.0, 0.0, 1.0, 1.0], ghost: false });
-        self.scene.arms.push(ArmPose { q: qd, color: [0.9, 0.95, 1.0, 1.0], ghost: true });
+        self.scene.arms.push(ArmPose {
+            q: q_a,
+            color: colors[0],
+            ghost: false,
+        });
+        self.scene.arms.push(ArmPose {
+            q: q_b,
+            color: colors[1],
+            ghost: false,
+        });
+        self.scene.arms.push(ArmPose {
+            q: [f64::NAN, 0.0, 0.0],
+            color: [1.0, 0.0, 1.0, 1.0],
+            ghost: false,
+        });
+        self.scene.arms.push(ArmPose {
+            q: qd,
+            color: [0.9, 0.95, 1.0, 1.0],
+            ghost: true,
+        });
         self.scene.trails.resize_with(2, Trail::default);
         for (k, tr) in self.scene.trails.iter_mut().enumerate() {
             tr.points.clear();
@@ -73,7 +96,10 @@ impl eframe::App for Demo {
         egui::Panel::top("top").show(ui, |ui| {
             ui.horizontal(|ui| {
                 ui.heading("smclab-arm3d demo");
-                ui.label(format!("qd = [{:.2}, {:.2}, {:.2}] rad", qd[0], qd[1], qd[2]));
+                ui.label(format!(
+                    "qd = [{:.2}, {:.2}, {:.2}] rad",
+                    qd[0], qd[1], qd[2]
+                ));
                 if ui.button("Reset view").clicked() {
                     self.view.camera.reset();
                 }
@@ -91,10 +117,15 @@ fn main() -> eframe::Result {
         let v: Vec<f64> = s.split(',').filter_map(|x| x.trim().parse().ok()).collect();
         (v.len() == 3).then(|| [v[0], v[1], v[2]])
     });
-    let quit_after = std::env::var("DEMO_SECONDS").ok().and_then(|s| s.parse().ok());
+    let quit_after = std::env::var("DEMO_SECONDS")
+        .ok()
+        .and_then(|s| s.parse().ok());
     let light = std::env::var("DEMO_LIGHT").is_ok_and(|s| s == "1");
     let side = std::env::var("DEMO_SIDE").is_ok_and(|s| s == "1");
-    let spread = std::env::var("DEMO_SPREAD").ok().and_then(|s| s.parse().ok()).unwrap_or(1.0);
+    let spread = std::env::var("DEMO_SPREAD")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1.0);
     let options = eframe::NativeOptions {
         renderer: eframe::Renderer::Wgpu,
         depth_buffer: smclab_arm3d::DEPTH_BUFFER_BITS,
@@ -105,10 +136,20 @@ fn main() -> eframe::Result {
         "smclab-arm3d demo",
         options,
         Box::new(move |cc| {
-            cc.egui_ctx.set_theme(if light { egui::Theme::Light } else { egui::Theme::Dark });
-            let rs = cc.wgpu_render_state.as_ref().ok_or("the demo needs the wgpu renderer")?;
+            cc.egui_ctx.set_theme(if light {
+                egui::Theme::Light
+            } else {
+                egui::Theme::Dark
+            });
+            let rs = cc
+                .wgpu_render_state
+                .as_ref()
+                .ok_or("the demo needs the wgpu renderer")?;
             let info = rs.adapter.get_info();
-            eprintln!("adapter: {} ({:?}, {:?}), target {:?}", info.name, info.backend, info.device_type, rs.target_format);
+            eprintln!(
+                "adapter: {} ({:?}, {:?}), target {:?}",
+                info.name, info.backend, info.device_type, rs.target_format
+            );
             let mut view = Arm3dView::new(rs);
             if side {
                 view.camera.yaw = -std::f32::consts::FRAC_PI_2;

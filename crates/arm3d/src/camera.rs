@@ -57,7 +57,11 @@ impl Camera {
 
     /// Distance from target to eye for a viewport of this aspect ratio (width / height).
     pub fn distance(&self, aspect: f32) -> f32 {
-        let aspect = if aspect.is_finite() && aspect > 1e-3 { aspect } else { 1.0 };
+        let aspect = if aspect.is_finite() && aspect > 1e-3 {
+            aspect
+        } else {
+            1.0
+        };
         let half_y = 0.5 * self.fov_y;
         let half_x = (aspect * half_y.tan()).atan();
         FRAME_RADIUS / half_y.min(half_x).sin() * self.zoom
@@ -74,7 +78,11 @@ impl Camera {
     pub fn eye(&self, aspect: f32) -> [f32; 3] {
         let d = self.distance(aspect);
         let b = self.back();
-        [self.target[0] + d * b[0], self.target[1] + d * b[1], self.target[2] + d * b[2]]
+        [
+            self.target[0] + d * b[0],
+            self.target[1] + d * b[1],
+            self.target[2] + d * b[2],
+        ]
     }
 
     /// Camera right and up unit vectors in world coordinates.
@@ -106,7 +114,11 @@ impl Camera {
 
     /// Perspective projection with wgpu's clip depth range 0..1 (near → 0, far → 1).
     pub fn projection(&self, aspect: f32) -> Mat4 {
-        let aspect = if aspect.is_finite() && aspect > 1e-3 { aspect } else { 1.0 };
+        let aspect = if aspect.is_finite() && aspect > 1e-3 {
+            aspect
+        } else {
+            1.0
+        };
         let (n, far) = self.near_far(aspect);
         let f = 1.0 / (0.5 * self.fov_y).tan();
         [
@@ -151,14 +163,22 @@ pub(crate) fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 pub(crate) fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 pub(crate) fn neg(a: [f32; 3]) -> [f32; 3] {
     [-a[0], -a[1], -a[2]]
 }
 pub(crate) fn normalize(a: [f32; 3]) -> [f32; 3] {
     let n = dot(a, a).sqrt();
-    if n > 0.0 { [a[0] / n, a[1] / n, a[2] / n] } else { [0.0, 0.0, 1.0] }
+    if n > 0.0 {
+        [a[0] / n, a[1] / n, a[2] / n]
+    } else {
+        [0.0, 0.0, 1.0]
+    }
 }
 
 /// a · b for column-major matrices.
@@ -207,7 +227,11 @@ mod tests {
         let m = cam.view_proj(1.5);
         let eye = cam.eye(1.5);
         let t = cam.target;
-        let mid = [(eye[0] + t[0]) / 2.0, (eye[1] + t[1]) / 2.0, (eye[2] + t[2]) / 2.0];
+        let mid = [
+            (eye[0] + t[0]) / 2.0,
+            (eye[1] + t[1]) / 2.0,
+            (eye[2] + t[2]) / 2.0,
+        ];
         assert!(ndc(&m, mid)[2] < ndc(&m, t)[2]);
         // A point above the target is above it on screen (+y in NDC).
         assert!(ndc(&m, [t[0], t[1], t[2] + 0.3])[1] > 0.1);
@@ -218,12 +242,20 @@ mod tests {
     #[test]
     fn default_view_frames_the_arm_at_any_aspect() {
         // Floor under the shoulder, shoulder, the wrist at q = 0 and the reach: all on screen.
-        let pts = [[0.0, 0.0, 0.0], [0.0, 0.0, 0.67], [0.41, 0.15, 1.16], [0.86, 0.15, 0.67]];
+        let pts = [
+            [0.0, 0.0, 0.0],
+            [0.0, 0.0, 0.67],
+            [0.41, 0.15, 1.16],
+            [0.86, 0.15, 0.67],
+        ];
         for aspect in [0.45, 1.0, 2.5] {
             let m = Camera::default().view_proj(aspect);
             for p in pts {
                 let q = ndc(&m, p);
-                assert!(q[0].abs() < 1.0 && q[1].abs() < 1.0 && (0.0..1.0).contains(&q[2]), "{aspect} {p:?} -> {q:?}");
+                assert!(
+                    q[0].abs() < 1.0 && q[1].abs() < 1.0 && (0.0..1.0).contains(&q[2]),
+                    "{aspect} {p:?} -> {q:?}"
+                );
             }
         }
     }

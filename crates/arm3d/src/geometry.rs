@@ -53,7 +53,11 @@ pub struct Meshes {
 impl Meshes {
     /// Builds the cylinder, cube and sphere.
     pub fn new() -> Self {
-        let mut m = Meshes { vertices: Vec::new(), indices: Vec::new(), ranges: [(0, 0); MESH_KINDS] };
+        let mut m = Meshes {
+            vertices: Vec::new(),
+            indices: Vec::new(),
+            ranges: [(0, 0); MESH_KINDS],
+        };
         let start = m.indices.len() as u32;
         m.cylinder(32);
         m.ranges[0] = (start, m.indices.len() as u32 - start);
@@ -68,7 +72,8 @@ impl Meshes {
 
     fn vertex(&mut self, p: [f32; 3], n: [f32; 3]) -> u32 {
         let i = (self.vertices.len() / VERTEX_FLOATS) as u32;
-        self.vertices.extend_from_slice(&[p[0], p[1], p[2], n[0], n[1], n[2]]);
+        self.vertices
+            .extend_from_slice(&[p[0], p[1], p[2], n[0], n[1], n[2]]);
         i
     }
 
@@ -86,7 +91,12 @@ impl Meshes {
         }
         for i in 0..segments {
             let j = (i + 1) % segments;
-            let (b0, t0, b1, t1) = (base + 2 * i, base + 2 * i + 1, base + 2 * j, base + 2 * j + 1);
+            let (b0, t0, b1, t1) = (
+                base + 2 * i,
+                base + 2 * i + 1,
+                base + 2 * j,
+                base + 2 * j + 1,
+            );
             self.indices.extend_from_slice(&[b0, b1, t1, b0, t1, t0]);
         }
         // Caps: flat normals.
@@ -137,7 +147,8 @@ impl Meshes {
     fn sphere(&mut self, slices: u32, stacks: u32) {
         let base = (self.vertices.len() / VERTEX_FLOATS) as u32;
         for j in 0..=stacks {
-            let phi = -std::f32::consts::FRAC_PI_2 + std::f32::consts::PI * j as f32 / stacks as f32;
+            let phi =
+                -std::f32::consts::FRAC_PI_2 + std::f32::consts::PI * j as f32 / stacks as f32;
             let (sp, cp) = phi.sin_cos();
             for i in 0..=slices {
                 let th = std::f32::consts::TAU * i as f32 / slices as f32;
@@ -209,7 +220,9 @@ impl Buckets {
             return false;
         }
         let lin = model.fixed_view::<3, 3>(0, 0).into_owned();
-        let Some(inv) = lin.try_inverse() else { return false };
+        let Some(inv) = lin.try_inverse() else {
+            return false;
+        };
         let nm = inv.transpose();
         let out = &mut self.mesh[kind as usize];
         for c in 0..4 {
@@ -274,7 +287,11 @@ fn cyl_between(p0: Vector3<f64>, p1: Vector3<f64>, r: f64) -> Matrix4<f64> {
     let d = p1 - p0;
     let len = d.norm();
     let z = if len > 0.0 { d / len } else { Vector3::z() };
-    let helper = if z.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    let helper = if z.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
     let x = helper.cross(&z).normalize();
     let y = z.cross(&x);
     let mut m = Matrix4::identity();
@@ -315,7 +332,11 @@ pub fn push_arm(out: &mut Buckets, q: &[f64; 3], color: [f32; 4], inflate: f64) 
     let joint = 0.72;
     let parts = [
         // Trunk: rotates with joint 1 about the vertical axis through the shoulder.
-        Part { kind: MeshKind::Cylinder, model: f[1] * cyl_z(-TRUNK_HALF, TRUNK_HALF * 0.8, TRUNK_RADIUS), shade: joint },
+        Part {
+            kind: MeshKind::Cylinder,
+            model: f[1] * cyl_z(-TRUNK_HALF, TRUNK_HALF * 0.8, TRUNK_RADIUS),
+            shade: joint,
+        },
         // Shoulder drum on the joint-2 axis (frame 2's z), from the trunk axis out to the upper arm.
         Part {
             kind: MeshKind::Cylinder,
@@ -335,7 +356,9 @@ pub fn push_arm(out: &mut Buckets, q: &[f64; 3], color: [f32; 4], inflate: f64) 
         },
         Part {
             kind: MeshKind::Cylinder,
-            model: f[2] * translation(a2, 0.0, 0.0) * cyl_z(-0.5 * UPPER_THICK, 0.5 * UPPER_THICK, 0.5 * UPPER_HEIGHT),
+            model: f[2]
+                * translation(a2, 0.0, 0.0)
+                * cyl_z(-0.5 * UPPER_THICK, 0.5 * UPPER_THICK, 0.5 * UPPER_HEIGHT),
             shade: 1.0,
         },
         // Elbow on the joint-3 axis: from the forearm's plane (z3 = 0) into the upper arm (z3 = −d3).
@@ -345,7 +368,11 @@ pub fn push_arm(out: &mut Buckets, q: &[f64; 3], color: [f32; 4], inflate: f64) 
             shade: joint,
         },
         // Forearm: joint 3 to the wrist centre.
-        Part { kind: MeshKind::Cylinder, model: cyl_between(pos(&f[3]), pos(&f[4]), FOREARM_RADIUS), shade: 1.0 },
+        Part {
+            kind: MeshKind::Cylinder,
+            model: cyl_between(pos(&f[3]), pos(&f[4]), FOREARM_RADIUS),
+            shade: 1.0,
+        },
         // Wrist ball and the short stub to the tool flange.
         Part {
             kind: MeshKind::Sphere,
@@ -357,7 +384,11 @@ pub fn push_arm(out: &mut Buckets, q: &[f64; 3], color: [f32; 4], inflate: f64) 
             model: f[4] * cyl_z(0.0, kinematics::WRIST_TO_FLANGE, 0.7 * FLANGE_RADIUS),
             shade: 1.0,
         },
-        Part { kind: MeshKind::Cylinder, model: f[5] * cyl_z(-0.008, 0.004, FLANGE_RADIUS), shade: 0.5 },
+        Part {
+            kind: MeshKind::Cylinder,
+            model: f[5] * cyl_z(-0.008, 0.004, FLANGE_RADIUS),
+            shade: 0.5,
+        },
     ];
     for p in &parts {
         let c = p.kind.unit_centre();
@@ -378,8 +409,16 @@ pub fn push_arm(out: &mut Buckets, q: &[f64; 3], color: [f32; 4], inflate: f64) 
 /// Adds the fixed pedestal (base plate and column up to [`PEDESTAL_TOP`]).
 pub fn push_pedestal(out: &mut Buckets, color: [f32; 4]) {
     use dims::*;
-    out.push(MeshKind::Cylinder, &cyl_z(0.0, BASE_THICKNESS, BASE_RADIUS), scaled(color, 0.85));
-    out.push(MeshKind::Cylinder, &cyl_z(0.0, PEDESTAL_TOP, PEDESTAL_RADIUS), color);
+    out.push(
+        MeshKind::Cylinder,
+        &cyl_z(0.0, BASE_THICKNESS, BASE_RADIUS),
+        scaled(color, 0.85),
+    );
+    out.push(
+        MeshKind::Cylinder,
+        &cyl_z(0.0, PEDESTAL_TOP, PEDESTAL_RADIUS),
+        color,
+    );
 }
 
 /// Half-size of the floor and its grid (m).
@@ -388,11 +427,21 @@ pub const FLOOR_HALF: f32 = 1.2;
 /// Adds the floor slab (top face at z = 0).
 pub fn push_floor(out: &mut Buckets, color: [f32; 4]) {
     let s = 2.0 * FLOOR_HALF as f64;
-    out.push(MeshKind::Cube, &(translation(0.0, 0.0, -0.01) * scaling(s, s, 0.02)), color);
+    out.push(
+        MeshKind::Cube,
+        &(translation(0.0, 0.0, -0.01) * scaling(s, s, 0.02)),
+        color,
+    );
 }
 
 /// Appends one line segment (world points, width in physical pixels).
-pub fn push_segment(out: &mut Vec<f32>, p0: [f32; 3], p1: [f32; 3], width_px: f32, color: [f32; 4]) {
+pub fn push_segment(
+    out: &mut Vec<f32>,
+    p0: [f32; 3],
+    p1: [f32; 3],
+    width_px: f32,
+    color: [f32; 4],
+) {
     out.extend_from_slice(&[p0[0], p0[1], p0[2], width_px, p1[0], p1[1], p1[2], 0.0]);
     out.extend_from_slice(&color);
 }
@@ -405,13 +454,29 @@ pub fn push_grid(out: &mut Vec<f32>, minor: [f32; 4], major: [f32; 4], px: f32) 
     let n = (h / 0.1).round() as i32;
     for i in -n..=n {
         let t = i as f32 * 0.1;
-        let (c, w) = if i % 5 == 0 { (major, 1.6 * px) } else { (minor, px) };
+        let (c, w) = if i % 5 == 0 {
+            (major, 1.6 * px)
+        } else {
+            (minor, px)
+        };
         push_segment(out, [t, -h, z], [t, h, z], w, c);
         push_segment(out, [-h, t, z], [h, t, z], w, c);
     }
     let z = 0.004;
-    push_segment(out, [0.0, 0.0, z], [0.3, 0.0, z], 2.5 * px, [0.85, 0.2, 0.2, 1.0]);
-    push_segment(out, [0.0, 0.0, z], [0.0, 0.3, z], 2.5 * px, [0.2, 0.7, 0.25, 1.0]);
+    push_segment(
+        out,
+        [0.0, 0.0, z],
+        [0.3, 0.0, z],
+        2.5 * px,
+        [0.85, 0.2, 0.2, 1.0],
+    );
+    push_segment(
+        out,
+        [0.0, 0.0, z],
+        [0.0, 0.3, z],
+        2.5 * px,
+        [0.2, 0.7, 0.25, 1.0],
+    );
 }
 
 /// Shortest step kept between trail points (m).
@@ -429,7 +494,14 @@ fn dist(a: &[f32; 3], b: &[f32; 3]) -> f32 {
 /// Appends a polyline as segments, decimated: a point closer than the step to the last kept one
 /// is skipped (the step grows so that at most `max_segments` are emitted), the last point is
 /// always joined, and a non-finite point breaks the line. Returns the number of segments added.
-pub fn push_trail(out: &mut Vec<f32>, points: &[[f32; 3]], min_step: f32, max_segments: usize, width_px: f32, color: [f32; 4]) -> usize {
+pub fn push_trail(
+    out: &mut Vec<f32>,
+    points: &[[f32; 3]],
+    min_step: f32,
+    max_segments: usize,
+    width_px: f32,
+    color: [f32; 4],
+) -> usize {
     let mut length = 0.0f32;
     let mut prev: Option<&[f32; 3]> = None;
     for p in points {
@@ -444,7 +516,9 @@ pub fn push_trail(out: &mut Vec<f32>, points: &[[f32; 3]], min_step: f32, max_se
     }
     let max_segments = max_segments.max(1);
     // Margin for the forced joins at breaks and at the end.
-    let step = min_step.max(length / (max_segments as f32 * 0.9)).max(f32::MIN_POSITIVE);
+    let step = min_step
+        .max(length / (max_segments as f32 * 0.9))
+        .max(f32::MIN_POSITIVE);
     let mut added = 0usize;
     let mut last: Option<[f32; 3]> = None;
     let mut pending: Option<[f32; 3]> = None;
@@ -497,7 +571,10 @@ mod tests {
         for t in idx.chunks(3) {
             let v = |i: u32| {
                 let s = &m.vertices[i as usize * VERTEX_FLOATS..][..6];
-                (Vector3::new(s[0], s[1], s[2]), Vector3::new(s[3], s[4], s[5]))
+                (
+                    Vector3::new(s[0], s[1], s[2]),
+                    Vector3::new(s[3], s[4], s[5]),
+                )
             };
             let (a, na) = v(t[0]);
             let (b, nb) = v(t[1]);
@@ -505,7 +582,10 @@ mod tests {
             let face = (b - a).cross(&(c - a));
             assert!(face.norm() > 1e-7, "{kind:?}: degenerate triangle {t:?}");
             // Counter-clockwise seen from outside: the face normal agrees with the vertex normals.
-            assert!(face.dot(&(na + nb + nc)) > 0.0, "{kind:?}: triangle {t:?} is wound inwards");
+            assert!(
+                face.dot(&(na + nb + nc)) > 0.0,
+                "{kind:?}: triangle {t:?} is wound inwards"
+            );
         }
     }
 
@@ -513,17 +593,27 @@ mod tests {
     fn meshes_have_unit_bounds_and_outward_winding() {
         let m = Meshes::new();
         let (lo, hi) = m.bounds(MeshKind::Cylinder);
-        assert_eq!((lo, hi), ([-1.0, -1.0, 0.0], [1.0, 1.0, 1.0]), "{lo:?} {hi:?}");
+        assert_eq!(
+            (lo, hi),
+            ([-1.0, -1.0, 0.0], [1.0, 1.0, 1.0]),
+            "{lo:?} {hi:?}"
+        );
         let (lo, hi) = m.bounds(MeshKind::Cube);
         assert_eq!((lo, hi), ([-0.5; 3], [0.5; 3]));
         let (lo, hi) = m.bounds(MeshKind::Sphere);
         for k in 0..3 {
-            assert!((lo[k] + 1.0).abs() < 1e-5 && (hi[k] - 1.0).abs() < 1e-5, "{lo:?} {hi:?}");
+            assert!(
+                (lo[k] + 1.0).abs() < 1e-5 && (hi[k] - 1.0).abs() < 1e-5,
+                "{lo:?} {hi:?}"
+            );
         }
         for kind in MeshKind::ALL {
             tri_normals_agree(&m, kind);
         }
-        assert!(m.indices.iter().all(|&i| (i as usize) < m.vertices.len() / VERTEX_FLOATS));
+        assert!(m
+            .indices
+            .iter()
+            .all(|&i| (i as usize) < m.vertices.len() / VERTEX_FLOATS));
     }
 
     /// World-space corners of all instances of one bucket.
@@ -540,9 +630,22 @@ mod tests {
                 v
             }
             MeshKind::Cube => (0..8)
-                .map(|i| [if i & 1 == 0 { -0.5 } else { 0.5 }, if i & 2 == 0 { -0.5 } else { 0.5 }, if i & 4 == 0 { -0.5 } else { 0.5 }])
+                .map(|i| {
+                    [
+                        if i & 1 == 0 { -0.5 } else { 0.5 },
+                        if i & 2 == 0 { -0.5 } else { 0.5 },
+                        if i & 4 == 0 { -0.5 } else { 0.5 },
+                    ]
+                })
                 .collect(),
-            MeshKind::Sphere => vec![[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0]],
+            MeshKind::Sphere => vec![
+                [1.0, 0.0, 0.0],
+                [-1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, -1.0, 0.0],
+                [0.0, 0.0, 1.0],
+                [0.0, 0.0, -1.0],
+            ],
         };
         let mut out = Vec::new();
         for inst in b.mesh[kind as usize].chunks(INSTANCE_FLOATS) {
@@ -567,14 +670,23 @@ mod tests {
         assert_eq!(boxes.len(), 8);
         let xmin = boxes.iter().map(|p| p.x).fold(f32::INFINITY, f32::min);
         let xmax = boxes.iter().map(|p| p.x).fold(f32::NEG_INFINITY, f32::max);
-        assert!(xmin.abs() < 1e-5 && (xmax - 0.4318).abs() < 1e-5, "{xmin} {xmax}");
+        assert!(
+            xmin.abs() < 1e-5 && (xmax - 0.4318).abs() < 1e-5,
+            "{xmin} {xmax}"
+        );
         let zc = boxes.iter().map(|p| p.z).sum::<f32>() / 8.0;
         assert!((zc - 0.6718).abs() < 1e-5, "upper arm centre height {zc}");
         // The whole arm reaches from the pedestal top to above the wrist (0.6718 + 0.4331).
-        let all: Vec<_> = MeshKind::ALL.iter().flat_map(|&k| instance_corners(&b, k)).collect();
+        let all: Vec<_> = MeshKind::ALL
+            .iter()
+            .flat_map(|&k| instance_corners(&b, k))
+            .collect();
         let ztop = all.iter().map(|p| p.z).fold(f32::NEG_INFINITY, f32::max);
         let zlow = all.iter().map(|p| p.z).fold(f32::INFINITY, f32::min);
-        assert!((ztop - (0.6718 + 0.4331 + 0.0563 + 0.004)).abs() < 0.02, "top {ztop}");
+        assert!(
+            (ztop - (0.6718 + 0.4331 + 0.0563 + 0.004)).abs() < 0.02,
+            "top {ztop}"
+        );
         assert!((zlow - PEDESTAL_TOP as f32).abs() < 1e-4, "bottom {zlow}");
         // The forearm cylinder points up: its axis is (nearly) +z and 0.433 m long.
         let fore = &b.mesh[MeshKind::Cylinder as usize][5 * INSTANCE_FLOATS..6 * INSTANCE_FLOATS];
@@ -608,7 +720,9 @@ mod tests {
     }
 
     fn segments(v: &[f32]) -> Vec<([f32; 3], [f32; 3])> {
-        v.chunks(SEGMENT_FLOATS).map(|s| ([s[0], s[1], s[2]], [s[4], s[5], s[6]])).collect()
+        v.chunks(SEGMENT_FLOATS)
+            .map(|s| ([s[0], s[1], s[2]], [s[4], s[5], s[6]]))
+            .collect()
     }
 
     #[test]
@@ -633,18 +747,38 @@ mod tests {
         }
         // A short path keeps every point at least min_step apart, the last one always.
         let mut out = Vec::new();
-        let pts = [[0.0, 0.0, 0.0], [0.0005, 0.0, 0.0], [0.002, 0.0, 0.0], [0.0025, 0.0, 0.0]];
-        assert_eq!(push_trail(&mut out, &pts, TRAIL_MIN_STEP, 100, 1.0, [1.0; 4]), 2);
+        let pts = [
+            [0.0, 0.0, 0.0],
+            [0.0005, 0.0, 0.0],
+            [0.002, 0.0, 0.0],
+            [0.0025, 0.0, 0.0],
+        ];
+        assert_eq!(
+            push_trail(&mut out, &pts, TRAIL_MIN_STEP, 100, 1.0, [1.0; 4]),
+            2
+        );
         assert_eq!(segments(&out), vec![(pts[0], pts[2]), (pts[2], pts[3])]);
     }
 
     #[test]
     fn trail_breaks_at_non_finite_points() {
         let mut out = Vec::new();
-        let pts = [[0.0, 0.0, 0.0], [0.1, 0.0, 0.0], [f32::NAN, 0.0, 0.0], [0.2, 0.0, 0.0], [0.3, 0.0, 0.0]];
-        assert_eq!(push_trail(&mut out, &pts, TRAIL_MIN_STEP, 100, 1.0, [1.0; 4]), 2);
+        let pts = [
+            [0.0, 0.0, 0.0],
+            [0.1, 0.0, 0.0],
+            [f32::NAN, 0.0, 0.0],
+            [0.2, 0.0, 0.0],
+            [0.3, 0.0, 0.0],
+        ];
+        assert_eq!(
+            push_trail(&mut out, &pts, TRAIL_MIN_STEP, 100, 1.0, [1.0; 4]),
+            2
+        );
         assert!(out.iter().all(|x| x.is_finite()));
         assert_eq!(segments(&out), vec![(pts[0], pts[1]), (pts[3], pts[4])]);
-        assert_eq!(push_trail(&mut Vec::new(), &[], TRAIL_MIN_STEP, 100, 1.0, [1.0; 4]), 0);
+        assert_eq!(
+            push_trail(&mut Vec::new(), &[], TRAIL_MIN_STEP, 100, 1.0, [1.0; 4]),
+            0
+        );
     }
 }

@@ -112,7 +112,12 @@ pub struct Trail {
 /// egui colour → the `[f32; 4]` (sRGB, unmultiplied alpha) this crate takes.
 pub fn rgba(c: egui::Color32) -> [f32; 4] {
     let [r, g, b, a] = c.to_srgba_unmultiplied();
-    [r as f32 / 255.0, g as f32 / 255.0, b as f32 / 255.0, a as f32 / 255.0]
+    [
+        r as f32 / 255.0,
+        g as f32 / 255.0,
+        b as f32 / 255.0,
+        a as f32 / 255.0,
+    ]
 }
 
 /// Colours of the surroundings (sRGB).
@@ -236,26 +241,55 @@ impl Arm3dView {
     }
 
     /// Allocates `size`, handles the camera input and adds the paint callback.
-    pub fn ui_sized(&mut self, ui: &mut egui::Ui, scene: &Scene, size: egui::Vec2) -> egui::Response {
+    pub fn ui_sized(
+        &mut self,
+        ui: &mut egui::Ui,
+        scene: &Scene,
+        size: egui::Vec2,
+    ) -> egui::Response {
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
         // eframe clamps the viewport to the screen: frame the camera on what is visible.
         let vis = rect.intersect(ui.ctx().content_rect());
-        let aspect = if vis.height() > 0.0 { vis.width() / vis.height() } else { 1.0 };
+        let aspect = if vis.height() > 0.0 {
+            vis.width() / vis.height()
+        } else {
+            1.0
+        };
 
         self.handle_input(ui, &response, vis.height().max(1.0), aspect);
 
-        let style = self.style.unwrap_or_else(|| if ui.visuals().dark_mode { Style::dark() } else { Style::light() });
+        let style = self.style.unwrap_or_else(|| {
+            if ui.visuals().dark_mode {
+                Style::dark()
+            } else {
+                Style::light()
+            }
+        });
         let ppp = ui.ctx().pixels_per_point();
         if let Ok(mut f) = self.frame.lock() {
-            fill_frame(&mut f, &self.camera, &style, scene, aspect, [vis.width() * ppp, vis.height() * ppp], ppp);
+            fill_frame(
+                &mut f,
+                &self.camera,
+                &style,
+                scene,
+                aspect,
+                [vis.width() * ppp, vis.height() * ppp],
+                ppp,
+            );
         }
         ui.painter().add(egui_wgpu::Callback::new_paint_callback(
             rect,
-            Arm3dCallback { id: self.id, frame: self.frame.clone() },
+            Arm3dCallback {
+                id: self.id,
+                frame: self.frame.clone(),
+            },
         ));
         // After the callback, so that it is painted on top of the 3D image.
         if self.show_reset_button && rect.width() > 90.0 && rect.height() > 40.0 {
-            let r = egui::Rect::from_min_size(rect.right_top() + egui::vec2(-86.0, 6.0), egui::vec2(80.0, 22.0));
+            let r = egui::Rect::from_min_size(
+                rect.right_top() + egui::vec2(-86.0, 6.0),
+                egui::vec2(80.0, 22.0),
+            );
             let clicked = ui
                 .put(r, egui::Button::new("Reset view").small())
                 .on_hover_text("Reset the camera (or double-click the view)")
@@ -301,14 +335,27 @@ impl Arm3dView {
 impl Drop for Arm3dView {
     fn drop(&mut self) {
         // Do not drop a view from inside a paint callback (the renderer is locked there).
-        if let Some(res) = self.renderer.write().callback_resources.get_mut::<Arm3dResources>() {
+        if let Some(res) = self
+            .renderer
+            .write()
+            .callback_resources
+            .get_mut::<Arm3dResources>()
+        {
             res.remove_view(self.id);
         }
     }
 }
 
 /// Fills one frame's uniforms, instances and segments (all CPU; reuses the buffers' capacity).
-fn fill_frame(f: &mut FrameData, cam: &Camera, style: &Style, scene: &Scene, aspect: f32, viewport_px: [f32; 2], ppp: f32) {
+fn fill_frame(
+    f: &mut FrameData,
+    cam: &Camera,
+    style: &Style,
+    scene: &Scene,
+    aspect: f32,
+    viewport_px: [f32; 2],
+    ppp: f32,
+) {
     let vp = cam.view_proj(aspect);
     let eye = cam.eye(aspect);
     let light = camera::normalize([0.45, -0.55, 0.85]);
@@ -332,7 +379,11 @@ fn fill_frame(f: &mut FrameData, cam: &Camera, style: &Style, scene: &Scene, asp
     let mut n_opaque = 0usize;
     for arm in &scene.arms {
         if arm.ghost {
-            let a = if arm.color[3] >= 0.999 { GHOST_ALPHA } else { arm.color[3].clamp(0.02, 0.95) };
+            let a = if arm.color[3] >= 0.999 {
+                GHOST_ALPHA
+            } else {
+                arm.color[3].clamp(0.02, 0.95)
+            };
             let c = [arm.color[0], arm.color[1], arm.color[2], a];
             geometry::push_arm(&mut f.ghost, &arm.q, c, 1.06);
         } else {
@@ -343,7 +394,12 @@ fn fill_frame(f: &mut FrameData, cam: &Camera, style: &Style, scene: &Scene, asp
             }
         }
     }
-    geometry::push_grid(&mut f.segments, style.grid_minor, style.grid_major, ppp.max(1.0));
+    geometry::push_grid(
+        &mut f.segments,
+        style.grid_minor,
+        style.grid_major,
+        ppp.max(1.0),
+    );
     for t in &scene.trails {
         geometry::push_trail(
             &mut f.segments,
@@ -360,7 +416,15 @@ fn fill_frame(f: &mut FrameData, cam: &Camera, style: &Style, scene: &Scene, asp
 #[doc(hidden)]
 pub fn scene_instances(scene: &Scene) -> (Buckets, Buckets, Vec<f32>) {
     let mut f = FrameData::default();
-    fill_frame(&mut f, &Camera::default(), &Style::dark(), scene, 1.5, [800.0, 600.0], 1.0);
+    fill_frame(
+        &mut f,
+        &Camera::default(),
+        &Style::dark(),
+        scene,
+        1.5,
+        [800.0, 600.0],
+        1.0,
+    );
     (f.opaque, f.ghost, f.segments)
 }
 
@@ -373,11 +437,26 @@ mod tests {
     fn scene_skips_non_finite_arms_and_separates_ghosts() {
         let scene = Scene {
             arms: vec![
-                ArmPose { q: [0.0; 3], color: [1.0, 0.0, 0.0, 1.0], ghost: false },
-                ArmPose { q: [f64::NAN, 0.0, 0.0], color: [0.0, 1.0, 0.0, 1.0], ghost: false },
-                ArmPose { q: [0.1, 0.2, 0.3], color: [1.0, 1.0, 1.0, 1.0], ghost: true },
+                ArmPose {
+                    q: [0.0; 3],
+                    color: [1.0, 0.0, 0.0, 1.0],
+                    ghost: false,
+                },
+                ArmPose {
+                    q: [f64::NAN, 0.0, 0.0],
+                    color: [0.0, 1.0, 0.0, 1.0],
+                    ghost: false,
+                },
+                ArmPose {
+                    q: [0.1, 0.2, 0.3],
+                    color: [1.0, 1.0, 1.0, 1.0],
+                    ghost: true,
+                },
             ],
-            trails: vec![Trail { points: vec![[0.0, 0.0, 1.0], [0.1, 0.0, 1.0]], color: [1.0; 4] }],
+            trails: vec![Trail {
+                points: vec![[0.0, 0.0, 1.0], [0.1, 0.0, 1.0]],
+                color: [1.0; 4],
+            }],
         };
         let (opaque, ghost, segs) = scene_instances(&scene);
         let one_arm = {
@@ -386,16 +465,30 @@ mod tests {
             b
         };
         // Floor (cube) + pedestal (2 cylinders) + one arm.
-        assert_eq!(opaque.count(MeshKind::Cube), 1 + one_arm.count(MeshKind::Cube));
-        assert_eq!(opaque.count(MeshKind::Cylinder), 2 + one_arm.count(MeshKind::Cylinder));
-        assert_eq!(ghost.count(MeshKind::Cylinder), one_arm.count(MeshKind::Cylinder));
+        assert_eq!(
+            opaque.count(MeshKind::Cube),
+            1 + one_arm.count(MeshKind::Cube)
+        );
+        assert_eq!(
+            opaque.count(MeshKind::Cylinder),
+            2 + one_arm.count(MeshKind::Cylinder)
+        );
+        assert_eq!(
+            ghost.count(MeshKind::Cylinder),
+            one_arm.count(MeshKind::Cylinder)
+        );
         // Ghost alpha defaults for an opaque colour.
         let g = &ghost.mesh[MeshKind::Cube as usize];
         assert_eq!(g[geometry::INSTANCE_FLOATS - 1], GHOST_ALPHA);
         let mut grid = Vec::new();
         geometry::push_grid(&mut grid, [0.0; 4], [0.0; 4], 1.0);
         assert_eq!(segs.len(), grid.len() + geometry::SEGMENT_FLOATS);
-        assert!(opaque.mesh.iter().chain(ghost.mesh.iter()).flatten().all(|x| x.is_finite()));
+        assert!(opaque
+            .mesh
+            .iter()
+            .chain(ghost.mesh.iter())
+            .flatten()
+            .all(|x| x.is_finite()));
     }
 
     #[test]
@@ -403,5 +496,228 @@ mod tests {
         let c = rgba(egui::Color32::from_rgba_unmultiplied(255, 128, 0, 128));
         assert!((c[0] - 1.0).abs() < 0.02 && (c[1] - 0.5).abs() < 0.02 && c[2] == 0.0);
         assert!((c[3] - 128.0 / 255.0).abs() < 1e-6);
+    }
+}
+
+/// Renders a scene offscreen through the real pipelines and the callback's `prepare`/`paint`, on
+/// whatever adapter wgpu finds (lavapipe/llvmpipe on CI), with WebGL2's limits. Skips (passes
+/// with a note) when the machine has no adapter.
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod gpu_tests {
+    use super::*;
+    use egui_wgpu::CallbackTrait as _;
+
+    fn block_on<F: std::future::Future>(f: F) -> F::Output {
+        let mut f = std::pin::pin!(f);
+        let mut cx = std::task::Context::from_waker(std::task::Waker::noop());
+        loop {
+            if let std::task::Poll::Ready(v) = f.as_mut().poll(&mut cx) {
+                return v;
+            }
+            std::thread::yield_now();
+        }
+    }
+
+    const W: u32 = 320;
+    const H: u32 = 240;
+
+    /// Returns RGBA8 pixels, or None without an adapter.
+    fn render(scene: &Scene, camera: &Camera) -> Option<Vec<u8>> {
+        let instance =
+            wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        let adapter =
+            block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default())).ok()?;
+        eprintln!("gpu test adapter: {:?}", adapter.get_info());
+        let (device, queue) = block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("arm3d test"),
+            required_limits:
+                wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
+            ..Default::default()
+        }))
+        .ok()?;
+        let format = wgpu::TextureFormat::Rgba8Unorm;
+        let tex = |format, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: None,
+                size: wgpu::Extent3d {
+                    width: W,
+                    height: H,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let color = tex(
+            format,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
+        let depth = tex(DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let mut res = egui_wgpu::CallbackResources::default();
+        res.insert(render::Arm3dResources::new(
+            &device,
+            format,
+            Some(DEPTH_FORMAT),
+            1,
+        ));
+
+        let frame: SharedFrame = Arc::new(Mutex::new(FrameData::default()));
+        if let Ok(mut f) = frame.lock() {
+            fill_frame(
+                &mut f,
+                camera,
+                &Style::dark(),
+                scene,
+                W as f32 / H as f32,
+                [W as f32, H as f32],
+                1.0,
+            );
+        }
+        let cb = Arm3dCallback { id: 7, frame };
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: [W, H],
+            pixels_per_point: 1.0,
+        };
+        cb.prepare(&device, &queue, &screen, &mut encoder, &mut res);
+        {
+            let cv = color.create_view(&Default::default());
+            let dv = depth.create_view(&Default::default());
+            let mut pass = encoder
+                .begin_render_pass(&wgpu::RenderPassDescriptor {
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &cv,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::RED),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                        view: &dv,
+                        depth_ops: Some(wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(1.0),
+                            store: wgpu::StoreOp::Store,
+                        }),
+                        stencil_ops: None,
+                    }),
+                    ..Default::default()
+                })
+                .forget_lifetime();
+            pass.set_viewport(0.0, 0.0, W as f32, H as f32, 0.0, 1.0);
+            let rect = egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(W as f32, H as f32));
+            let info = egui::PaintCallbackInfo {
+                viewport: rect,
+                clip_rect: rect,
+                pixels_per_point: 1.0,
+                screen_size_px: [W, H],
+            };
+            cb.paint(info, &mut pass, &res);
+        }
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: None,
+            size: (W * H * 4) as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        encoder.copy_texture_to_buffer(
+            color.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(W * 4),
+                    rows_per_image: Some(H),
+                },
+            },
+            wgpu::Extent3d {
+                width: W,
+                height: H,
+                depth_or_array_layers: 1,
+            },
+        );
+        queue.submit([encoder.finish()]);
+        readback.map_async(wgpu::MapMode::Read, .., |r| r.expect("map"));
+        device
+            .poll(wgpu::PollType::Wait {
+                submission_index: None,
+                timeout: None,
+            })
+            .expect("poll");
+        let data = readback.get_mapped_range(..).expect("mapped").to_vec();
+        Some(data)
+    }
+
+    fn pixel(img: &[u8], cam: &Camera, p: [f32; 3]) -> [u8; 3] {
+        let c = camera::transform_point(&cam.view_proj(W as f32 / H as f32), p);
+        let x = ((c[0] / c[3] + 1.0) * 0.5 * W as f32) as usize;
+        let y = ((1.0 - c[1] / c[3]) * 0.5 * H as f32) as usize;
+        let i = (y.min(H as usize - 1) * W as usize + x.min(W as usize - 1)) * 4;
+        [img[i], img[i + 1], img[i + 2]]
+    }
+
+    #[test]
+    fn renders_a_shaded_depth_tested_arm() {
+        let green = [0.1, 0.85, 0.2, 1.0];
+        let scene = Scene {
+            arms: vec![
+                ArmPose {
+                    q: [0.0; 3],
+                    color: green,
+                    ghost: false,
+                },
+                ArmPose {
+                    q: [0.0, f64::NAN, 0.0],
+                    color: [1.0, 0.0, 1.0, 1.0],
+                    ghost: false,
+                },
+            ],
+            trails: vec![],
+        };
+        let cam = Camera::default();
+        let Some(img) = render(&scene, &cam) else {
+            eprintln!("no wgpu adapter on this machine: GPU test skipped");
+            return;
+        };
+        // The clear colour (red) is fully covered by the background gradient.
+        assert!(
+            img.chunks(4)
+                .all(|p| !(p[0] > 200 && p[1] < 50 && p[2] < 50)),
+            "background not drawn"
+        );
+        // Upper-arm middle and forearm middle are the arm's green.
+        for p in [[0.216, 0.2435, 0.6718], [0.42, 0.15, 0.89]] {
+            let c = pixel(&img, &cam, p);
+            assert!(c[1] > c[0] + 40 && c[1] > c[2] + 40, "{p:?} -> {c:?}");
+        }
+        // Depth test: the pedestal hides the floor drawn after it (pedestal is brighter grey).
+        let ped = pixel(&img, &cam, [0.0, -0.05, 0.3]);
+        let floor = pixel(&img, &cam, [0.6, -0.6, 0.0]);
+        assert!(
+            ped[0] as i32 > floor[0] as i32 + 40,
+            "pedestal {ped:?} vs floor {floor:?}"
+        );
+        // Shading: the green pixels are not one flat colour.
+        let greens: Vec<u8> = img
+            .chunks(4)
+            .filter(|p| p[1] as i32 > p[0] as i32 + 30 && p[1] as i32 > p[2] as i32 + 30)
+            .map(|p| p[1])
+            .collect();
+        assert!(greens.len() > 500, "{} green pixels", greens.len());
+        let (lo, hi) = (
+            greens.iter().min().copied().unwrap_or(0),
+            greens.iter().max().copied().unwrap_or(0),
+        );
+        assert!(hi as i32 - lo as i32 > 60, "flat shading: green {lo}..{hi}");
+        // The NaN arm (magenta) is not drawn.
+        assert!(
+            !img.chunks(4).any(|p| p[0] > 150 && p[2] > 150 && p[1] < 60),
+            "non-finite arm drawn"
+        );
     }
 }

@@ -8,7 +8,9 @@ use std::sync::{Arc, Mutex};
 use egui_wgpu::wgpu;
 use wgpu::util::DeviceExt as _;
 
-use crate::geometry::{Buckets, MESH_KINDS, Meshes, INSTANCE_FLOATS, SEGMENT_FLOATS, VERTEX_FLOATS};
+use crate::geometry::{
+    Buckets, Meshes, INSTANCE_FLOATS, MESH_KINDS, SEGMENT_FLOATS, VERTEX_FLOATS,
+};
 
 /// Floats in the uniform block (see `shader.wgsl`): 144 bytes, far inside WebGL2's 16 KiB.
 pub(crate) const UNIFORM_FLOATS: usize = 36;
@@ -24,7 +26,12 @@ pub(crate) struct FrameData {
 
 impl Default for FrameData {
     fn default() -> Self {
-        Self { uniforms: [0.0; UNIFORM_FLOATS], opaque: Buckets::default(), ghost: Buckets::default(), segments: Vec::new() }
+        Self {
+            uniforms: [0.0; UNIFORM_FLOATS],
+            opaque: Buckets::default(),
+            ghost: Buckets::default(),
+            segments: Vec::new(),
+        }
     }
 }
 
@@ -186,7 +193,16 @@ impl Arm3dResources {
         };
         use wgpu::CompareFunction::{Always, Less, LessEqual};
         use wgpu::PrimitiveTopology::{TriangleList, TriangleStrip};
-        let bg = pipeline("smclab_arm3d_bg", "vs_bg", "fs_bg", &[], TriangleList, None, None, depth(false, Always));
+        let bg = pipeline(
+            "smclab_arm3d_bg",
+            "vs_bg",
+            "fs_bg",
+            &[],
+            TriangleList,
+            None,
+            None,
+            depth(false, Always),
+        );
         let opaque = pipeline(
             "smclab_arm3d_opaque",
             "vs_mesh",
@@ -252,7 +268,10 @@ impl Arm3dResources {
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("smclab_arm3d_uniforms"),
             layout: &self.bind_group_layout,
-            entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() }],
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            }],
         });
         let instance_cap = 64 * INSTANCE_BYTES;
         let segment_cap = 1024 * SEGMENT_BYTES;
@@ -311,8 +330,12 @@ impl egui_wgpu::CallbackTrait for Arm3dCallback {
         if !res.views.contains_key(&self.id) {
             res.add_view(device, self.id);
         }
-        let Some(view) = res.views.get_mut(&self.id) else { return Vec::new() };
-        let Ok(frame) = self.frame.lock() else { return Vec::new() };
+        let Some(view) = res.views.get_mut(&self.id) else {
+            return Vec::new();
+        };
+        let Ok(frame) = self.frame.lock() else {
+            return Vec::new();
+        };
 
         queue.write_buffer(&view.uniform, 0, bytes(&frame.uniforms));
 
@@ -350,8 +373,12 @@ impl egui_wgpu::CallbackTrait for Arm3dCallback {
         pass: &mut wgpu::RenderPass<'static>,
         callback_resources: &egui_wgpu::CallbackResources,
     ) {
-        let Some(res) = callback_resources.get::<Arm3dResources>() else { return };
-        let Some(view) = res.views.get(&self.id) else { return };
+        let Some(res) = callback_resources.get::<Arm3dResources>() else {
+            return;
+        };
+        let Some(view) = res.views.get(&self.id) else {
+            return;
+        };
         pass.set_bind_group(0, &view.bind_group, &[]);
 
         pass.set_pipeline(&res.bg);
@@ -377,7 +404,11 @@ impl egui_wgpu::CallbackTrait for Arm3dCallback {
 
         if view.segment_count > 0 {
             pass.set_pipeline(&res.segments);
-            pass.set_vertex_buffer(0, view.segments.slice(..view.segment_count as u64 * SEGMENT_BYTES));
+            pass.set_vertex_buffer(
+                0,
+                view.segments
+                    .slice(..view.segment_count as u64 * SEGMENT_BYTES),
+            );
             pass.draw(0..4, 0..view.segment_count);
         }
 
@@ -397,12 +428,19 @@ mod tests {
     /// WebGL2 (what wgpu's GL backend does in the browser), every entry point.
     #[test]
     fn shader_translates_for_webgl2() {
-        let module = naga::front::wgsl::parse_str(include_str!("shader.wgsl")).expect("WGSL parses");
-        let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-            .validate(&module)
-            .expect("validates with no optional capabilities");
+        let module =
+            naga::front::wgsl::parse_str(include_str!("shader.wgsl")).expect("WGSL parses");
+        let info = naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::empty(),
+        )
+        .validate(&module)
+        .expect("validates with no optional capabilities");
         let options = naga::back::glsl::Options {
-            version: naga::back::glsl::Version::Embedded { version: 300, is_webgl: true },
+            version: naga::back::glsl::Version::Embedded {
+                version: 300,
+                is_webgl: true,
+            },
             ..Default::default()
         };
         let mut n = 0;
@@ -423,8 +461,16 @@ mod tests {
             )
             .unwrap_or_else(|e| panic!("{}: {e}", ep.name));
             w.write().unwrap_or_else(|e| panic!("{}: {e}", ep.name));
-            assert!(out.starts_with("#version 300 es"), "{}", &out[..40.min(out.len())]);
-            assert!(!out.contains("buffer "), "{}: no storage buffers on WebGL2", ep.name);
+            assert!(
+                out.starts_with("#version 300 es"),
+                "{}",
+                &out[..40.min(out.len())]
+            );
+            assert!(
+                !out.contains("buffer "),
+                "{}: no storage buffers on WebGL2",
+                ep.name
+            );
             n += 1;
         }
         assert_eq!(n, 7, "vs/fs for mesh, ghost, segments, background");
