@@ -1,6 +1,7 @@
 //! `cargo bench -p smclab-core`: one 30 s paper run per controller (30 000 ode3 steps, 90 001
 //! closed-loop evaluations) and one evaluation of the model (M, h, G).
 
+#![allow(clippy::unwrap_used)]
 use criterion::{criterion_group, criterion_main, Criterion};
 use smclab_core::model::{Puma560, Trig};
 use smclab_core::{simulate, ControllerId, Scenario};

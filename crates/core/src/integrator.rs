@@ -81,6 +81,8 @@ impl Integrator {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     /// y' = −y + sin t: global error at t = 2 must fall by 2^order when h halves.
     #[test]

@@ -76,6 +76,8 @@ pub fn end_effector(q: &[f64; NJ]) -> Point3<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn zero_pose_matches_the_dh_table() {

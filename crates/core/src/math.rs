@@ -54,6 +54,8 @@ pub fn all_finite(v: &[f64]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn sgn_of_zero_is_zero() {

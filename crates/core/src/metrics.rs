@@ -64,7 +64,10 @@ pub fn error_stats(run: &Run, t0: f64, t1: f64) -> Option<JointStats> {
 /// (`None` if the last sample is not below it). Meaningful for finished runs.
 pub fn settling_time(run: &Run, tol: f64) -> [Option<f64>; NJ] {
     std::array::from_fn(|j| {
-        let last_above = run.e.iter().rposition(|e| !(e[j].abs() < tol));
+        let last_above = run
+            .e
+            .iter()
+            .rposition(|e| e[j].abs() >= tol || e[j].is_nan());
         match last_above {
             None => run.t.first().copied(),
             Some(k) if k + 1 < run.len() => Some(run.t[k + 1]),

@@ -541,6 +541,8 @@ pub fn fmt_joint(v: &[f64; 3]) -> String {
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn numbers_and_symbolic_forms() {

@@ -129,6 +129,8 @@ impl StageRotations {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn paper_trajectory_starts_where_the_paper_says() {

@@ -1,5 +1,6 @@
 //! Closed-loop behaviour of the three laws and the guards of their singular terms.
 
+#![allow(clippy::unwrap_used)]
 mod common;
 use common::*;
 use smclab_core::controller::Controller;
@@ -157,7 +158,7 @@ fn divergence_is_a_result_with_a_time_and_a_reason() {
     let run = simulate(&scn, ControllerId::Smc).unwrap();
     let (t, reason) = run.diverged().expect("this scenario must diverge");
     assert!(t > 0.0 && t <= 30.0 && !reason.is_empty(), "{t} {reason}");
-    assert!(run.len() >= 1 && run.t_last() < t);
+    assert!(!run.is_empty() && run.t_last() < t);
     for k in 0..run.len() {
         assert!(run.q[k]
             .iter()

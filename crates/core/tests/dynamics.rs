@@ -1,6 +1,7 @@
 //! The PUMA560 model against the spec: structure (M SPD, h = Christoffel symbols of M, energy
 //! conservation) and values (reference/dynamics.json within 1e-9), and ode3's order.
 
+#![allow(clippy::unwrap_used)]
 mod common;
 use common::*;
 use nalgebra::{Matrix3, Vector3};

@@ -2,6 +2,7 @@
 //! EQUATIONS.md): E_j at 10 s and 30 s within 1e-6 relative; logged samples within 1e-6
 //! relative + 1e-9 absolute up to the time the file marks as comparable; Table 2's ordering.
 
+#![allow(clippy::unwrap_used)]
 mod common;
 use common::*;
 use smclab_core::integrator::Integrator;

@@ -1,7 +1,7 @@
 //! The copies under tests/reference/ must equal shared/spec/reference/ when it sits beside the
 //! repository (native only: the browser has no file system).
 #![cfg(not(target_arch = "wasm32"))]
-
+#![allow(clippy::unwrap_used)]
 #[test]
 fn reference_copies_match_the_spec() {
     let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));

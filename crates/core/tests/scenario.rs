@@ -1,6 +1,7 @@
 //! The scenario: the paper preset carries PARAMETERS.md's values, keys set and read by name,
 //! validation names the field, JSON files apply on top of a preset.
 
+#![allow(clippy::unwrap_used)]
 mod common;
 use smclab_core::params::PARAMS;
 use smclab_core::{presets, Integrator, Scenario};

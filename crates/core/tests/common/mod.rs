@@ -1,5 +1,5 @@
 //! Helpers shared by the integration tests (native and wasm32).
-#![allow(dead_code)]
+#![allow(dead_code, clippy::unwrap_used)]
 
 use serde_json::Value;
 
