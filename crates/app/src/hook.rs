@@ -1,0 +1,107 @@
+//! The JS-visible test hook `window.__smclab` (wasm only; natively it is kept but not published).
+//! Documented in `crates/app/README.md`. Browser tests read numbers here instead of scraping
+//! pixels, and find widgets by the rectangles listed under `widgets`.
+
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// Per-controller state.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct ControllerHook {
+    /// "finished", "diverged", "running" (first run not done yet) or "off".
+    pub status: String,
+    /// Fraction of the pending recomputation (1 when idle).
+    pub progress: f64,
+    /// Table 2's E_j over the whole horizon (rad), of the run on screen.
+    pub e: Option<[f64; 3]>,
+    /// E_j over [0, 10 s] and [0, 30 s] when the horizon reaches them.
+    pub e10: Option<[f64; 3]>,
+    pub e30: Option<[f64; 3]>,
+    pub steady_max_abs_error: Option<[f64; 3]>,
+    pub peak_torque: Option<[f64; 3]>,
+    /// Divergence time and reason.
+    pub diverged_t: Option<f64>,
+    pub diverged_reason: Option<String>,
+    /// Joint angles and end-effector position (m, world frame) at the playback time.
+    pub q: Option<[f64; 3]>,
+    pub ee: Option<[f64; 3]>,
+    /// Computation time of the last run (ms) and the frames it was spread over.
+    pub last_run_ms: Option<f64>,
+    pub last_run_frames: u32,
+    /// Bumped every time a new run of this controller lands.
+    pub version: u64,
+}
+
+/// The whole hook.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Hook {
+    /// True once the first frame was drawn and every enabled controller has a complete run.
+    pub ready: bool,
+    /// True while any recomputation is pending.
+    pub busy: bool,
+    /// "webgpu", "webgl2" (browser) or the native wgpu backend name.
+    pub backend: String,
+    /// Frames drawn so far.
+    pub frame: u64,
+    /// Playback time (s), whether playing, speed factor, horizon (s).
+    pub t: f64,
+    pub playing: bool,
+    pub speed: f64,
+    pub t_end: f64,
+    pub theme: String,
+    pub presentation: bool,
+    /// smc / nftsmc / ftsmc.
+    pub controllers: BTreeMap<String, ControllerHook>,
+    /// The desired pose at the playback time: θd and its end effector.
+    pub desired_q: [f64; 3],
+    pub desired_ee: [f64; 3],
+    /// Validation / parse errors of the edited scenario ("key: message"); the last valid
+    /// scenario keeps running while there are any.
+    pub errors: Vec<String>,
+    /// The last error or panic message (set by the panic hook too).
+    pub last_error: Option<String>,
+    /// The scenario the runs on screen belong to, as `key=value` pairs that differ from the
+    /// paper preset.
+    pub scenario_diff: Vec<String>,
+    /// Screen rectangles of named widgets in CSS pixels: [x, y, width, height].
+    pub widgets: BTreeMap<String, [f32; 4]>,
+    /// 3D view: whether the wgpu arm view is active.
+    pub arm_view: String,
+}
+
+impl Hook {
+    /// Records a widget's rectangle (egui points × zoom = CSS pixels).
+    pub fn widget(&mut self, name: &str, rect: egui::Rect, zoom: f32) {
+        self.widgets.insert(name.to_string(), [rect.min.x * zoom, rect.min.y * zoom, rect.width() * zoom, rect.height() * zoom]);
+    }
+
+    /// Publishes the hook as `window.__smclab` (wasm) and mirrors a short status into the
+    /// page title.
+    #[cfg(target_arch = "wasm32")]
+    pub fn publish(&self) {
+        use wasm_bindgen::JsValue;
+        let Ok(text) = serde_json::to_string(self) else { return };
+        let Some(window) = web_sys::window() else { return };
+        if let Ok(value) = js_sys::JSON::parse(&text) {
+            // Keep a panic message written by the panic hook.
+            let prev = js_sys::Reflect::get(&window, &JsValue::from_str("__smclab")).ok();
+            if let Some(prev) = prev.filter(|p| p.is_object()) {
+                if let Ok(err) = js_sys::Reflect::get(&prev, &JsValue::from_str("panic")) {
+                    if !err.is_undefined() {
+                        let _ = js_sys::Reflect::set(&value, &JsValue::from_str("panic"), &err);
+                    }
+                }
+            }
+            let _ = js_sys::Reflect::set(&window, &JsValue::from_str("__smclab"), &value);
+        }
+        if let Some(doc) = window.document() {
+            let title = if self.ready { "SMC Lab — ready" } else { "SMC Lab — computing" };
+            if doc.title() != title {
+                doc.set_title(title);
+            }
+        }
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn publish(&self) {}
+}

@@ -1,0 +1,24 @@
+//! # smclab-app
+//!
+//! The SMC Lab tuner: an eframe app (wgpu renderer: WebGPU in the browser, WebGL2 where there
+//! is none, Vulkan/Metal/DX12/GL natively) that runs SMC, NFTSMC and FTSMC side by side on the
+//! PUMA560 of `smclab-core`, with the arm, the paper's figures, a gain panel and the metrics.
+//! All physics lives in the core; this crate only edits scenarios and draws runs.
+
+pub mod app;
+pub mod arm_view;
+pub mod clock;
+pub mod colors;
+pub mod decimate;
+pub mod gains;
+pub mod hook;
+pub mod metrics_view;
+pub mod plots;
+pub mod runs;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
+
+pub use app::TunerApp;
+
+/// Depth-buffer bits requested from eframe (the 3D view draws with depth testing).
+pub const DEPTH_BITS: u8 = smclab_arm3d::DEPTH_BUFFER_BITS;

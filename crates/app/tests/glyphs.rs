@@ -1,0 +1,44 @@
+//! Every non-ASCII character the UI shows must be in egui's built-in fonts (natively a missing
+//! glyph is drawn as a box; kittest panics on it).
+
+const SOURCES: &[&str] = &[
+    include_str!("../src/app.rs"),
+    include_str!("../src/gains.rs"),
+    include_str!("../src/plots.rs"),
+    include_str!("../src/metrics_view.rs"),
+    include_str!("../src/arm_view.rs"),
+];
+
+use smclab_app::gains::drawable;
+
+#[test]
+fn ui_text_uses_available_glyphs() {
+    let ctx = egui::Context::default();
+    let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
+    out.textures_delta.clear();
+    let mut text: String = String::new();
+    for src in SOURCES {
+        // Only string literals matter; comments may use anything.
+        for line in src.lines().filter(|l| !l.trim_start().starts_with("//") && !l.contains(".replace(")) {
+            text.push_str(line);
+        }
+    }
+    for p in smclab_core::params::PARAMS {
+        // The gain panel shows core text through `drawable`.
+        text.push_str(&drawable(p.symbol));
+        text.push_str(&drawable(p.unit));
+        text.push_str(&drawable(p.doc));
+    }
+    for c in smclab_core::ControllerId::ALL {
+        text.push_str(c.label());
+    }
+    for p in smclab_core::presets::all() {
+        text.push_str(&drawable(&p.description));
+    }
+    let mut missing: Vec<char> = ctx.fonts_mut(|f| {
+        text.chars().filter(|c| !c.is_ascii()).filter(|&c| !f.has_glyph(&egui::FontId::proportional(14.0), c)).collect()
+    });
+    missing.sort_unstable();
+    missing.dedup();
+    assert!(missing.is_empty(), "glyphs missing from egui's fonts: {:?}", missing.iter().map(|c| format!("{c} U+{:04X}", *c as u32)).collect::<Vec<_>>());
+}

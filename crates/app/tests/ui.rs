@@ -1,0 +1,76 @@
+//! Native UI tests with egui_kittest (no GPU: the arm is drawn by the painter fallback).
+
+use egui_kittest::kittest::Queryable as _;
+use egui_kittest::Harness;
+use smclab_app::TunerApp;
+use smclab_core::{ControllerId, Scenario};
+
+fn harness(t_end: f64) -> Harness<'static, TunerApp> {
+    let mut scn = Scenario::paper();
+    scn.t_end = t_end;
+    let app = TunerApp::with_scenario(scn, "test".into());
+    Harness::builder().with_size(egui::vec2(1280.0, 720.0)).build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app)
+}
+
+fn settle(h: &mut Harness<'static, TunerApp>) {
+    for _ in 0..5000 {
+        h.step();
+        if !h.state().runs.busy() {
+            h.step();
+            return;
+        }
+    }
+    panic!("runs never finished");
+}
+
+#[test]
+fn runs_complete_and_space_pauses() {
+    let mut h = harness(2.0);
+    settle(&mut h);
+    for c in ControllerId::ALL {
+        let r = h.state().runs.slot(c).run.clone().expect("a run");
+        assert_eq!(r.len(), 2001);
+    }
+    assert!(h.state().playing);
+    h.key_press(egui::Key::Space);
+    h.step();
+    assert!(!h.state().playing);
+    let t = h.state().t;
+    h.key_press(egui::Key::ArrowRight);
+    h.step();
+    assert!((h.state().t - (t + 0.01)).abs() < 1e-9);
+    // The play button toggles too.
+    h.get_by_label("Play").click();
+    h.step();
+    assert!(h.state().playing);
+}
+
+#[test]
+fn an_invalid_value_is_reported_and_reset_all_restores_the_paper() {
+    let mut h = harness(1.0);
+    settle(&mut h);
+    let v = h.state().runs.slot(ControllerId::Ftsmc).version;
+    h.state_mut().edit.ftsmc.alpha = [1.5; 3];
+    h.step();
+    h.step();
+    assert!(h.state().errors.iter().any(|e| e.key == "ftsmc.alpha"), "{:?}", h.state().errors);
+    assert_eq!(h.state().runs.slot(ControllerId::Ftsmc).version, v, "the last valid run stays");
+    assert!(!h.state().runs.busy());
+    h.get_by_label("Reset all").click();
+    h.step();
+    h.step();
+    assert!(h.state().errors.is_empty());
+    assert_eq!(h.state().edit.ftsmc.alpha, [0.6; 3]);
+}
+
+#[test]
+fn phone_width_renders_one_column() {
+    let mut scn = Scenario::paper();
+    scn.t_end = 0.5;
+    let app = TunerApp::with_scenario(scn, "test".into());
+    let mut h = Harness::builder().with_size(egui::vec2(390.0, 844.0)).build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app);
+    settle(&mut h);
+    // Gains fold away on a phone; the toggle is still there.
+    let _ = h.get_by_label("Gains");
+    assert!(h.query_by_label("Gains and scenario").is_none());
+}

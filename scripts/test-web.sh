@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Builds the web tuner (`trunk build --release` into dist/) and runs the browser end-to-end
+# tests of tests/e2e/ in WebGPU and WebGL2 modes (Debian's Chromium driven by playwright-core).
+# SMCLAB_MODES=webgpu or webgl2 runs one mode; SKIP_BUILD=1 reuses dist/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
+if [ ! -x node_modules/.bin/wasm-opt ] || ! command -v trunk >/dev/null; then
+  bash scripts/setup.sh
+fi
+if [ "${SKIP_BUILD:-0}" != "1" ]; then
+  wasm-opt --version | grep -q "version 132" || { echo "wasm-opt on PATH is not binaryen 132: $(wasm-opt --version)" >&2; exit 1; }
+  trunk build --release --offline
+fi
+wasm=$(ls dist/*.wasm | head -1)
+raw=$(stat -c %s "$wasm")
+gz=$(gzip -9 -c "$wasm" | wc -c)
+echo "web build: $wasm is $((raw / 1024)) KiB, $((gz / 1024)) KiB gzipped (budget 3072 KiB gzipped)"
+if [ "$gz" -gt $((3 * 1024 * 1024)) ]; then
+  echo "the gzipped .wasm exceeds 3 MB" >&2
+  exit 1
+fi
+exec node --test --test-concurrency=1 tests/e2e/

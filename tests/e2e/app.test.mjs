@@ -1,0 +1,230 @@
+// Browser end-to-end tests of the built tuner (dist/), in WebGPU and WebGL2 modes.
+// Run by scripts/test-web.sh; alone: `node --test tests/e2e/` after `trunk build --release`
+// (or with SMCLAB_URL pointing at a running server). Screenshots go to tests/e2e/out/.
+import { test, describe, before, after } from "node:test";
+import assert from "node:assert/strict";
+import fs from "node:fs";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import { serve } from "./serve.mjs";
+import { launch, hook, waitHook, centre, decodePng, countHue, distinctColours } from "./lib.mjs";
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+const ROOT = path.resolve(HERE, "../..");
+const OUT = path.join(HERE, "out");
+fs.mkdirSync(OUT, { recursive: true });
+
+// The controllers' colours (crates/app/src/colors.rs).
+const COLOURS = { smc: [240, 120, 20], nftsmc: [40, 120, 230], ftsmc: [30, 175, 70] };
+
+const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
+
+let server = null;
+let baseUrl = process.env.SMCLAB_URL;
+
+before(async () => {
+  if (!baseUrl) {
+    const dist = path.join(ROOT, "dist");
+    assert.ok(fs.existsSync(path.join(dist, "index.html")), "dist/index.html missing: run `trunk build --release` first");
+    const s = await serve(dist, 0);
+    server = s.server;
+    baseUrl = s.url;
+  }
+});
+
+after(() => server?.close());
+
+async function shot(page, name) {
+  const file = path.join(OUT, `${name}.png`);
+  const buf = await page.screenshot({ path: file });
+  return decodePng(buf);
+}
+
+for (const mode of modes) {
+  describe(`tuner in ${mode} mode`, { timeout: 600_000 }, () => {
+    let browser, page;
+    const problems = [];
+
+    before(async () => {
+      browser = await launch(mode);
+      page = browser.context.pages()[0] ?? (await browser.context.newPage());
+      page.on("console", (msg) => {
+        if (msg.type() === "error") problems.push(`console error: ${msg.text()}`);
+      });
+      page.on("pageerror", (err) => problems.push(`page error: ${err.message}`));
+      await page.goto(baseUrl, { waitUntil: "load" });
+    });
+
+    after(async () => {
+      await browser?.close();
+    });
+
+    test("loads, picks the right renderer and computes every run without an error", async () => {
+      const h = await waitHook(page, (h) => h.ready && !h.busy, "all three runs", 300_000);
+      assert.equal(h.backend, mode, `renderer backend (hook: ${h.backend})`);
+      assert.equal(h.last_error ?? null, null);
+      assert.deepEqual(problems, []);
+      const text = await page.evaluate(() => document.getElementById("error_text")?.textContent ?? "");
+      assert.equal(text, "", "error box on the page");
+      for (const c of ["smc", "nftsmc", "ftsmc"]) {
+        const ch = h.controllers[c];
+        assert.equal(ch.status, "finished", `${c} status`);
+        assert.ok(ch.e.every((x) => x > 1e-4 && x < 0.1), `${c} E_j in range: ${ch.e}`);
+      }
+      // The paper's ordering: FTSMC < NFTSMC < SMC on every joint.
+      for (let j = 0; j < 3; j++) {
+        assert.ok(h.controllers.ftsmc.e[j] < h.controllers.nftsmc.e[j] && h.controllers.nftsmc.e[j] < h.controllers.smc.e[j], `ordering on joint ${j + 1}`);
+      }
+    });
+
+    test("the screenshot shows the three arms and the three controllers in every plot", async () => {
+      await page.keyboard.press("Space"); // pause
+      let h = await waitHook(page, (h) => !h.playing, "pause");
+      // Home, then 4 × 100 ms: at t = 0.4 s the three arms are still apart (they converge
+      // onto the same pose after a few seconds and then overlap).
+      await page.keyboard.press("Home");
+      for (let i = 0; i < 4; i++) await page.keyboard.press("Shift+ArrowRight");
+      h = await waitHook(page, (h) => Math.abs(h.t - 0.4) < 1e-6, "t = 0.4 s");
+      await page.waitForTimeout(300);
+      h = await hook(page);
+      assert.equal(h.arm_view, "wgpu", "the wgpu 3D view draws the arms");
+      const scrub = centre(h, "scrubber");
+      const img = await shot(page, `${mode}-1280x720`);
+      assert.ok(distinctColours(img, [0, 0, 1280, 720]) > 20, "the page is not blank");
+      const arm = h.widgets.arm;
+      for (const [c, rgb] of Object.entries(COLOURS)) {
+        const n = countHue(img, arm, rgb);
+        assert.ok(n > 150, `${c} arm visible in the 3D view: ${n} pixels of its colour`);
+      }
+      for (const fig of ["theta", "e", "de", "tau", "s"]) {
+        const r = h.widgets[`plot:${fig}`];
+        assert.ok(r, `plot ${fig} on screen`);
+        const vis = [r[0], Math.max(r[1], 0), r[2], Math.min(r[1] + r[3], 720) - Math.max(r[1], 0)];
+        if (vis[3] < 40) continue; // scrolled out of view
+        for (const [c, rgb] of Object.entries(COLOURS)) {
+          const n = countHue(img, vis, rgb);
+          assert.ok(n > 20, `${c} trace visible in plot ${fig}: ${n} pixels`);
+        }
+      }
+      assert.ok(scrub.rect[2] > 50);
+    });
+
+    test("editing a gain re-runs only that controller and changes its metric", async () => {
+      let h = await hook(page);
+      const before = h.controllers;
+      // Type a new Σ1 into the FTSMC entry.
+      await page.mouse.move(640, 700); // away from any tooltip
+      await page.waitForTimeout(200);
+      const field = centre(h, "text:ftsmc.sigma1");
+      await page.mouse.click(field.x, field.y);
+      await page.keyboard.press("Control+A");
+      await page.keyboard.type("8");
+      await page.keyboard.press("Enter");
+      h = await waitHook(page, (h) => h.controllers.ftsmc.version > before.ftsmc.version && !h.busy, "the FTSMC re-run");
+      assert.equal(h.controllers.smc.version, before.smc.version, "SMC not re-run");
+      assert.equal(h.controllers.nftsmc.version, before.nftsmc.version, "NFTSMC not re-run");
+      assert.notDeepEqual(h.controllers.ftsmc.e, before.ftsmc.e, "FTSMC E_j changed");
+      assert.ok(h.scenario_diff.includes("ftsmc.sigma1=8"), `scenario: ${h.scenario_diff}`);
+      assert.ok(h.controllers.ftsmc.last_run_ms > 0);
+      await shot(page, `${mode}-after-edit`);
+
+      // An invalid value is reported by name and the last valid runs stay.
+      await page.mouse.move(640, 700);
+      await page.waitForTimeout(200);
+      const alpha = centre(h, "text:ftsmc.alpha");
+      await page.mouse.click(alpha.x, alpha.y);
+      await page.keyboard.press("Control+A");
+      await page.keyboard.type("1.5");
+      await page.keyboard.press("Enter");
+      h = await waitHook(page, (h) => h.errors.some((e) => e.startsWith("ftsmc.alpha")), "the α error");
+      await page.waitForTimeout(300);
+      const h2 = await hook(page);
+      assert.equal(h2.controllers.ftsmc.status, "finished");
+      assert.equal(h2.busy, false, "nothing re-runs for an invalid scenario");
+      await shot(page, `${mode}-invalid-alpha`);
+
+      // Reset FTSMC: back to the paper's gains (and its paper E_j).
+      await page.mouse.move(640, 700);
+      await page.waitForTimeout(200);
+      const reset = centre(h2, "reset:ftsmc");
+      await page.mouse.click(reset.x, reset.y);
+      h = await waitHook(page, (h) => h.errors.length === 0 && !h.busy && h.scenario_diff.length === 0, "the reset");
+      for (let j = 0; j < 3; j++) assert.ok(Math.abs(h.controllers.ftsmc.e[j] - before.ftsmc.e[j]) < 1e-12);
+    });
+
+    test("dragging a slider changes a displayed metric", async () => {
+      let h = await hook(page);
+      const v0 = h.controllers.ftsmc.version;
+      const e0 = h.controllers.ftsmc.e;
+      const s = centre(h, "slider:ftsmc.mu1");
+      const r = s.rect;
+      await page.mouse.move(r[0] + 8, s.y);
+      await page.mouse.down();
+      await page.mouse.move(r[0] + r[2] * 0.5, s.y, { steps: 5 });
+      await page.mouse.up();
+      h = await waitHook(page, (h) => h.controllers.ftsmc.version > v0 && !h.busy, "the FTSMC re-run");
+      assert.notDeepEqual(h.controllers.ftsmc.e, e0);
+      assert.ok(h.scenario_diff.some((k) => k.startsWith("ftsmc.mu1=")), `${h.scenario_diff}`);
+      await shot(page, `${mode}-after-slider`);
+    });
+
+    test("keyboard playback: space plays, arrows step, and the arms move", async () => {
+      let h = await hook(page);
+      if (h.playing) {
+        await page.keyboard.press("Space");
+        h = await waitHook(page, (h) => !h.playing, "pause");
+      }
+      const t0 = h.t;
+      await page.keyboard.press("ArrowRight");
+      h = await waitHook(page, (h) => Math.abs(h.t - (t0 + 0.01)) < 1e-9 || h.t > t0, "a step");
+      assert.ok(Math.abs(h.t - Math.min(t0 + 0.01, h.t_end)) < 1e-6, `stepped to ${h.t} from ${t0}`);
+      const ee0 = h.controllers.ftsmc.ee;
+      const tA = h.t;
+      await page.keyboard.press("Space");
+      await waitHook(page, (h) => h.playing, "play");
+      await page.waitForTimeout(1500);
+      h = await hook(page);
+      assert.ok(h.t !== tA, "playback time moved");
+      const ee1 = h.controllers.ftsmc.ee;
+      const moved = Math.hypot(ee1[0] - ee0[0], ee1[1] - ee0[1], ee1[2] - ee0[2]);
+      assert.ok(moved > 1e-4, `the FTSMC end effector moved ${moved} m`);
+      const img = await shot(page, `${mode}-playing`);
+      // Once converged the arms overlap: the last drawn (FTSMC) must show.
+      assert.ok(countHue(img, h.widgets.arm, COLOURS.ftsmc) > 150, "FTSMC arm visible while playing");
+    });
+
+    test("phone width, light theme and presentation mode render without errors", async () => {
+      let h = await hook(page);
+      const theme = centre(h, "theme");
+      await page.mouse.click(theme.x, theme.y);
+      h = await waitHook(page, (h) => h.theme === "light", "light theme");
+      await shot(page, `${mode}-light`);
+      const pres = centre(h, "presentation");
+      await page.mouse.click(pres.x, pres.y);
+      h = await waitHook(page, (h) => h.presentation, "presentation mode");
+      await page.waitForTimeout(300);
+      await shot(page, `${mode}-presentation`);
+      h = await hook(page);
+      const pres2 = centre(h, "presentation");
+      await page.mouse.click(pres2.x, pres2.y);
+      await waitHook(page, (h) => !h.presentation, "presentation off");
+      await page.setViewportSize({ width: 390, height: 844 });
+      if ((await hook(page)).playing) {
+        await page.keyboard.press("Space");
+        await waitHook(page, (h) => !h.playing, "pause");
+      }
+      await page.keyboard.press("Home");
+      for (let i = 0; i < 4; i++) await page.keyboard.press("Shift+ArrowRight");
+      await waitHook(page, (h) => Math.abs(h.t - 0.4) < 1e-6, "t = 0.4 s");
+      await page.waitForTimeout(800);
+      const img = await shot(page, `${mode}-phone`);
+      h = await hook(page);
+      assert.ok(h.widgets.arm[2] <= 390, "the arm view fits the phone width");
+      let arms = 0;
+      for (const rgb of Object.values(COLOURS)) arms += countHue(img, h.widgets.arm, rgb) > 50 ? 1 : 0;
+      assert.equal(arms, 3, "three arms on the phone layout");
+      assert.deepEqual(problems, []);
+      assert.equal((await hook(page)).last_error ?? null, null);
+    });
+  });
+}

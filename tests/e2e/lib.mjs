@@ -1,0 +1,193 @@
+// Helpers of the browser tests: Chromium launch flags per mode, the app's hook, widget
+// clicks by the hook's rectangles, and PNG decoding for pixel checks (no npm deps but
+// playwright-core).
+import { chromium } from "playwright-core";
+import fs from "node:fs";
+import os from "node:os";
+import path from "node:path";
+import zlib from "node:zlib";
+
+export const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
+
+const COMMON = [
+  "--no-sandbox",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+  "--no-first-run",
+  "--disable-quic",
+];
+
+export const MODES = {
+  webgpu: [
+    "--enable-unsafe-webgpu",
+    "--enable-features=Vulkan",
+    "--use-vulkan=swiftshader",
+    "--use-angle=swiftshader",
+    "--use-webgpu-adapter=swiftshader",
+    "--enable-unsafe-swiftshader",
+  ],
+  webgl2: ["--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
+};
+
+/** Launches Debian's Chromium headless in a mode, with a fresh profile directory. */
+export async function launch(mode) {
+  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), `smclab-${mode}-`));
+  const context = await chromium.launchPersistentContext(userDataDir, {
+    executablePath: CHROMIUM,
+    headless: true,
+    args: [...COMMON, ...MODES[mode]],
+    viewport: { width: 1280, height: 720 },
+    deviceScaleFactor: 1,
+  });
+  const close = async () => {
+    await context.close();
+    fs.rmSync(userDataDir, { recursive: true, force: true });
+  };
+  return { context, close };
+}
+
+/** The app's `window.__smclab` (crates/app/README.md). */
+export async function hook(page) {
+  return page.evaluate(() => (window.__smclab ? JSON.parse(JSON.stringify(window.__smclab)) : null));
+}
+
+/** Polls `pred(hook)` until true; returns the hook. */
+export async function waitHook(page, pred, what, timeoutMs = 120_000) {
+  const t0 = Date.now();
+  let h = null;
+  while (Date.now() - t0 < timeoutMs) {
+    h = await hook(page);
+    if (h && h.panic) throw new Error(`app panicked: ${h.panic}`);
+    if (h && pred(h)) return h;
+    await page.waitForTimeout(100);
+  }
+  throw new Error(`timed out waiting for ${what}; last hook: ${JSON.stringify(h)?.slice(0, 2000)}`);
+}
+
+/** Centre of a widget listed in the hook (CSS px). */
+export function centre(h, name) {
+  const r = h.widgets[name];
+  if (!r) throw new Error(`widget ${name} not in hook (have: ${Object.keys(h.widgets).join(", ")})`);
+  return { x: r[0] + r[2] / 2, y: r[1] + r[3] / 2, rect: r };
+}
+
+/** Decodes an 8-bit RGB/RGBA, non-interlaced PNG (what Chromium's screenshots are). */
+export function decodePng(buf) {
+  const sig = buf.subarray(0, 8).toString("hex");
+  if (sig !== "89504e470d0a1a0a") throw new Error("not a PNG");
+  let off = 8;
+  let width = 0, height = 0, colorType = 0;
+  const idat = [];
+  while (off < buf.length) {
+    const len = buf.readUInt32BE(off);
+    const type = buf.subarray(off + 4, off + 8).toString("ascii");
+    const data = buf.subarray(off + 8, off + 8 + len);
+    if (type === "IHDR") {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      const depth = data[8];
+      colorType = data[9];
+      if (depth !== 8 || (colorType !== 2 && colorType !== 6) || data[12] !== 0) {
+        throw new Error(`unsupported PNG (depth ${depth}, colour type ${colorType}, interlace ${data[12]})`);
+      }
+    } else if (type === "IDAT") {
+      idat.push(data);
+    } else if (type === "IEND") {
+      break;
+    }
+    off += 12 + len;
+  }
+  const bpp = colorType === 6 ? 4 : 3;
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = width * bpp;
+  const out = Buffer.alloc(width * height * 4);
+  let prev = Buffer.alloc(stride);
+  for (let y = 0; y < height; y++) {
+    const f = raw[y * (stride + 1)];
+    const line = Buffer.from(raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1)));
+    for (let i = 0; i < stride; i++) {
+      const a = i >= bpp ? line[i - bpp] : 0;
+      const b = prev[i];
+      const c = i >= bpp ? prev[i - bpp] : 0;
+      let v = line[i];
+      if (f === 1) v += a;
+      else if (f === 2) v += b;
+      else if (f === 3) v += (a + b) >> 1;
+      else if (f === 4) {
+        const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+        v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
+      line[i] = v & 255;
+    }
+    for (let x = 0; x < width; x++) {
+      out[(y * width + x) * 4] = line[x * bpp];
+      out[(y * width + x) * 4 + 1] = line[x * bpp + 1];
+      out[(y * width + x) * 4 + 2] = line[x * bpp + 2];
+      out[(y * width + x) * 4 + 3] = bpp === 4 ? line[x * bpp + 3] : 255;
+    }
+    prev = line;
+  }
+  return { width, height, data: out };
+}
+
+/** Pixels within `tol` (per channel) of `rgb` inside rect [x, y, w, h] (CSS px = image px). */
+export function countColour(img, rect, rgb, tol = 40) {
+  const [x0, y0, w, h] = rect.map(Math.round);
+  let n = 0;
+  for (let y = Math.max(0, y0); y < Math.min(img.height, y0 + h); y++) {
+    for (let x = Math.max(0, x0); x < Math.min(img.width, x0 + w); x++) {
+      const i = (y * img.width + x) * 4;
+      if (
+        Math.abs(img.data[i] - rgb[0]) <= tol &&
+        Math.abs(img.data[i + 1] - rgb[1]) <= tol &&
+        Math.abs(img.data[i + 2] - rgb[2]) <= tol
+      ) {
+        n++;
+      }
+    }
+  }
+  return n;
+}
+
+/** Number of distinct colours (quantised to 4 bits per channel) inside a rect. */
+export function distinctColours(img, rect) {
+  const [x0, y0, w, h] = rect.map(Math.round);
+  const seen = new Set();
+  for (let y = Math.max(0, y0); y < Math.min(img.height, y0 + h); y += 2) {
+    for (let x = Math.max(0, x0); x < Math.min(img.width, x0 + w); x += 2) {
+      const i = (y * img.width + x) * 4;
+      seen.add(((img.data[i] >> 4) << 8) | ((img.data[i + 1] >> 4) << 4) | (img.data[i + 2] >> 4));
+    }
+  }
+  return seen.size;
+}
+
+function hsv(r, g, b) {
+  const mx = Math.max(r, g, b), mn = Math.min(r, g, b), d = mx - mn;
+  let h = 0;
+  if (d > 0) {
+    if (mx === r) h = 60 * (((g - b) / d) % 6);
+    else if (mx === g) h = 60 * ((b - r) / d + 2);
+    else h = 60 * ((r - g) / d + 4);
+  }
+  if (h < 0) h += 360;
+  return [h, mx === 0 ? 0 : d / mx, mx / 255];
+}
+
+/** Pixels of the hue of `rgb` (±`dh` degrees, saturation ≥ 0.35, value ≥ 0.2) inside a rect:
+ *  robust to lighting and anti-aliasing, unlike an exact colour match. */
+export function countHue(img, rect, rgb, dh = 14) {
+  const [h0] = hsv(...rgb);
+  const [x0, y0, w, hgt] = rect.map(Math.round);
+  let n = 0;
+  for (let y = Math.max(0, y0); y < Math.min(img.height, y0 + hgt); y++) {
+    for (let x = Math.max(0, x0); x < Math.min(img.width, x0 + w); x++) {
+      const i = (y * img.width + x) * 4;
+      const [h, s, v] = hsv(img.data[i], img.data[i + 1], img.data[i + 2]);
+      const dist = Math.min(Math.abs(h - h0), 360 - Math.abs(h - h0));
+      if (s >= 0.35 && v >= 0.2 && dist <= dh) n++;
+    }
+  }
+  return n;
+}
