@@ -285,19 +285,10 @@ impl Arm3dView {
             },
         ));
         // After the callback, so that it is painted on top of the 3D image.
-        if self.show_reset_button && rect.width() > 90.0 && rect.height() > 40.0 {
-            let r = egui::Rect::from_min_size(
-                rect.right_top() + egui::vec2(-86.0, 6.0),
-                egui::vec2(80.0, 22.0),
-            );
-            let clicked = ui
-                .put(r, egui::Button::new("Reset view").small())
-                .on_hover_text("Reset the camera (or double-click the view)")
-                .clicked();
-            if clicked {
-                self.camera.reset();
-                ui.ctx().request_repaint();
-            }
+        let clicked = self.show_reset_button && reset_button(ui, rect);
+        if clicked {
+            self.camera.reset();
+            ui.ctx().request_repaint();
         }
         response
     }
@@ -344,6 +335,27 @@ impl Drop for Arm3dView {
             res.remove_view(self.id);
         }
     }
+}
+
+/// The "Reset view" button in the top-right corner of `rect`, in a child `Ui` that allocates
+/// nothing in `ui` (`Ui::put` would move a top-down layout's cursor back up into the view).
+fn reset_button(ui: &mut egui::Ui, rect: egui::Rect) -> bool {
+    if rect.width() <= 90.0 || rect.height() <= 40.0 {
+        return false;
+    }
+    let r = egui::Rect::from_min_max(
+        rect.right_top() + egui::vec2(-96.0, 6.0),
+        rect.right_top() + egui::vec2(-6.0, 30.0),
+    );
+    let mut child = ui.new_child(
+        egui::UiBuilder::new()
+            .max_rect(r)
+            .layout(egui::Layout::right_to_left(egui::Align::Min)),
+    );
+    child
+        .add(egui::Button::new("Reset view").small())
+        .on_hover_text("Reset the camera (or double-click the view)")
+        .clicked()
 }
 
 /// Fills one frame's uniforms, instances and segments (all CPU; reuses the buffers' capacity).
@@ -489,6 +501,29 @@ mod tests {
             .chain(ghost.mesh.iter())
             .flatten()
             .all(|x| x.is_finite()));
+    }
+
+    #[test]
+    fn reset_button_leaves_the_layout_below_the_view() {
+        let ctx = egui::Context::default();
+        let mut below = None;
+        let mut view_rect = None;
+        let mut out = ctx.run_ui(Default::default(), |ui| {
+            let (rect, _) =
+                ui.allocate_exact_size(egui::vec2(300.0, 200.0), egui::Sense::click_and_drag());
+            reset_button(ui, rect);
+            below = Some(ui.label("next").rect);
+            view_rect = Some(rect);
+        });
+        out.textures_delta.clear();
+        let (below, view_rect) = (
+            below.unwrap_or(egui::Rect::NOTHING),
+            view_rect.unwrap_or(egui::Rect::NOTHING),
+        );
+        assert!(
+            below.top() >= view_rect.bottom(),
+            "next widget at {below:?}, view {view_rect:?}"
+        );
     }
 
     #[test]
