@@ -14,7 +14,7 @@ smclab — sliding-mode control of a 3-DOF PUMA560 (Doan et al., Appl. Sci. 2020
 
 USAGE:
     smclab run [--preset NAME] [--scenario FILE.json] [--set KEY=VALUE]... [--controller ID]...
-               [--json] [--trace FILE.csv]
+               [--json] [--trace FILE.csv] [--jobs N]
     smclab table2 [--json]
     smclab presets
     smclab params
@@ -28,6 +28,7 @@ run       simulate the scenario (default: the paper preset) with each controller
           --controller ID      smc, nftsmc or ftsmc; repeat to pick several (default: the scenario's)
           --json               print one JSON object instead of a table
           --trace FILE.csv     write every logged sample of every run as CSV
+          --jobs N             run on N threads (default: one per controller)
 table2    the paper's Table 2 beside this implementation's, cell by cell
 presets   list the built-in scenarios
 params    list every key with its symbol, unit and meaning
@@ -107,6 +108,7 @@ struct RunArgs {
     scenario: Scenario,
     json: bool,
     trace: Option<String>,
+    jobs: Option<usize>,
 }
 
 fn parse_run_args(args: &[String]) -> Result<RunArgs, Fail> {
@@ -114,7 +116,7 @@ fn parse_run_args(args: &[String]) -> Result<RunArgs, Fail> {
     let mut files = Vec::new();
     let mut sets = Vec::new();
     let mut controllers = Vec::new();
-    let (mut json, mut trace) = (false, None);
+    let (mut json, mut trace, mut jobs) = (false, None, None);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let (flag, inline) = match a.split_once('=') {
@@ -134,6 +136,15 @@ fn parse_run_args(args: &[String]) -> Result<RunArgs, Fail> {
             "--controller" => controllers.push(value("--controller")?),
             "--trace" => trace = Some(value("--trace")?),
             "--json" => json = true,
+            "--jobs" => {
+                let v = value("--jobs")?;
+                jobs = Some(
+                    v.parse::<usize>()
+                        .ok()
+                        .filter(|&n| n >= 1)
+                        .ok_or_else(|| bad(format!("--jobs: '{v}' is not a positive integer")))?,
+                );
+            }
             _ => return Err(bad(format!("unknown argument '{a}'"))),
         }
     }
@@ -187,35 +198,48 @@ fn parse_run_args(args: &[String]) -> Result<RunArgs, Fail> {
         scenario: scn,
         json,
         trace,
+        jobs,
     })
 }
 
-/// Runs the scenario's controllers, in parallel (one thread each; the core has no threads).
-fn run_all(scn: &Scenario) -> Result<Vec<Run>, Fail> {
-    let results: Vec<Result<Run, Vec<ParamError>>> = std::thread::scope(|s| {
-        let handles: Vec<_> = scn
-            .controllers
-            .iter()
-            .map(|&id| s.spawn(move || simulate(scn, id)))
-            .collect();
+/// Runs the scenario's controllers, in parallel on `jobs` threads (default: one thread per
+/// controller, which the OS time-slices evenly over the cores; the core has no threads).
+fn run_all(scn: &Scenario, jobs: Option<usize>) -> Result<Vec<Run>, Fail> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let n = scn.controllers.len();
+    let jobs = jobs.unwrap_or(n).clamp(1, n.max(1));
+    let next = AtomicUsize::new(0);
+    let mut all: Vec<(usize, Result<Run, Vec<ParamError>>)> = std::thread::scope(|s| {
+        let worker = || {
+            let mut mine = Vec::new();
+            while let Some(&id) = scn.controllers.get(next.fetch_add(1, Ordering::Relaxed)) {
+                let i = scn.controllers.iter().position(|&c| c == id).unwrap_or(0);
+                mine.push((i, simulate(scn, id)));
+            }
+            mine
+        };
+        let handles: Vec<_> = (0..jobs).map(|_| s.spawn(worker)).collect();
         handles
             .into_iter()
-            .map(|h| {
+            .flat_map(|h| {
                 h.join().unwrap_or_else(|_| {
-                    Err(vec![ParamError::new("run", "simulation thread panicked")])
+                    vec![(
+                        usize::MAX,
+                        Err(vec![ParamError::new("run", "simulation thread panicked")]),
+                    )]
                 })
             })
             .collect()
     });
-    results
-        .into_iter()
-        .map(|r| r.map_err(|e| bad_params(&e)))
+    all.sort_by_key(|(i, _)| *i);
+    all.into_iter()
+        .map(|(_, r)| r.map_err(|e| bad_params(&e)))
         .collect()
 }
 
 fn cmd_run(args: &[String]) -> Result<(), Fail> {
     let a = parse_run_args(args)?;
-    let runs = run_all(&a.scenario)?;
+    let runs = run_all(&a.scenario, a.jobs)?;
     if let Some(path) = &a.trace {
         std::fs::write(path, runs_to_csv(&runs)).map_err(|e| Fail {
             code: 1,
@@ -326,10 +350,10 @@ fn cmd_table2(args: &[String]) -> Result<(), Fail> {
         _ => return Err(bad(format!("table2: unexpected arguments {args:?}"))),
     };
     let scn = Scenario::paper();
-    let runs = run_all(&scn)?;
+    let runs = run_all(&scn, None)?;
     let mut fitted = scn.clone();
     fitted.q0 = paper::FITTED_Q0;
-    let fitted_runs = run_all(&fitted)?;
+    let fitted_runs = run_all(&fitted, None)?;
     let e = |r: &Run, t: f64| {
         error_stats(r, 0.0, t)
             .map(|s| s.mean_abs)

@@ -22,7 +22,7 @@
 //! (see [`crate::math`]) so that a large |e| gives B → 0 rather than ∞/∞.
 
 use crate::controller::{Command, Controller, ControllerId};
-use crate::math::{logistic_pair, sgn};
+use crate::math::{exp, ln, logistic_pair, pow, sgn};
 use crate::params::{check, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
@@ -123,7 +123,7 @@ impl FtsmcGains {
 
     /// ϕ = (γ2/γ1)^{1/(1−α)}, the derived crossover error (never set directly).
     pub fn phi(&self) -> [f64; NJ] {
-        std::array::from_fn(|i| (self.gamma2[i] / self.gamma1[i]).powf(1.0 / (1.0 - self.alpha[i])))
+        std::array::from_fn(|i| pow(self.gamma2[i] / self.gamma1[i], 1.0 / (1.0 - self.alpha[i])))
     }
 
     /// The smallest Σ1 and Σ2 that satisfy eq. 23 for a bound |D_i| ≤ K |s_i|^{1/2}:
@@ -144,7 +144,7 @@ impl FtsmcGains {
         let phi = self.phi()[i];
         let (g1, g2, a) = (self.gamma1[i], self.gamma2[i], self.alpha[i]);
         (e0.abs() > phi)
-            .then(|| (e0.abs().ln() - phi.ln()) / g1 + phi.powf(1.0 - a) / (g2 * (1.0 - a)))
+            .then(|| (ln(e0.abs()) - ln(phi)) / g1 + pow(phi, 1.0 - a) / (g2 * (1.0 - a)))
     }
 }
 
@@ -159,7 +159,7 @@ pub struct Ftsmc {
 impl Ftsmc {
     pub fn new(gains: FtsmcGains) -> Self {
         let phi = gains.phi();
-        let floor_pow = std::array::from_fn(|i| E_FLOOR.powf(gains.alpha[i] - 1.0));
+        let floor_pow = std::array::from_fn(|i| pow(E_FLOOR, gains.alpha[i] - 1.0));
         Ftsmc {
             gains,
             phi,
@@ -201,8 +201,9 @@ impl Controller for Ftsmc {
             let (l2, q2) = logistic_pair(x2);
             let a = 2.0 * g1 * l1;
             let b = 2.0 * g2 * l2;
-            let ea = ae.powf(alpha); // |e|^α
-                                     // s = ė + A e + B |e|^α sgn(e)                                        (eq. 8)
+            // |e|^α as exp(α ln|e|): within a few ulps of pow and half its cost (0 at e = 0)
+            let ea = if ae > 0.0 { exp(alpha * ln(ae)) } else { 0.0 };
+            // s = ė + A e + B |e|^α sgn(e)                                        (eq. 8)
             let s = dei + a * ei + b * ea * se;
             // α B |e|^{α−1} ė, guarded (module docs)
             let singular = if ae == 0.0 {

@@ -1,4 +1,62 @@
 //! Scalar helpers shared by the controllers and the plant.
+//!
+//! Every transcendental function the simulation evaluates goes through this module and the
+//! pure-Rust `libm` crate, never through `f64::sin` and friends, which call the platform's C
+//! library (glibc natively, another implementation in the browser) and may differ in the last
+//! bit. With basic arithmetic being IEEE-exact everywhere, a scenario gives the same run, bit
+//! for bit, natively and in wasm32: a share link opened in the browser reproduces the CLI's
+//! numbers digit for digit.
+
+/// sin x
+#[inline]
+pub fn sin(x: f64) -> f64 {
+    libm::sin(x)
+}
+
+/// (sin x, cos x)
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    libm::sincos(x)
+}
+
+/// eˣ
+#[inline]
+pub fn exp(x: f64) -> f64 {
+    libm::exp(x)
+}
+
+/// ln x
+#[inline]
+pub fn ln(x: f64) -> f64 {
+    libm::log(x)
+}
+
+/// xʸ
+#[inline]
+pub fn pow(x: f64, y: f64) -> f64 {
+    libm::pow(x, y)
+}
+
+/// ∛x
+#[inline]
+pub fn cbrt(x: f64) -> f64 {
+    libm::cbrt(x)
+}
+
+/// xⁿ for a non-negative integer n, by repeated squaring written out here (so it is the same
+/// sequence of multiplications on every platform).
+#[inline]
+pub fn powi(x: f64, n: u32) -> f64 {
+    let (mut base, mut n, mut acc) = (x, n, 1.0);
+    while n > 0 {
+        if n & 1 == 1 {
+            acc *= base;
+        }
+        base *= base;
+        n >>= 1;
+    }
+    acc
+}
 
 /// sgn with sgn(0) = 0 (EQUATIONS.md: "sgn(0) = 0"); NaN maps to 0 as well.
 #[inline]
@@ -15,31 +73,31 @@ pub fn sgn(x: f64) -> f64 {
 /// sig(x)^p := sgn(x)·|x|^p, the real odd power (never complex for negative x).
 #[inline]
 pub fn sig(x: f64, p: f64) -> f64 {
-    sgn(x) * x.abs().powf(p)
+    sgn(x) * pow(x.abs(), p)
 }
 
 /// 1 / (1 + exp(x)), computed without overflow for any finite or infinite x.
 #[inline]
 pub fn inv_one_plus_exp(x: f64) -> f64 {
     if x > 0.0 {
-        let em = (-x).exp();
+        let em = exp(-x);
         em / (1.0 + em)
     } else {
-        1.0 / (1.0 + x.exp())
+        1.0 / (1.0 + exp(x))
     }
 }
 
 /// exp(x) / (1 + exp(x))², computed without overflow (equals 1 / (4 cosh²(x/2))).
 #[inline]
 pub fn exp_over_one_plus_exp_sq(x: f64) -> f64 {
-    let em = (-x.abs()).exp(); // the expression is even in x
+    let em = exp(-x.abs()); // the expression is even in x
     em / ((1.0 + em) * (1.0 + em))
 }
 
 /// Both logistic forms of x at the cost of one exp: (1/(1+eˣ), eˣ/(1+eˣ)²).
 #[inline]
 pub fn logistic_pair(x: f64) -> (f64, f64) {
-    let em = (-x.abs()).exp();
+    let em = exp(-x.abs());
     let inv = 1.0 / (1.0 + em);
     let lo = if x > 0.0 { em * inv } else { inv };
     (lo, em * inv * inv)
@@ -64,6 +122,26 @@ mod tests {
         assert_eq!(sgn(f64::NAN), 0.0);
         assert_eq!(sgn(-3.0), -1.0);
         assert_eq!(sgn(1e-300), 1.0);
+    }
+
+    #[test]
+    fn portable_functions_agree_with_std_to_an_ulp_or_two() {
+        let close = |a: f64, b: f64| (a - b).abs() <= 4.0 * f64::EPSILON * b.abs().max(1e-300);
+        for k in -200..200 {
+            let x = k as f64 * 0.0731;
+            assert!(close(sin(x), x.sin()) || (sin(x) - x.sin()).abs() < 1e-16);
+            let (s, c) = sin_cos(x);
+            assert!((s - x.sin()).abs() < 1e-15 && (c - x.cos()).abs() < 1e-15);
+            assert!(close(exp(x / 10.0), (x / 10.0).exp()));
+            assert!(close(cbrt(x), x.cbrt()));
+            if x > 0.0 {
+                assert!(close(pow(x, 0.6), x.powf(0.6)) && close(ln(x), x.ln()));
+            }
+        }
+        for n in 0..12 {
+            assert!(close(powi(1.37, n), 1.37f64.powi(n as i32)));
+        }
+        assert_eq!(powi(-2.0, 3), -8.0);
     }
 
     #[test]

@@ -4,6 +4,7 @@
 //! reconstructed in `shared/spec/EQUATIONS.md` ("Plant (eq. 1)"). Angle convention: θ2 = 0 upper
 //! arm horizontal, θ3 = 0 forearm perpendicular to the upper arm. θ1 does not enter.
 
+use crate::math::sin_cos;
 use crate::NJ;
 use nalgebra::{Matrix3, Vector3};
 
@@ -54,8 +55,8 @@ pub struct Trig {
 impl Trig {
     #[inline]
     pub fn new(q: &[f64; NJ]) -> Self {
-        let (s2, c2) = q[1].sin_cos();
-        let (s3, c3) = q[2].sin_cos();
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
         let s23 = s2 * c3 + c2 * s3;
         let c23 = c2 * c3 - s2 * s3;
         let s223 = s2 * c23 + c2 * s23;
@@ -100,14 +101,106 @@ impl Puma560 {
         p
     }
 
-    #[inline(always)]
-    fn ii(&self, n: usize) -> f64 {
-        self.i[n - 1]
+    /// The constants grouped as the formulas use them (computed once per simulation).
+    pub fn coeffs(&self) -> ModelCoeffs {
+        let i = |n: usize| self.i[n - 1];
+        let p3 = i(5) + i(16);
+        ModelCoeffs {
+            k11: self.im[0] + i(1),
+            i3: i(3),
+            p1: i(7) + i(21) + 2.0 * i(15),
+            p2: i(10) + 2.0 * i(22),
+            i11: i(11),
+            p3,
+            i12: i(12),
+            i4: i(4),
+            p4: i(8) - i(18),
+            i9: i(9),
+            i13: i(13),
+            k22: self.im[1] + i(2) + i(6) + 2.0 * i(15),
+            k23: i(6) + 2.0 * i(15),
+            a33: self.im[2] + i(6) + 2.0 * i(15),
+            g1: self.g[0],
+            g3: self.g[2],
+            g4: self.g[3],
+            g25: self.g[1] + self.g[4],
+        }
     }
 
     /// Inertia matrix M(θ) (symmetric positive definite).
     pub fn mass_matrix(&self, t: &Trig) -> Matrix3<f64> {
-        let i = |n| self.ii(n);
+        self.coeffs().mass_matrix(t)
+    }
+
+    /// Coriolis and centrifugal torques h = Q(θ,θ̇)θ̇.
+    pub fn coriolis(&self, t: &Trig, dq: &[f64; NJ]) -> Vector3<f64> {
+        self.coeffs().coriolis(t, dq)
+    }
+
+    /// Gravity torques G(θ).
+    pub fn gravity(&self, t: &Trig) -> Vector3<f64> {
+        self.coeffs().gravity(t)
+    }
+
+    /// Potential energy V(θ) with ∂V/∂θ = G(θ) (used to check energy conservation).
+    pub fn potential(&self, q: &[f64; NJ]) -> f64 {
+        let [g1, g2, g3, g4, g5] = self.g;
+        let (s2, c2) = sin_cos(q[1]);
+        let (s23, c23) = sin_cos(q[1] + q[2]);
+        g1 * s2 - g3 * c2 - (g2 + g5) * c23 + g4 * s23
+    }
+
+    /// M, h and G at (θ, θ̇).
+    pub fn dynamics(&self, q: &[f64; NJ], dq: &[f64; NJ]) -> Dynamics {
+        let t = Trig::new(q);
+        Dynamics {
+            m: self.mass_matrix(&t),
+            h: self.coriolis(&t, dq),
+            g: self.gravity(&t),
+        }
+    }
+}
+
+/// The AKB constants grouped by the trigonometric product they multiply, so that each term of
+/// EQUATIONS.md's M, h and G costs one multiply. Regrouping only reorders the arithmetic: the
+/// values agree with the literal formulas to rounding (`reference/dynamics.json` to 1e-9).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelCoeffs {
+    /// Im1 + I1
+    k11: f64,
+    i3: f64,
+    /// I7 + I21 + 2 I15 (the S23² and S23C23 terms)
+    p1: f64,
+    /// I10 + 2 I22
+    p2: f64,
+    i11: f64,
+    /// I5 + I16
+    p3: f64,
+    i12: f64,
+    i4: f64,
+    /// I8 − I18
+    p4: f64,
+    i9: f64,
+    i13: f64,
+    /// Im2 + I2 + I6 + 2 I15
+    k22: f64,
+    /// I6 + 2 I15
+    k23: f64,
+    /// Im3 + I6 + 2 I15
+    a33: f64,
+    g1: f64,
+    g3: f64,
+    g4: f64,
+    /// g2 + g5 (both multiply S23)
+    g25: f64,
+}
+
+impl ModelCoeffs {
+    /// M(θ) (eq. 1; EQUATIONS.md "Inertia matrix"):
+    /// a11 = Im1 + I1 + I3 C2² + (I7 + I21 + 2I15) S23² + (I10 + 2I22) S23C23 + I11 S2C2
+    ///       + 2(I5 + I16) C2S23 + 2 I12 C2C23, and so on.
+    #[inline]
+    pub fn mass_matrix(&self, t: &Trig) -> Matrix3<f64> {
         let Trig {
             s2,
             c2,
@@ -117,30 +210,22 @@ impl Puma560 {
             c23,
             ..
         } = *t;
-        let a11 = self.im[0]
-            + i(1)
-            + i(3) * c2 * c2
-            + i(7) * s23 * s23
-            + i(10) * s23 * c23
-            + i(11) * s2 * c2
-            + i(21) * s23 * s23
-            + 2.0
-                * (i(5) * c2 * s23
-                    + i(12) * c2 * c23
-                    + i(15) * s23 * s23
-                    + i(16) * c2 * s23
-                    + i(22) * s23 * c23);
-        let a12 = i(4) * s2 + i(8) * c23 + i(9) * c2 + i(13) * s23 - i(18) * c23;
-        let a13 = i(8) * c23 + i(13) * s23 - i(18) * c23;
-        let a22 = self.im[1] + i(2) + i(6) + 2.0 * (i(5) * s3 + i(12) * c3 + i(15) + i(16) * s3);
-        let a23 = i(5) * s3 + i(6) + i(12) * c3 + i(16) * s3 + 2.0 * i(15);
-        let a33 = self.im[2] + i(6) + 2.0 * i(15);
-        Matrix3::new(a11, a12, a13, a12, a22, a23, a13, a23, a33)
+        let a11 = self.k11
+            + self.i3 * c2 * c2
+            + self.p1 * s23 * s23
+            + self.p2 * s23 * c23
+            + self.i11 * s2 * c2
+            + 2.0 * (self.p3 * c2 * s23 + self.i12 * c2 * c23);
+        let a13 = self.p4 * c23 + self.i13 * s23;
+        let a12 = self.i4 * s2 + self.i9 * c2 + a13;
+        let a23 = self.k23 + self.p3 * s3 + self.i12 * c3;
+        let a22 = self.k22 + 2.0 * (self.p3 * s3 + self.i12 * c3);
+        Matrix3::new(a11, a12, a13, a12, a22, a23, a13, a23, self.a33)
     }
 
-    /// Coriolis and centrifugal torques h = Q(θ,θ̇)θ̇ (the b and c terms of EQUATIONS.md).
+    /// h = Q(θ,θ̇)θ̇ (EQUATIONS.md "Coriolis and centrifugal terms", regrouped).
+    #[inline]
     pub fn coriolis(&self, t: &Trig, dq: &[f64; NJ]) -> Vector3<f64> {
-        let i = |n| self.ii(n);
         let Trig {
             s2,
             c2,
@@ -152,24 +237,15 @@ impl Puma560 {
             c223,
         } = *t;
         let one_m_2s23sq = 1.0 - 2.0 * s23 * s23;
-        let b112 = 2.0
-            * (-i(3) * s2 * c2 + i(5) * c223 + i(7) * s23 * c23 - i(12) * s223
-                + 2.0 * i(15) * s23 * c23
-                + i(16) * c223
-                + i(21) * s23 * c23
-                + i(22) * one_m_2s23sq)
-            + i(10) * one_m_2s23sq
-            + i(11) * (1.0 - 2.0 * s2 * s2);
-        let b113 = 2.0
-            * (i(5) * c2 * c23 + i(7) * s23 * c23 - i(12) * c2 * s23
-                + 2.0 * i(15) * s23 * c23
-                + i(16) * c2 * c23
-                + i(21) * s23 * c23
-                + i(22) * one_m_2s23sq)
-            + i(10) * one_m_2s23sq;
-        let b123 = 2.0 * (-i(8) * s23 + i(13) * c23 + i(18) * s23);
-        let b223 = 2.0 * (i(5) * c3 - i(12) * s3 + i(16) * c3);
-        let c12 = i(4) * c2 - i(8) * s23 - i(9) * s2 + i(13) * c23 + i(18) * s23;
+        let s23c23 = s23 * c23;
+        let common = 2.0 * self.p1 * s23c23 + self.p2 * one_m_2s23sq;
+        let b112 = 2.0 * (-self.i3 * s2 * c2 + self.p3 * c223 - self.i12 * s223)
+            + common
+            + self.i11 * (1.0 - 2.0 * s2 * s2);
+        let b113 = 2.0 * (self.p3 * c2 * c23 - self.i12 * c2 * s23) + common;
+        let b123 = 2.0 * (self.i13 * c23 - self.p4 * s23);
+        let b223 = 2.0 * (self.p3 * c3 - self.i12 * s3);
+        let c12 = self.i4 * c2 - self.i9 * s2 + self.i13 * c23 - self.p4 * s23;
         let c13 = 0.5 * b123;
         let c21 = -0.5 * b112;
         let c23c = 0.5 * b223;
@@ -183,32 +259,11 @@ impl Puma560 {
         )
     }
 
-    /// Gravity torques G(θ).
+    /// G(θ) = (0, g1 C2 + g2 S23 + g3 S2 + g4 C23 + g5 S23, g2 S23 + g4 C23 + g5 S23).
+    #[inline]
     pub fn gravity(&self, t: &Trig) -> Vector3<f64> {
-        let [g1, g2, g3, g4, g5] = self.g;
-        let Trig {
-            s2, c2, s23, c23, ..
-        } = *t;
-        let g3j = g2 * s23 + g4 * c23 + g5 * s23;
-        Vector3::new(0.0, g1 * c2 + g3 * s2 + g3j, g3j)
-    }
-
-    /// Potential energy V(θ) with ∂V/∂θ = G(θ) (used to check energy conservation).
-    pub fn potential(&self, q: &[f64; NJ]) -> f64 {
-        let [g1, g2, g3, g4, g5] = self.g;
-        let (s2, c2) = q[1].sin_cos();
-        let (s23, c23) = (q[1] + q[2]).sin_cos();
-        g1 * s2 - g3 * c2 - (g2 + g5) * c23 + g4 * s23
-    }
-
-    /// M, h and G at (θ, θ̇).
-    pub fn dynamics(&self, q: &[f64; NJ], dq: &[f64; NJ]) -> Dynamics {
-        let t = Trig::new(q);
-        Dynamics {
-            m: self.mass_matrix(&t),
-            h: self.coriolis(&t, dq),
-            g: self.gravity(&t),
-        }
+        let g3j = self.g25 * t.s23 + self.g4 * t.c23;
+        Vector3::new(0.0, self.g1 * t.c2 + self.g3 * t.s2 + g3j, g3j)
     }
 }
 

@@ -2,7 +2,7 @@
 //! Table 1: l = 5, q = 3, ϖ = 2, ξ = 0.01, Σ = 20.
 
 use crate::controller::{Command, Controller, ControllerId};
-use crate::math::sgn;
+use crate::math::{cbrt, pow, powi, sgn};
 use crate::params::{check, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
@@ -101,8 +101,8 @@ impl NftsmcGains {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Nftsmc {
     pub gains: NftsmcGains,
-    l: [i32; NJ],
-    q: [i32; NJ],
+    l: [u32; NJ],
+    q: [u32; NJ],
 }
 
 impl Nftsmc {
@@ -110,8 +110,8 @@ impl Nftsmc {
     pub fn new(gains: NftsmcGains) -> Self {
         Nftsmc {
             gains,
-            l: gains.l.map(|x| x as i32),
-            q: gains.q.map(|x| x as i32),
+            l: gains.l.map(|x| x as u32),
+            q: gains.q.map(|x| x as u32),
         }
     }
 }
@@ -131,18 +131,18 @@ impl Controller for Nftsmc {
             let (l, q) = (self.l[i], self.q[i]);
             let a = de[i].abs();
             let r = if q == 3 {
-                a.cbrt()
+                cbrt(a)
             } else if q == 1 {
                 a
             } else {
-                a.powf(1.0 / q as f64)
+                pow(a, 1.0 / q as f64)
             };
             let sd = sgn(de[i]);
             // s = e + ϖ⁻¹ sig(ė)^{l/q}
-            let s = e[i] + sd * r.powi(l) / g.varpi[i];
+            let s = e[i] + sd * powi(r, l) / g.varpi[i];
             // w = θ̈d − ϖ (q/l) sig(ė)^{2−l/q} − (Σ+ξ) sgn(s)
             out.w[i] = ddqd[i]
-                - g.varpi[i] * (q as f64 / l as f64) * sd * r.powi(2 * q - l)
+                - g.varpi[i] * (q as f64 / l as f64) * sd * powi(r, 2 * q - l)
                 - (g.sigma[i] + g.xi[i]) * sgn(s);
             out.s[i] = s;
         }

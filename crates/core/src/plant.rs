@@ -82,6 +82,6 @@ impl Default for PlantError {
 #[inline]
 pub fn friction_and_disturbance(f: &Friction, d: &Disturbance, dq: &[f64; NJ]) -> Vector3<f64> {
     Vector3::from_fn(|i, _| {
-        f.viscous[i] * dq[i] + f.coulomb[i] * sgn(dq[i]) + d.amplitude[i] * dq[i].sin()
+        f.viscous[i] * dq[i] + f.coulomb[i] * sgn(dq[i]) + d.amplitude[i] * crate::math::sin(dq[i])
     })
 }

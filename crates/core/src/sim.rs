@@ -4,7 +4,7 @@
 use crate::controller::{AnyController, Controller, ControllerId};
 use crate::ftsmc::Ftsmc;
 use crate::integrator::Integrator;
-use crate::model::{solve_sym3, Puma560, Trig};
+use crate::model::{solve_sym3, ModelCoeffs, Puma560, Trig};
 use crate::nftsmc::Nftsmc;
 use crate::params::ParamError;
 use crate::plant::{friction_and_disturbance, Disturbance, Friction};
@@ -37,7 +37,7 @@ struct Aux {
 pub struct ClosedLoop {
     pub controller: AnyController,
     /// The controllers' nominal model M̂, Q̂, Ĝ.
-    pub model: Puma560,
+    pub model: ModelCoeffs,
     /// True plant = nominal × these (EQUATIONS.md: Δu = ΔM θ̈ + ΔQ θ̇ + ΔG + fr + δd).
     pub inertia_scale: f64,
     pub gravity_scale: f64,
@@ -55,7 +55,7 @@ impl ClosedLoop {
         };
         ClosedLoop {
             controller,
-            model: Puma560::nominal(),
+            model: Puma560::nominal().coeffs(),
             inertia_scale: scn.plant.inertia_scale,
             gravity_scale: scn.plant.gravity_scale,
             friction: scn.friction,

@@ -54,7 +54,7 @@ impl Trajectory {
     pub fn phase_at(&self, t: f64) -> Phase {
         let mut p = Phase::default();
         for i in 0..NJ {
-            (p.sin[i], p.cos[i]) = (self.omega[i] * t + self.phase[i]).sin_cos();
+            (p.sin[i], p.cos[i]) = crate::math::sin_cos(self.omega[i] * t + self.phase[i]);
         }
         p
     }
