@@ -15,6 +15,7 @@ smclab — sliding-mode control of a 3-DOF PUMA560 (Doan et al., Appl. Sci. 2020
 USAGE:
     smclab run [--preset NAME] [--scenario FILE.json] [--set KEY=VALUE]... [--controller ID]...
                [--json] [--trace FILE.csv] [--jobs N]
+    smclab link [same options as run]
     smclab table2 [--json]
     smclab presets
     smclab params
@@ -23,16 +24,51 @@ USAGE:
 run       simulate the scenario (default: the paper preset) with each controller and print
           Table 2's E_j = mean |e_j| over [0, t_end] with the other metrics
           --preset NAME        start from a built-in preset (see `smclab presets`)
+          --url LINK           start from a share link or its fragment (as the web tuner's)
           --scenario FILE      apply a JSON scenario file (keys as in `smclab params`)
           --set KEY=VALUE      set one key, e.g. --set ftsmc.alpha=0.75 --set q0=0.1,0,0
           --controller ID      smc, nftsmc or ftsmc; repeat to pick several (default: the scenario's)
           --json               print one JSON object instead of a table
           --trace FILE.csv     write every logged sample of every run as CSV
           --jobs N             run on N threads (default: one per controller)
+link      print the share link of the scenario the options describe
 table2    the paper's Table 2 beside this implementation's, cell by cell
 presets   list the built-in scenarios
 params    list every key with its symbol, unit and meaning
 ";
+
+thread_local! {
+    /// Everything for stdout, written at the end in one go: a closed pipe (`smclab … | head`)
+    /// then ends the output quietly instead of panicking inside `println!`.
+    static OUT: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+}
+
+fn out_push(s: &str) {
+    OUT.with(|o| o.borrow_mut().push_str(s));
+}
+
+macro_rules! outln {
+    () => {
+        out_push("\n")
+    };
+    ($($t:tt)*) => {
+        out_push(&format!("{}\n", format_args!($($t)*)))
+    };
+}
+
+/// Writes the buffered stdout; a broken pipe is not an error worth reporting.
+fn flush_out() -> Result<(), std::io::Error> {
+    use std::io::Write;
+    let text = OUT.with(|o| std::mem::take(&mut *o.borrow_mut()));
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|_| stdout.flush())
+    {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => r,
+    }
+}
 
 /// A failure with its exit code.
 struct Fail {
@@ -53,7 +89,13 @@ fn bad_params(errs: &[ParamError]) -> Fail {
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    match real_main(&args) {
+    let result = real_main(&args).and_then(|()| {
+        flush_out().map_err(|e| Fail {
+            code: 1,
+            msg: format!("writing stdout: {e}"),
+        })
+    });
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
             for line in f.msg.lines() {
@@ -74,10 +116,15 @@ fn real_main(args: &[String]) -> Result<(), Fail> {
     };
     match cmd {
         "run" => cmd_run(rest),
+        "link" => {
+            let a = parse_run_args(rest)?;
+            outln!("{}", smclab_core::share::link(BASE_URL, &a.scenario));
+            Ok(())
+        }
         "table2" => cmd_table2(rest),
         "presets" => {
             for p in presets::all() {
-                println!("{:<14} {}\n{:<14} {}\n", p.name, p.title, "", p.description);
+                outln!("{:<14} {}\n{:<14} {}\n", p.name, p.title, "", p.description);
             }
             Ok(())
         }
@@ -89,20 +136,26 @@ fn real_main(args: &[String]) -> Result<(), Fail> {
                     format!(" [{}]", p.unit)
                 };
                 let def = Scenario::paper().get(p.key).unwrap_or_default();
-                println!(
+                outln!(
                     "{:<22} {:<5}{unit}  (paper: {def})\n{:<22} {}",
-                    p.key, p.symbol, "", p.doc
+                    p.key,
+                    p.symbol,
+                    "",
+                    p.doc
                 );
             }
             Ok(())
         }
         "help" | "--help" | "-h" => {
-            print!("{USAGE}");
+            out_push(USAGE);
             Ok(())
         }
         other => Err(bad(format!("unknown command '{other}'"))),
     }
 }
+
+/// Where `scripts/serve.sh` serves the tuner.
+const BASE_URL: &str = "http://127.0.0.1:8080/";
 
 struct RunArgs {
     scenario: Scenario,
@@ -113,6 +166,7 @@ struct RunArgs {
 
 fn parse_run_args(args: &[String]) -> Result<RunArgs, Fail> {
     let mut preset: Option<String> = None;
+    let mut url: Option<String> = None;
     let mut files = Vec::new();
     let mut sets = Vec::new();
     let mut controllers = Vec::new();
@@ -131,6 +185,7 @@ fn parse_run_args(args: &[String]) -> Result<RunArgs, Fail> {
         };
         match flag {
             "--preset" => preset = Some(value("--preset")?),
+            "--url" => url = Some(value("--url")?),
             "--scenario" => files.push(value("--scenario")?),
             "--set" => sets.push(value("--set")?),
             "--controller" => controllers.push(value("--controller")?),
@@ -148,9 +203,20 @@ fn parse_run_args(args: &[String]) -> Result<RunArgs, Fail> {
             _ => return Err(bad(format!("unknown argument '{a}'"))),
         }
     }
-    let mut scn = match &preset {
-        None => Scenario::paper(),
-        Some(name) => presets::get(name).map(|p| p.scenario()).ok_or_else(|| {
+    let mut scn = match (&preset, &url) {
+        (Some(_), Some(_)) => return Err(bad("--preset and --url both choose the base: give one")),
+        (None, Some(link)) => {
+            let d = smclab_core::share::decode(link);
+            if !d.rejected.is_empty() {
+                return Err(bad(format!(
+                    "--url: the link was not used as given:\n{}",
+                    join_errors(&d.rejected)
+                )));
+            }
+            d.scenario
+        }
+        (None, None) => Scenario::paper(),
+        (Some(name), None) => presets::get(name).map(|p| p.scenario()).ok_or_else(|| {
             bad(format!(
                 "--preset: unknown preset '{name}' (one of: {})",
                 presets::names().join(", ")
@@ -260,9 +326,10 @@ fn cmd_run(args: &[String]) -> Result<(), Fail> {
         }
         let doc = serde_json::json!({
             "scenario": a.scenario,
+            "fragment": smclab_core::share::encode(&a.scenario),
             "results": results,
         });
-        println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
+        outln!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
     } else {
         print_table(&a.scenario, &runs);
     }
@@ -275,7 +342,7 @@ fn fmt_e(x: f64) -> String {
 
 fn print_table(scn: &Scenario, runs: &[Run]) {
     let t_end = scn.steps() as f64 * scn.dt;
-    println!(
+    outln!(
         "preset {} · T = {} s · h = {} s · {} · θ(0) = {}",
         scn.preset,
         fmt_num(t_end),
@@ -283,14 +350,20 @@ fn print_table(scn: &Scenario, runs: &[Run]) {
         scn.integrator.as_str(),
         scn.get("q0").unwrap_or_default()
     );
-    println!();
-    println!(
+    outln!();
+    outln!(
         "{:<18} {:>12} {:>12} {:>12}   {:>12} {:>12} {:>12}",
-        "controller", "E1 [rad]", "E2 [rad]", "E3 [rad]", "ss max|e1|", "ss max|e2|", "ss max|e3|"
+        "controller",
+        "E1 [rad]",
+        "E2 [rad]",
+        "E3 [rad]",
+        "ss max|e1|",
+        "ss max|e2|",
+        "ss max|e3|"
     );
     for r in runs {
         let Some(s) = Summary::of(r) else { continue };
-        println!(
+        outln!(
             "{:<18} {:>12} {:>12} {:>12}   {:>12} {:>12} {:>12}",
             r.controller.label(),
             fmt_e(s.mean_abs_error[0]),
@@ -301,10 +374,12 @@ fn print_table(scn: &Scenario, runs: &[Run]) {
             fmt_e(s.steady_max_abs_error[2]),
         );
     }
-    println!();
-    println!(
+    outln!();
+    outln!(
         "{:<18} {:>38}   {:>38}",
-        "controller", "torque total variation τ1 τ2 τ3 [N·m]", "peak |τ| [N·m]"
+        "controller",
+        "torque total variation τ1 τ2 τ3 [N·m]",
+        "peak |τ| [N·m]"
     );
     for r in runs {
         let Some(s) = Summary::of(r) else { continue };
@@ -313,9 +388,9 @@ fn print_table(scn: &Scenario, runs: &[Run]) {
             .map(|x| format!("{x:.4e}"))
             .join(" ");
         let pk = s.peak_torque.map(|x| format!("{x:.2}")).join(" ");
-        println!("{:<18} {:>38}   {:>38}", r.controller.label(), tv, pk);
+        outln!("{:<18} {:>38}   {:>38}", r.controller.label(), tv, pk);
     }
-    println!();
+    outln!();
     for r in runs {
         let Some(s) = Summary::of(r) else { continue };
         let settle = s
@@ -326,13 +401,13 @@ fn print_table(scn: &Scenario, runs: &[Run]) {
             Some((t, why)) => format!("DIVERGED at t = {t:.3} s: {why}"),
             None => "finished".into(),
         };
-        println!(
+        outln!(
             "{:<18} |e| < {} rad from: {settle}; {status}",
             r.controller.label(),
             fmt_num(s.settle_tol)
         );
     }
-    println!(
+    outln!(
         "\nsteady state (ss) = [{}, {}] s",
         fmt_num(metrics_ss(t_end)),
         fmt_num(t_end)
@@ -389,13 +464,23 @@ fn cmd_table2(args: &[String]) -> Result<(), Fail> {
             "fitted_q0": paper::FITTED_Q0,
             "fitted_max_relative_difference": max_rel(&fitted_runs),
         });
-        println!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
+        outln!("{}", serde_json::to_string_pretty(&doc).unwrap_or_default());
         return Ok(());
     }
-    println!("Table 2: E_j = mean |e_j| (rad) over the logged samples of [0, T]; paper preset, θ(0) = 0\n");
-    println!(
+    outln!("Table 2: E_j = mean |e_j| (rad) over the logged samples of [0, T]; paper preset, θ(0) = 0\n");
+    outln!(
         "{:<8} {:>4}  {:>8} {:>8} {:>7}  {:>8} {:>8} {:>7}  {:>8} {:>8} {:>7}",
-        "", "T", "E1 paper", "E1 here", "Δ", "E2 paper", "E2 here", "Δ", "E3 paper", "E3 here", "Δ"
+        "",
+        "T",
+        "E1 paper",
+        "E1 here",
+        "Δ",
+        "E2 paper",
+        "E2 here",
+        "Δ",
+        "E3 paper",
+        "E3 here",
+        "Δ"
     );
     for r in &runs {
         for h in [10u32, 30] {
@@ -410,11 +495,11 @@ fn cmd_table2(args: &[String]) -> Result<(), Fail> {
                     100.0 * (o[j] - p[j]) / p[j]
                 ));
             }
-            println!("{line}");
+            outln!("{line}");
         }
     }
     let q = paper::FITTED_Q0;
-    println!(
+    outln!(
         "\nThe paper does not state θ(0): 0 is used, and every cell is {:.0}–{:.0} % above the paper's with its ordering \
 FTSMC < NFTSMC < SMC; θ(0) = ({}, {}, {}) rad, fitted to the SMC row, brings the largest difference down to {:.1} %.",
         100.0 * min_rel(&runs, &e),

@@ -218,3 +218,47 @@ fn a_diverging_run_is_reported_not_a_crash() {
     assert_eq!(doc["results"]["smc"]["diverged"], true);
     assert!(doc["results"]["smc"]["diverged_at"].as_f64().unwrap() > 0.0);
 }
+
+#[test]
+fn url_and_link_use_the_share_codec() {
+    let o = smclab(&[
+        "link",
+        "--set",
+        "ftsmc.alpha=0.75",
+        "--set",
+        "q0=0.2,-0.3,0.1",
+    ]);
+    assert!(o.status.success());
+    let link = stdout(&o).trim().to_string();
+    assert_eq!(
+        link,
+        "http://127.0.0.1:8080/#v=1&preset=paper&q0=0.2,-0.3,0.1&ftsmc.alpha=0.75"
+    );
+    let a = smclab(&["run", "--url", &link, "--set", "t_end=1", "--json"]);
+    let b = smclab(&[
+        "run",
+        "--set",
+        "ftsmc.alpha=0.75",
+        "--set",
+        "q0=0.2,-0.3,0.1",
+        "--set",
+        "t_end=1",
+        "--json",
+    ]);
+    assert!(a.status.success() && b.status.success(), "{}", stderr(&a));
+    let (a, b): (serde_json::Value, serde_json::Value) = (
+        serde_json::from_str(&stdout(&a)).unwrap(),
+        serde_json::from_str(&stdout(&b)).unwrap(),
+    );
+    assert_eq!(a["results"], b["results"]);
+    assert_eq!(
+        a["fragment"],
+        "v=1&preset=paper&t_end=1&q0=0.2,-0.3,0.1&ftsmc.alpha=0.75"
+    );
+    expect_bad(&["run", "--url", "#v=1&ftsmc.alpha=banana"], "ftsmc.alpha");
+    expect_bad(&["run", "--url", "#v=1&bogus=1"], "bogus");
+    expect_bad(
+        &["run", "--url", "#x", "--preset", "paper"],
+        "--preset and --url",
+    );
+}

@@ -22,6 +22,7 @@ pub mod plant;
 pub mod presets;
 pub mod run;
 pub mod scenario;
+pub mod share;
 pub mod sim;
 pub mod smc;
 pub mod trajectory;

@@ -7,7 +7,37 @@ use serde::Deserialize;
 use std::sync::OnceLock;
 
 /// The preset files, in display order. `paper` must come first.
-const FILES: &[(&str, &str)] = &[("paper", include_str!("../../../assets/presets/paper.json"))];
+const FILES: &[(&str, &str)] = &[
+    ("paper", include_str!("../../../assets/presets/paper.json")),
+    (
+        "chattering",
+        include_str!("../../../assets/presets/chattering.json"),
+    ),
+    (
+        "large-initial-error",
+        include_str!("../../../assets/presets/large-initial-error.json"),
+    ),
+    (
+        "inertia-error-30",
+        include_str!("../../../assets/presets/inertia-error-30.json"),
+    ),
+    (
+        "fast-trajectory",
+        include_str!("../../../assets/presets/fast-trajectory.json"),
+    ),
+    (
+        "alpha-below-half",
+        include_str!("../../../assets/presets/alpha-below-half.json"),
+    ),
+    (
+        "alpha-near-one",
+        include_str!("../../../assets/presets/alpha-near-one.json"),
+    ),
+    (
+        "eq23-violated",
+        include_str!("../../../assets/presets/eq23-violated.json"),
+    ),
+];
 
 /// A built-in scenario.
 #[derive(Clone, Debug)]
