@@ -4,8 +4,9 @@
 pub type Mat4 = [[f32; 4]; 4];
 
 /// Default point the camera looks at (m, world frame: z up, origin on the floor below the
-/// shoulder): roughly the middle of the arm at q = 0.
-pub const DEFAULT_TARGET: [f32; 3] = [0.15, 0.1, 0.58];
+/// shoulder): the middle of the space the arm can reach above the floor (shoulder 0.67 m,
+/// reach 0.86 m).
+pub const DEFAULT_TARGET: [f32; 3] = [0.0, 0.05, 0.72];
 /// Default azimuth (rad): the camera sits on the −y side, slightly towards +x, so that the upper
 /// arm (along +x at q = 0) points to the right of the screen.
 pub const DEFAULT_YAW: f32 = -1.25;
@@ -14,7 +15,7 @@ pub const DEFAULT_PITCH: f32 = 0.3;
 /// Default vertical field of view (rad).
 pub const DEFAULT_FOV_Y: f32 = 0.70;
 /// Radius (m) of the sphere around the target that the default camera keeps in view.
-pub const FRAME_RADIUS: f32 = 0.78;
+pub const FRAME_RADIUS: f32 = 0.92;
 
 /// An orbit camera. `zoom` multiplies the distance that fits [`FRAME_RADIUS`] into the
 /// viewport, so the default view frames the arm at any aspect ratio (a phone's portrait too).
@@ -241,12 +242,15 @@ mod tests {
 
     #[test]
     fn default_view_frames_the_arm_at_any_aspect() {
-        // Floor under the shoulder, shoulder, the wrist at q = 0 and the reach: all on screen.
+        // Floor under the shoulder, shoulder, the wrist at q = 0, the horizontal reach, and the
+        // arm stretched straight up (1.53 m, 1.6 m with the flange): all on screen.
         let pts = [
             [0.0, 0.0, 0.0],
             [0.0, 0.0, 0.67],
             [0.41, 0.15, 1.16],
             [0.86, 0.15, 0.67],
+            [0.0, 0.15, 1.6],
+            [-0.86, -0.15, 0.67],
         ];
         for aspect in [0.45, 1.0, 2.5] {
             let m = Camera::default().view_proj(aspect);
