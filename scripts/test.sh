@@ -26,4 +26,7 @@ CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
 CHROMEDRIVER=/usr/bin/chromedriver \
   cargo test --locked --target wasm32-unknown-unknown -p smclab-core
 
+step "web app: trunk build --release, browser end-to-end tests (WebGPU and WebGL2)"
+./scripts/test-web.sh
+
 step "all tests passed"
