@@ -170,9 +170,9 @@ impl Style {
 static NEXT_VIEW_ID: AtomicU64 = AtomicU64::new(1);
 
 /// The interactive 3D view. Create once with the app's [`egui_wgpu::RenderState`], then call
-/// [`Arm3dView::ui`] every frame. Drag (primary) to orbit, drag with the secondary or middle
-/// button to pan, wheel or pinch (egui's `zoom_delta`) to zoom, double-click or the
-/// "Reset view" button to reset the camera.
+/// [`Arm3dView::ui`] every frame. Drag (primary, or one finger) to orbit; drag with the
+/// secondary or middle button, shift-drag or two fingers to pan; wheel, ctrl-wheel or pinch
+/// (egui's `zoom_delta`) to zoom; double-click or the "Reset view" button to reset the camera.
 pub struct Arm3dView {
     /// The camera; [`Camera::reset`] restores the default framing.
     pub camera: Camera,
