@@ -37,10 +37,46 @@ pub fn pow(x: f64, y: f64) -> f64 {
     libm::pow(x, y)
 }
 
-/// ∛x
+/// ∛x, FreeBSD/musl's classic algorithm (error < 0.667 ulp): a bit-level first guess, a
+/// polynomial refinement to ~23 bits and one Newton step, in plain arithmetic (`libm`'s
+/// correctly rounded cbrt costs about four times as much and NFTSMC takes one per joint and
+/// stage).
 #[inline]
 pub fn cbrt(x: f64) -> f64 {
-    libm::cbrt(x)
+    const B1: u32 = 715_094_163; // (1023 − 1023/3 − 0.03306235651)·2²⁰
+    const B2: u32 = 696_219_795; // (1023 − 1023/3 − 54/3 − 0.03306235651)·2²⁰
+    const P0: f64 = 1.875_951_824_271_770_096_43;
+    const P1: f64 = -1.884_979_795_433_771_698_75;
+    const P2: f64 = 1.621_429_720_105_354_466_14;
+    const P3: f64 = -0.758_397_934_778_766_047_437;
+    const P4: f64 = 0.145_996_192_886_612_446_982;
+    let mut ui = x.to_bits();
+    let mut hx = ((ui >> 32) as u32) & 0x7fff_ffff;
+    if hx >= 0x7ff0_0000 {
+        return x + x; // NaN, ±∞
+    }
+    if hx < 0x0010_0000 {
+        // zero or subnormal: scale by 2⁵⁴
+        ui = (x * f64::from_bits(0x4350_0000_0000_0000)).to_bits();
+        hx = ((ui >> 32) as u32) & 0x7fff_ffff;
+        if hx == 0 {
+            return x;
+        }
+        hx = hx / 3 + B2;
+    } else {
+        hx = hx / 3 + B1;
+    }
+    ui &= 1u64 << 63;
+    ui |= (hx as u64) << 32;
+    let mut t = f64::from_bits(ui);
+    let r = (t * t) * (t / x);
+    t *= (P0 + r * (P1 + r * P2)) + ((r * r) * r) * (P3 + r * P4);
+    t = f64::from_bits((t.to_bits().wrapping_add(0x8000_0000)) & 0xffff_ffff_c000_0000);
+    let s = t * t;
+    let r = x / s;
+    let w = t + t;
+    let r = (r - t) / (w + r);
+    t + t * r
 }
 
 /// xⁿ for a non-negative integer n, by repeated squaring written out here (so it is the same
@@ -138,6 +174,20 @@ mod tests {
                 assert!(close(pow(x, 0.6), x.powf(0.6)) && close(ln(x), x.ln()));
             }
         }
+        let mut x = 1e-310;
+        while x < 1e300 {
+            for v in [x, -x, x * 1.7, x * 2.9] {
+                let (a, b) = (cbrt(v), libm::cbrt(v));
+                assert!(
+                    (a - b).abs() <= f64::EPSILON * b.abs(),
+                    "cbrt({v}) = {a}, want {b}"
+                );
+            }
+            x *= 3.3;
+        }
+        assert_eq!(cbrt(0.0), 0.0);
+        assert_eq!(cbrt(-8.0), -2.0);
+        assert!(cbrt(f64::NAN).is_nan() && cbrt(f64::INFINITY) == f64::INFINITY);
         for n in 0..12 {
             assert!(close(powi(1.37, n), 1.37f64.powi(n as i32)));
         }

@@ -64,37 +64,50 @@ impl ClosedLoop {
         }
     }
 
-    /// ẏ = f(t, y) for the desired values at t, plus what gets logged.
+    /// ẏ = f(t, y) for the desired values at t, plus what gets logged (τ only when `log`).
     #[inline]
-    fn eval(&self, des: &Desired, y: &State) -> (State, Aux) {
+    fn eval(&self, des: &Desired, y: &State, log: bool) -> (State, Aux) {
         let q = [y[0], y[1], y[2]];
         let dq = [y[3], y[4], y[5]];
         let z = [y[6], y[7], y[8]];
         let e: [f64; NJ] = std::array::from_fn(|i| q[i] - des.q[i]);
         let de: [f64; NJ] = std::array::from_fn(|i| dq[i] - des.dq[i]);
         let cmd = self.controller.command(&e, &de, &des.ddq, &z);
+        let w = Vector3::from(cmd.w);
         // Nominal model, shared by the control law and the true plant.
         let trig = Trig::new(&q);
         let m = self.model.mass_matrix(&trig);
-        let h = self.model.coriolis(&trig, &dq);
-        let g = self.model.gravity(&trig);
-        // τ = M̂ w + Q̂θ̇ + Ĝ  (every law of the paper has this form)
-        let mw = m * Vector3::from(cmd.w);
-        let tau = mw + h + g;
-        // True plant (eq. 1) with M = k_I M̂, h = k_I ĥ, G = k_G Ĝ:
-        //   θ̈ = M⁻¹ (τ − h − G − fr − δd) = M̂⁻¹ (M̂w + (1 − k_I) ĥ + (1 − k_G) Ĝ − fr − δd) / k_I
+        // True plant (eq. 1) with M = k_I M̂, h = k_I ĥ, G = k_G Ĝ and τ = M̂w + ĥ + Ĝ:
+        //   θ̈ = M⁻¹ (τ − h − G − fr − δd) = (w + M̂⁻¹ ((1 − k_I) ĥ + (1 − k_G) Ĝ − fr − δd)) / k_I
+        // so without model error the intermediate stages need neither ĥ nor Ĝ.
         let fd = friction_and_disturbance(&self.friction, &self.disturbance, &dq);
-        let rhs = mw + (1.0 - self.inertia_scale) * h + (1.0 - self.gravity_scale) * g - fd;
-        let ddq = solve_sym3(&m, &rhs) / self.inertia_scale;
+        let exact_model = self.inertia_scale == 1.0 && self.gravity_scale == 1.0;
+        let (h, g) = if log || !exact_model {
+            (self.model.coriolis(&trig, &dq), self.model.gravity(&trig))
+        } else {
+            (Vector3::zeros(), Vector3::zeros())
+        };
+        let r = if exact_model {
+            -fd
+        } else {
+            (1.0 - self.inertia_scale) * h + (1.0 - self.gravity_scale) * g - fd
+        };
+        let ddq = (w + solve_sym3(&m, &r)) / self.inertia_scale;
         let dy = [
             dq[0], dq[1], dq[2], ddq[0], ddq[1], ddq[2], cmd.dz[0], cmd.dz[1], cmd.dz[2],
         ];
+        // τ = M̂ w + Q̂θ̇ + Ĝ  (every law of the paper has this form)
+        let tau = if log {
+            (m * w + h + g).into()
+        } else {
+            [0.0; NJ]
+        };
         (
             dy,
             Aux {
                 qd: des.q,
                 dqd: des.dq,
-                tau: tau.into(),
+                tau,
                 s: cmd.s,
             },
         )
@@ -102,7 +115,7 @@ impl ClosedLoop {
 
     /// ẏ = f(t, y).
     pub fn derivative(&self, t: f64, y: &State) -> State {
-        self.eval(&self.traj.at(t), y).0
+        self.eval(&self.traj.at(t), y, false).0
     }
 }
 
@@ -171,6 +184,7 @@ impl Simulator {
                 cl.eval(
                     &cl.traj.from_phase(&rot.advance(&cl.traj, &base, t, h, c)),
                     y,
+                    false,
                 )
                 .0
             };
@@ -228,7 +242,7 @@ fn log_sample(
     k1: &mut State,
     r: &mut Run,
 ) -> bool {
-    let (dy, aux) = cl.eval(&cl.traj.from_phase(phase), y);
+    let (dy, aux) = cl.eval(&cl.traj.from_phase(phase), y, true);
     if !aux.tau.iter().chain(&dy).all(|x| x.is_finite()) {
         r.status = RunStatus::Diverged {
             t,
