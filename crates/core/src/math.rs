@@ -42,6 +42,7 @@ pub fn pow(x: f64, y: f64) -> f64 {
 /// correctly rounded cbrt costs about four times as much and NFTSMC takes one per joint and
 /// stage).
 #[inline]
+#[allow(clippy::excessive_precision)] // the reference implementation's digits
 pub fn cbrt(x: f64) -> f64 {
     const B1: u32 = 715_094_163; // (1023 − 1023/3 − 0.03306235651)·2²⁰
     const B2: u32 = 696_219_795; // (1023 − 1023/3 − 54/3 − 0.03306235651)·2²⁰
