@@ -34,6 +34,16 @@ before(async () => {
 
 after(() => server?.close());
 
+/** Moves the mouse out of the way (no tooltips over the next target), lets a few frames
+ *  render so widget rectangles are current, and returns the hook. */
+async function settled(page) {
+  await page.mouse.move(640, 715);
+  await page.waitForTimeout(250);
+  await page.mouse.move(641, 715);
+  await page.waitForTimeout(250);
+  return hook(page);
+}
+
 async function shot(page, name) {
   const file = path.join(OUT, `${name}.png`);
   const buf = await page.screenshot({ path: file });
@@ -113,8 +123,7 @@ for (const mode of modes) {
       let h = await hook(page);
       const before = h.controllers;
       // Type a new Σ1 into the FTSMC entry.
-      await page.mouse.move(640, 700); // away from any tooltip
-      await page.waitForTimeout(200);
+      h = await settled(page);
       const field = centre(h, "text:ftsmc.sigma1");
       await page.mouse.click(field.x, field.y);
       await page.keyboard.press("Control+A");
@@ -129,8 +138,7 @@ for (const mode of modes) {
       await shot(page, `${mode}-after-edit`);
 
       // An invalid value is reported by name and the last valid runs stay.
-      await page.mouse.move(640, 700);
-      await page.waitForTimeout(200);
+      h = await settled(page);
       const alpha = centre(h, "text:ftsmc.alpha");
       await page.mouse.click(alpha.x, alpha.y);
       await page.keyboard.press("Control+A");
@@ -144,16 +152,15 @@ for (const mode of modes) {
       await shot(page, `${mode}-invalid-alpha`);
 
       // Reset FTSMC: back to the paper's gains (and its paper E_j).
-      await page.mouse.move(640, 700);
-      await page.waitForTimeout(200);
-      const reset = centre(h2, "reset:ftsmc");
+      const h3 = await settled(page);
+      const reset = centre(h3, "reset:ftsmc");
       await page.mouse.click(reset.x, reset.y);
       h = await waitHook(page, (h) => h.errors.length === 0 && !h.busy && h.scenario_diff.length === 0, "the reset");
       for (let j = 0; j < 3; j++) assert.ok(Math.abs(h.controllers.ftsmc.e[j] - before.ftsmc.e[j]) < 1e-12);
     });
 
     test("dragging a slider changes a displayed metric", async () => {
-      let h = await hook(page);
+      let h = await settled(page);
       const v0 = h.controllers.ftsmc.version;
       const e0 = h.controllers.ftsmc.e;
       const s = centre(h, "slider:ftsmc.mu1");
@@ -194,7 +201,7 @@ for (const mode of modes) {
     });
 
     test("phone width, light theme and presentation mode render without errors", async () => {
-      let h = await hook(page);
+      let h = await settled(page);
       const theme = centre(h, "theme");
       await page.mouse.click(theme.x, theme.y);
       h = await waitHook(page, (h) => h.theme === "light", "light theme");
@@ -204,7 +211,7 @@ for (const mode of modes) {
       h = await waitHook(page, (h) => h.presentation, "presentation mode");
       await page.waitForTimeout(300);
       await shot(page, `${mode}-presentation`);
-      h = await hook(page);
+      h = await settled(page);
       const pres2 = centre(h, "presentation");
       await page.mouse.click(pres2.x, pres2.y);
       await waitHook(page, (h) => !h.presentation, "presentation off");

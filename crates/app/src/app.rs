@@ -118,19 +118,22 @@ impl TunerApp {
             return;
         }
         let t_end = self.runs.scenario.t_end;
-        let (space, left, right, sleft, sright) = ui.input_mut(|i| {
+        // Shift first: a plain-key match ignores extra Shift. Counts, since several presses can
+        // arrive within one frame.
+        let (space, sleft, sright, left, right, home, end) = ui.input_mut(|i| {
             (
-                i.consume_key(Modifiers::NONE, Key::Space),
-                i.consume_key(Modifiers::NONE, Key::ArrowLeft),
-                i.consume_key(Modifiers::NONE, Key::ArrowRight),
-                i.consume_key(Modifiers::SHIFT, Key::ArrowLeft),
-                i.consume_key(Modifiers::SHIFT, Key::ArrowRight),
+                i.count_and_consume_key(Modifiers::NONE, Key::Space),
+                i.count_and_consume_key(Modifiers::SHIFT, Key::ArrowLeft),
+                i.count_and_consume_key(Modifiers::SHIFT, Key::ArrowRight),
+                i.count_and_consume_key(Modifiers::NONE, Key::ArrowLeft),
+                i.count_and_consume_key(Modifiers::NONE, Key::ArrowRight),
+                i.consume_key(Modifiers::NONE, Key::Home),
+                i.consume_key(Modifiers::NONE, Key::End),
             )
         });
-        if space {
+        if space % 2 == 1 {
             self.playing = !self.playing;
         }
-        let (home, end) = ui.input_mut(|i| (i.consume_key(Modifiers::NONE, Key::Home), i.consume_key(Modifiers::NONE, Key::End)));
         if home {
             self.t = 0.0;
         }
@@ -140,18 +143,7 @@ impl TunerApp {
         }
         let step = self.step_size();
         let mut d = 0.0;
-        if left {
-            d -= step;
-        }
-        if right {
-            d += step;
-        }
-        if sleft {
-            d -= 10.0 * step;
-        }
-        if sright {
-            d += 10.0 * step;
-        }
+        d += step * (right as f64 - left as f64) + 10.0 * step * (sright as f64 - sleft as f64);
         if d != 0.0 {
             self.playing = false;
             self.t = (self.t + d).clamp(0.0, t_end);
@@ -205,11 +197,20 @@ impl TunerApp {
             if scrub.dragged() {
                 self.playing = false;
             }
-            if let Some((p, ids)) = self.runs.progress() {
-                let names: Vec<&str> = ids.iter().map(|c| c.label()).collect();
-                let bar = ui.add(egui::ProgressBar::new(p as f32).desired_width(150.0).show_percentage().text(format!("re-simulating {}", names.join(", "))));
-                self.hook.widget("progress", bar.rect, zoom);
-            }
+            // Always the same size, so the layout never shifts when runs start or finish.
+            let (frac, text) = match self.runs.progress() {
+                Some((p, ids)) => {
+                    let names: Vec<&str> = ids.iter().map(|c| match c {
+                        ControllerId::Smc => "SMC",
+                        ControllerId::Nftsmc => "NFTSMC",
+                        ControllerId::Ftsmc => "FTSMC",
+                    }).collect();
+                    (p as f32, format!("simulating {} {:.0}%", names.join("+"), p * 100.0))
+                }
+                None => (1.0, "runs up to date".to_string()),
+            };
+            let bar = ui.add(egui::ProgressBar::new(frac).desired_width(170.0).text(text)).on_hover_text("Re-simulation progress: the previous runs stay on screen until the new ones are complete");
+            self.hook.widget("progress", bar.rect, zoom);
             ui.separator();
             ui.toggle_value(&mut self.show_gains, "Gains").on_hover_text("Show / hide the gain panel");
             ui.toggle_value(&mut self.show_metrics, "Metrics");

@@ -266,14 +266,18 @@ impl GainPanel {
 }
 
 /// Text from the core made drawable with egui's built-in fonts (no combining dot, no ϖ/ϕ
-/// glyphs there): θ̇ → θ', ė → ė (precomposed), ϕ → φ, ϖ → varpi, ⁻¹ → ^-1, arrows spelled.
+/// glyphs there): θ̇ → θ', θ̈ → θ'', M̂ → M^, ė → ė (precomposed), ϕ → φ, ϖ → varpi,
+/// ⁻¹ → ^-1, arrows spelled.
 pub fn drawable(s: &str) -> String {
     s.replace("θ\u{307}", "θ'")
         .replace("e\u{307}", "\u{117}")
         .replace('\u{307}', "'")
+        .replace('\u{308}', "''")
+        .replace('\u{302}', "^")
         .replace('ϕ', "φ")
         .replace('ϖ', "varpi ")
         .replace("⁻¹", "^-1")
+        .replace('⁻', "^-")
         .replace('→', "->")
         .replace('←', "<-")
 }
@@ -287,18 +291,41 @@ pub fn fmt_j3(v: &[f64; 3]) -> String {
     }
 }
 
-/// A number with 4 significant digits, in scientific form when very small or large.
+/// A number with 3 significant digits (scientific form when very small or large).
 pub fn fmt_sig(x: f64) -> String {
     if !x.is_finite() {
         return "—".into();
     }
     let a = x.abs();
-    if a != 0.0 && !(1e-3..1e5).contains(&a) {
-        format!("{x:.3e}")
-    } else {
-        let s = format!("{x:.4}");
-        let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
-        if s == "-0" { "0".into() } else { s }
+    if a == 0.0 {
+        return "0".into();
+    }
+    if !(1e-3..1e5).contains(&a) {
+        return format!("{x:.2e}");
+    }
+    let decimals = (2 - a.log10().floor() as i32).max(0) as usize;
+    format!("{x:.decimals$}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn significant_digits() {
+        assert_eq!(fmt_sig(0.0077864), "0.00779");
+        assert_eq!(fmt_sig(0.011943), "0.0119");
+        assert_eq!(fmt_sig(183.42), "183");
+        assert_eq!(fmt_sig(2.5), "2.50");
+        assert_eq!(fmt_sig(3.2e-7), "3.20e-7");
+        assert_eq!(fmt_sig(f64::NAN), "—");
+    }
+
+    #[test]
+    fn drawable_text() {
+        assert_eq!(drawable("θ\u{307}(0)"), "θ'(0)");
+        assert_eq!(drawable("e\u{307}"), "\u{117}");
+        assert_eq!(drawable("ϖ⁻¹"), "varpi ^-1");
     }
 }
 

@@ -19,7 +19,7 @@ fn ui_text_uses_available_glyphs() {
     let mut text: String = String::new();
     for src in SOURCES {
         // Only string literals matter; comments may use anything.
-        for line in src.lines().filter(|l| !l.trim_start().starts_with("//") && !l.contains(".replace(")) {
+        for line in src.lines().filter(|l| !l.trim_start().starts_with("//") && !l.contains(".replace(") && !l.contains("assert")) {
             text.push_str(line);
         }
     }
