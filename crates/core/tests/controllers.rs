@@ -167,3 +167,21 @@ fn divergence_is_a_result_with_a_time_and_a_reason() {
             .all(|x| x.is_finite()));
     }
 }
+
+#[test]
+fn the_step_loop_never_grows_the_run_buffers() {
+    // Buffers are reserved for T/h + 1 samples up front: no reallocation while stepping.
+    let mut scn = Scenario::paper();
+    scn.set("t_end", "2").unwrap();
+    let mut sim = smclab_core::Simulator::new(&scn, ControllerId::Ftsmc).unwrap();
+    let (cap_t, cap_tau) = (sim.run().t.capacity(), sim.run().tau.capacity());
+    assert!(cap_t >= 2001);
+    while !sim.advance(137) {}
+    assert_eq!(sim.run().len(), 2001);
+    assert_eq!(
+        (sim.run().t.capacity(), sim.run().tau.capacity()),
+        (cap_t, cap_tau)
+    );
+    // Resuming in slices gives the same run as one call.
+    assert_eq!(sim.run(), &simulate(&scn, ControllerId::Ftsmc).unwrap());
+}
