@@ -275,19 +275,23 @@ impl Scenario {
         self.smc.validate(e);
         self.nftsmc.validate(e);
         self.ftsmc.validate(e);
-        // A guard on the gains' magnitude: keeps every product in the laws finite.
-        for spec in crate::params::PARAMS
-            .iter()
-            .filter(|p| p.key.contains('.') && !p.key.starts_with("traj"))
-        {
-            let mut c = self.clone();
-            if let Some(FieldMut::Joint(v)) = c.field_mut(spec.key) {
+        // A guard on the gains' magnitude: keeps every product in the laws finite. (Every check
+        // above is written so that NaN fails it.)
+        let mut copy = self.clone();
+        for spec in crate::params::PARAMS.iter().filter(|p| {
+            matches!(
+                p.group,
+                crate::params::Group::Smc
+                    | crate::params::Group::Nftsmc
+                    | crate::params::Group::Ftsmc
+            )
+        }) {
+            if let Some(FieldMut::Joint(v)) = copy.field_mut(spec.key) {
                 if e.iter().all(|x| x.key != spec.key) {
                     check(e, spec.key, v, |x| x.abs() <= 1e6, "must be within ±1e6");
                 }
             }
         }
-        // Keep all finite (NaN compares false everywhere above, but say it plainly).
         if errs.is_empty() {
             Ok(())
         } else {
