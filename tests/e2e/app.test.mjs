@@ -69,8 +69,12 @@ for (const mode of modes) {
       await browser?.close();
     });
 
-    test("loads, picks the right renderer and computes every run without an error", async () => {
+    test("loads, picks the right renderer and computes every run without an error", async (t) => {
       const h = await waitHook(page, (h) => h.ready && !h.busy, "all three runs", 300_000);
+      if (h.first_frame_ms != null) t.diagnostic(`${mode}: first frame ${h.first_frame_ms.toFixed(0)} ms after navigation start`);
+      for (const c of ["smc", "nftsmc", "ftsmc"]) {
+        t.diagnostic(`${mode}: ${c} 30 s run computed in ${h.controllers[c].last_run_ms?.toFixed(1)} ms over ${h.controllers[c].last_run_frames} frames`);
+      }
       assert.equal(h.backend, mode, `renderer backend (hook: ${h.backend})`);
       assert.equal(h.last_error ?? null, null);
       assert.deepEqual(problems, []);
@@ -119,7 +123,7 @@ for (const mode of modes) {
       assert.ok(scrub.rect[2] > 50);
     });
 
-    test("editing a gain re-runs only that controller and changes its metric", async () => {
+    test("editing a gain re-runs only that controller and changes its metric", async (t) => {
       let h = await hook(page);
       const before = h.controllers;
       // Type a new Σ1 into the FTSMC entry.
@@ -130,6 +134,7 @@ for (const mode of modes) {
       await page.keyboard.type("8");
       await page.keyboard.press("Enter");
       h = await waitHook(page, (h) => h.controllers.ftsmc.version > before.ftsmc.version && !h.busy, "the FTSMC re-run");
+      t.diagnostic(`${mode}: FTSMC re-run ${h.controllers.ftsmc.last_run_ms?.toFixed(1)} ms of computation over ${h.controllers.ftsmc.last_run_frames} frames`);
       assert.equal(h.controllers.smc.version, before.smc.version, "SMC not re-run");
       assert.equal(h.controllers.nftsmc.version, before.nftsmc.version, "NFTSMC not re-run");
       assert.notDeepEqual(h.controllers.ftsmc.e, before.ftsmc.e, "FTSMC E_j changed");
@@ -175,7 +180,7 @@ for (const mode of modes) {
       await shot(page, `${mode}-after-slider`);
     });
 
-    test("keyboard playback: space plays, arrows step, and the arms move", async () => {
+    test("keyboard playback: space plays, arrows step, and the arms move", async (t) => {
       let h = await hook(page);
       if (h.playing) {
         await page.keyboard.press("Space");
@@ -191,6 +196,7 @@ for (const mode of modes) {
       await waitHook(page, (h) => h.playing, "play");
       await page.waitForTimeout(1500);
       h = await hook(page);
+      if (h.fps != null) t.diagnostic(`${mode}: ${h.fps.toFixed(1)} frames/s while playing (software rendering)`);
       assert.ok(h.t !== tA, "playback time moved");
       const ee1 = h.controllers.ftsmc.ee;
       const moved = Math.hypot(ee1[0] - ee0[0], ee1[1] - ee0[1], ee1[2] - ee0[2]);

@@ -45,6 +45,10 @@ pub struct TunerApp {
     hook: Hook,
     frame: u64,
     layout_init: bool,
+    was_narrow: bool,
+    /// Share link, presets, saved work, import/export (`work.rs`).
+    pub work: crate::work::Work,
+    frame_times: std::collections::VecDeque<f64>,
 }
 
 impl TunerApp {
@@ -75,6 +79,9 @@ impl TunerApp {
             hook: Hook::default(),
             frame: 0,
             layout_init: false,
+            was_narrow: false,
+            work: crate::work::Work::default(),
+            frame_times: std::collections::VecDeque::new(),
         }
     }
 
@@ -83,14 +90,19 @@ impl TunerApp {
         let backend = match cc.wgpu_render_state.as_ref() {
             Some(rs) => match rs.adapter.get_info().backend {
                 egui_wgpu::wgpu::Backend::BrowserWebGpu => "webgpu".to_string(),
-                egui_wgpu::wgpu::Backend::Gl if cfg!(target_arch = "wasm32") => "webgl2".to_string(),
+                egui_wgpu::wgpu::Backend::Gl if cfg!(target_arch = "wasm32") => {
+                    "webgl2".to_string()
+                }
                 b => format!("{b:?}").to_lowercase(),
             },
             None => "none".to_string(),
         };
         log::info!("SMC Lab: renderer backend {backend}");
-        let mut app = TunerApp::new(backend);
-        app.arm3d = cc.wgpu_render_state.as_ref().map(smclab_arm3d::Arm3dView::new);
+        let mut app = crate::work::startup_app(backend);
+        app.arm3d = cc
+            .wgpu_render_state
+            .as_ref()
+            .map(smclab_arm3d::Arm3dView::new);
         app
     }
 
@@ -168,9 +180,24 @@ impl TunerApp {
         ui.ctx().request_repaint();
     }
 
-    fn top_bar(&mut self, ui: &mut Ui) {
+    fn top_bar(&mut self, ui: &mut Ui, narrow: bool) {
+        if narrow {
+            ui.horizontal_wrapped(|ui| self.transport(ui));
+            ui.horizontal(|ui| self.scrub(ui, true));
+            ui.horizontal_wrapped(|ui| self.toggles(ui));
+        } else {
+            ui.horizontal_wrapped(|ui| {
+                self.transport(ui);
+                self.scrub(ui, false);
+                ui.separator();
+                self.toggles(ui);
+            });
+        }
+    }
+
+    fn transport(&mut self, ui: &mut Ui) {
         let zoom = ui.ctx().zoom_factor();
-        ui.horizontal_wrapped(|ui| {
+        {
             ui.heading(RichText::new("SMC Lab").strong());
             ui.separator();
             let play = ui.button(if self.playing { "Pause" } else { "Play" }).on_hover_text("Play / pause (space)");
@@ -191,7 +218,14 @@ impl TunerApp {
             ui.spacing_mut().slider_width = 90.0;
             let sp = ui.add(egui::Slider::new(&mut self.speed, 0.1..=10.0).logarithmic(true).max_decimals(2).suffix("×")).on_hover_text("Playback speed");
             self.hook.widget("speed", sp.rect, zoom);
-            ui.spacing_mut().slider_width = (ui.available_width() - 330.0).clamp(120.0, 420.0);
+        }
+    }
+
+    fn scrub(&mut self, ui: &mut Ui, narrow: bool) {
+        let zoom = ui.ctx().zoom_factor();
+        let t_end = self.runs.scenario.t_end;
+        {
+            ui.spacing_mut().slider_width = if narrow { (ui.available_width() - 90.0).max(80.0) } else { (ui.available_width() - 330.0).clamp(120.0, 420.0) };
             let scrub = ui.add(egui::Slider::new(&mut self.t, 0.0..=t_end).max_decimals(2).suffix(" s").text("t")).on_hover_text("Playback time: drag to scrub");
             self.hook.widget("scrubber", scrub.rect, zoom);
             if scrub.dragged() {
@@ -211,7 +245,12 @@ impl TunerApp {
             };
             let bar = ui.add(egui::ProgressBar::new(frac).desired_width(170.0).text(text)).on_hover_text("Re-simulation progress: the previous runs stay on screen until the new ones are complete");
             self.hook.widget("progress", bar.rect, zoom);
-            ui.separator();
+        }
+    }
+
+    fn toggles(&mut self, ui: &mut Ui) {
+        let zoom = ui.ctx().zoom_factor();
+        {
             ui.toggle_value(&mut self.show_gains, "Gains").on_hover_text("Show / hide the gain panel");
             ui.toggle_value(&mut self.show_metrics, "Metrics");
             let theme = ui.button(if self.dark { "Light" } else { "Dark" }).on_hover_text("Light / dark theme");
@@ -225,25 +264,29 @@ impl TunerApp {
             if pres.changed() {
                 ui.ctx().set_zoom_factor(if self.presentation { PRESENTATION_ZOOM } else { 1.0 });
             }
-        });
+        }
     }
 
     fn plot_controls(&mut self, ui: &mut Ui) {
         ui.horizontal_wrapped(|ui| {
             ui.label("Plots:");
             for (i, f) in Fig::ALL.into_iter().enumerate() {
-                ui.toggle_value(&mut self.plot.figs[i], f.short()).on_hover_text(f.title());
+                ui.toggle_value(&mut self.plot.figs[i], f.short())
+                    .on_hover_text(f.title());
             }
             ui.separator();
             ui.label("Joints:");
             for j in 0..3 {
                 let mut on = self.plot.joints[j];
-                if ui.toggle_value(&mut on, format!("{}", j + 1)).changed() && (on || self.plot.joints.iter().filter(|x| **x).count() > 1) {
+                if ui.toggle_value(&mut on, format!("{}", j + 1)).changed()
+                    && (on || self.plot.joints.iter().filter(|x| **x).count() > 1)
+                {
                     self.plot.joints[j] = on;
                 }
             }
             ui.separator();
-            ui.checkbox(&mut self.plot.log_e, "log |e|").on_hover_text("Fig. 3 on a log scale, so that 1e-7 rad is visible");
+            ui.checkbox(&mut self.plot.log_e, "log |e|")
+                .on_hover_text("Fig. 3 on a log scale, so that 1e-7 rad is visible");
         });
     }
 
@@ -251,17 +294,19 @@ impl TunerApp {
         self.plot_controls(ui);
         let n = self.plot.figs.iter().filter(|x| **x).count().max(1) as f32;
         let h = ((total_height - 34.0) / n - 24.0).max(110.0);
-        egui::ScrollArea::vertical().id_salt("plots").show(ui, |ui| {
-            let zoom = ui.ctx().zoom_factor();
-            let (clicked, rects) = plots::show(ui, &self.runs, &self.plot, self.t, h);
-            if let Some(t) = clicked {
-                self.t = t;
-                self.playing = false;
-            }
-            for (fig, r) in rects {
-                self.hook.widget(&format!("plot:{}", fig.key()), r, zoom);
-            }
-        });
+        egui::ScrollArea::vertical()
+            .id_salt("plots")
+            .show(ui, |ui| {
+                let zoom = ui.ctx().zoom_factor();
+                let (clicked, rects) = plots::show(ui, &self.runs, &self.plot, self.t, h);
+                if let Some(t) = clicked {
+                    self.t = t;
+                    self.playing = false;
+                }
+                for (fig, r) in rects {
+                    self.hook.widget(&format!("plot:{}", fig.key()), r, zoom);
+                }
+            });
     }
 
     /// The arms at the playback time: one per controller with a run, and the desired pose.
@@ -274,17 +319,29 @@ impl TunerApp {
                     continue;
                 }
                 let k = r.index_at(self.t);
-                arms.push(ArmPose { q: r.q[k], color: colors::controller(c), translucent: false });
+                arms.push(ArmPose {
+                    q: r.q[k],
+                    color: colors::controller(c),
+                    translucent: false,
+                });
                 let k0 = r.index_at(self.t - TRAIL_S);
                 let stride = ((k - k0) / 120).max(1);
-                let mut pts: Vec<[f64; 3]> = (k0..=k).step_by(stride).map(|i| end_effector(&r.q[i])).map(|p| [p.x, p.y, p.z]).collect();
+                let mut pts: Vec<[f64; 3]> = (k0..=k)
+                    .step_by(stride)
+                    .map(|i| end_effector(&r.q[i]))
+                    .map(|p| [p.x, p.y, p.z])
+                    .collect();
                 let last = end_effector(&r.q[k]);
                 pts.push([last.x, last.y, last.z]);
                 trails.push((colors::controller(c), pts));
             }
         }
         let qd = self.runs.scenario.traj.at(self.t).q;
-        arms.push(ArmPose { q: qd, color: colors::desired(self.dark), translucent: true });
+        arms.push(ArmPose {
+            q: qd,
+            color: colors::desired(self.dark),
+            translucent: true,
+        });
         (arms, trails)
     }
 
@@ -296,11 +353,21 @@ impl TunerApp {
             let scene = smclab_arm3d::Scene {
                 arms: arms
                     .iter()
-                    .map(|a| smclab_arm3d::ArmPose { q: a.q, color: smclab_arm3d::rgba(a.color), ghost: a.translucent })
+                    .map(|a| smclab_arm3d::ArmPose {
+                        q: a.q,
+                        color: smclab_arm3d::rgba(a.color),
+                        ghost: a.translucent,
+                    })
                     .collect(),
                 trails: trails
                     .iter()
-                    .map(|(c, pts)| smclab_arm3d::Trail { points: pts.iter().map(|p| [p[0] as f32, p[1] as f32, p[2] as f32]).collect(), color: smclab_arm3d::rgba(*c) })
+                    .map(|(c, pts)| smclab_arm3d::Trail {
+                        points: pts
+                            .iter()
+                            .map(|p| [p[0] as f32, p[1] as f32, p[2] as f32])
+                            .collect(),
+                        color: smclab_arm3d::rgba(*c),
+                    })
                     .collect(),
             };
             self.hook.arm_view = "wgpu".into();
@@ -316,21 +383,41 @@ impl TunerApp {
             }
             ui.weak("drag: orbit · wheel/pinch: zoom");
             for &c in &self.runs.scenario.controllers {
-                ui.label(RichText::new(format!("— {}", c.label())).color(colors::controller(c)).strong());
+                ui.label(
+                    RichText::new(format!("— {}", c.label()))
+                        .color(colors::controller(c))
+                        .strong(),
+                );
             }
             ui.label(RichText::new("— desired").color(colors::desired(self.dark)));
         });
     }
 
     fn fill_hook(&mut self, ui: &Ui) {
+        let now = crate::clock::now_ms();
+        self.frame_times.push_back(now);
+        while self.frame_times.len() > 60 {
+            self.frame_times.pop_front();
+        }
         let h = &mut self.hook;
         h.frame = self.frame;
+        if h.first_frame_ms.is_none() {
+            h.first_frame_ms = Some(now);
+        }
+        h.fps = match (self.frame_times.front(), self.frame_times.back()) {
+            (Some(a), Some(b)) if b > a => (self.frame_times.len() - 1) as f64 * 1e3 / (b - a),
+            _ => 0.0,
+        };
         h.backend = self.backend.clone();
         h.t = self.t;
         h.playing = self.playing;
         h.speed = self.speed;
         h.t_end = self.runs.scenario.t_end;
-        h.theme = if self.dark { "dark".into() } else { "light".into() };
+        h.theme = if self.dark {
+            "dark".into()
+        } else {
+            "light".into()
+        };
         h.presentation = self.presentation;
         h.busy = self.runs.busy();
         let mut all_ready = true;
@@ -338,7 +425,13 @@ impl TunerApp {
         for c in ControllerId::ALL {
             let s = self.runs.slot(c);
             let enabled = self.runs.scenario.controllers.contains(&c);
-            let mut ch = ControllerHook { progress: s.progress(), version: s.version, last_run_ms: s.last_ms, last_run_frames: s.last_frames, ..Default::default() };
+            let mut ch = ControllerHook {
+                progress: s.progress(),
+                version: s.version,
+                last_run_ms: s.last_ms,
+                last_run_frames: s.last_frames,
+                ..Default::default()
+            };
             ch.status = match (&s.run, enabled) {
                 (_, false) => "off".into(),
                 (None, true) => "running".into(),
@@ -372,75 +465,131 @@ impl TunerApp {
         h.desired_q = qd;
         h.desired_ee = [p.x, p.y, p.z];
         h.ready = all_ready && self.frame > 1;
-        h.errors = self.errors.iter().map(|e| e.to_string()).chain(self.gains.parse_errors.iter().map(|(k, m)| format!("{k}: {m}"))).collect();
-        h.scenario_diff = self.runs.scenario.diff(&Scenario::paper()).into_iter().map(|(k, v)| format!("{k}={v}")).collect();
+        h.errors = self
+            .errors
+            .iter()
+            .map(|e| e.to_string())
+            .chain(
+                self.gains
+                    .parse_errors
+                    .iter()
+                    .map(|(k, m)| format!("{k}: {m}")),
+            )
+            .collect();
+        h.scenario_diff = self
+            .runs
+            .scenario
+            .diff(&Scenario::paper())
+            .into_iter()
+            .map(|(k, v)| format!("{k}={v}"))
+            .collect();
         let _ = ui;
         h.publish();
     }
 
     /// One frame of the whole UI (eframe calls this through [`eframe::App::ui`]).
     pub fn frame_ui(&mut self, ui: &mut Ui) {
+        let t0 = crate::clock::now_ms();
         self.frame += 1;
         self.hook.widgets.clear();
         self.keyboard(ui);
         self.advance_playback(ui);
         let width = ui.available_width();
         let narrow = width < NARROW;
+        if !self.layout_init || narrow != self.was_narrow {
+            // Wide: gains beside the plots; narrow (phones, presentation zoom): folded away.
+            self.show_gains = !narrow;
+        }
+        self.was_narrow = narrow;
         if !self.layout_init {
             self.layout_init = true;
-            self.show_gains = !narrow;
-            ui.ctx().set_theme(if self.dark { egui::Theme::Dark } else { egui::Theme::Light });
+            ui.ctx().set_theme(if self.dark {
+                egui::Theme::Dark
+            } else {
+                egui::Theme::Light
+            });
         }
 
-        egui::Panel::top("top").show(ui, |ui| self.top_bar(ui));
+        egui::Panel::top("top").show(ui, |ui| self.top_bar(ui, narrow));
+        let deliberate = std::mem::take(&mut self.gains.deliberate);
+        if self
+            .work
+            .frame(ui, &mut self.edit, &self.runs, deliberate, &mut self.hook)
+        {
+            self.gains.resync();
+        }
 
         if narrow {
             egui::CentralPanel::default().show(ui, |ui| {
-                egui::ScrollArea::vertical().id_salt("narrow").show(ui, |ui| {
-                    if self.show_gains {
-                        egui::Frame::group(ui.style()).show(ui, |ui| {
-                            self.gains.ui(ui, &mut self.edit, &self.errors, &mut self.hook);
-                        });
-                    }
-                    let w = ui.available_width();
-                    self.arm_ui(ui, Vec2::new(w, (w * 0.8).min(360.0)));
-                    self.plots_ui(ui, 5.0 * 170.0);
-                    if self.show_metrics {
-                        ui.separator();
-                        crate::metrics_view::show(ui, &self.runs);
-                    }
-                });
+                egui::ScrollArea::vertical()
+                    .id_salt("narrow")
+                    .show(ui, |ui| {
+                        if self.show_gains {
+                            egui::Frame::group(ui.style()).show(ui, |ui| {
+                                self.gains
+                                    .ui(ui, &mut self.edit, &self.errors, &mut self.hook);
+                            });
+                        }
+                        let w = ui.available_width();
+                        self.arm_ui(ui, Vec2::new(w, (w * 0.8).min(360.0)));
+                        self.plots_ui(ui, 5.0 * 170.0);
+                        if self.show_metrics {
+                            ui.separator();
+                            crate::metrics_view::show(ui, &self.runs);
+                        }
+                    });
             });
         } else {
-            egui::Panel::left("gains").resizable(true).default_size(340.0).size_range(240.0..=560.0).show_collapsible(ui, &mut self.show_gains, |ui| {
-                egui::ScrollArea::vertical().id_salt("gains").show(ui, |ui| {
-                    ui.heading("Gains and scenario");
-                    self.gains.ui(ui, &mut self.edit, &self.errors, &mut self.hook);
+            egui::Panel::left("gains")
+                .resizable(true)
+                .default_size(340.0)
+                .size_range(240.0..=560.0)
+                .show_collapsible(ui, &mut self.show_gains, |ui| {
+                    egui::ScrollArea::vertical()
+                        .id_salt("gains")
+                        .show(ui, |ui| {
+                            ui.heading("Gains and scenario");
+                            self.gains
+                                .ui(ui, &mut self.edit, &self.errors, &mut self.hook);
+                        });
                 });
-            });
             let plots_w = (ui.available_width() * 0.56).max(360.0);
-            egui::Panel::right("plots").resizable(true).default_size(plots_w).size_range(300.0..=1400.0).show(ui, |ui| {
-                let h = ui.available_height();
-                self.plots_ui(ui, h);
-            });
+            egui::Panel::right("plots")
+                .resizable(true)
+                .default_size(plots_w)
+                .size_range(300.0..=1400.0)
+                .show(ui, |ui| {
+                    let h = ui.available_height();
+                    self.plots_ui(ui, h);
+                });
             egui::CentralPanel::default().show(ui, |ui| {
                 let avail = ui.available_size();
-                let arm_h = if self.show_metrics { (avail.y * 0.55).min(avail.x * 1.1).max(160.0) } else { (avail.y - 30.0).max(160.0) };
+                let arm_h = if self.show_metrics {
+                    (avail.y * 0.55).min(avail.x * 1.1).max(160.0)
+                } else {
+                    (avail.y - 30.0).max(160.0)
+                };
                 self.arm_ui(ui, Vec2::new(avail.x, arm_h));
                 if self.show_metrics {
                     ui.separator();
-                    egui::ScrollArea::vertical().id_salt("metrics").show(ui, |ui| {
-                        crate::metrics_view::show(ui, &self.runs);
-                    });
+                    egui::ScrollArea::vertical()
+                        .id_salt("metrics")
+                        .show(ui, |ui| {
+                            crate::metrics_view::show(ui, &self.runs);
+                        });
                 }
             });
         }
 
         self.apply_edits();
+        let mut sim_ms = 0.0;
         if self.runs.busy() {
             self.runs.work(SIM_BUDGET_MS);
+            sim_ms = self.runs.last_frame_ms;
             ui.ctx().request_repaint();
         }
+        self.hook.sim_ms = sim_ms;
+        self.hook.ui_ms = crate::clock::now_ms() - t0;
         self.fill_hook(ui);
     }
 }

@@ -20,7 +20,11 @@ pub struct PainterView {
 
 impl Default for PainterView {
     fn default() -> Self {
-        PainterView { yaw: -1.1, pitch: 0.35, zoom: 1.0 }
+        PainterView {
+            yaw: -1.1,
+            pitch: 0.35,
+            zoom: 1.0,
+        }
     }
 }
 
@@ -29,7 +33,13 @@ impl PainterView {
         *self = PainterView::default();
     }
 
-    pub fn ui(&mut self, ui: &mut Ui, size: Vec2, arms: &[ArmPose], trails: &[(Color32, Vec<[f64; 3]>)]) -> egui::Response {
+    pub fn ui(
+        &mut self,
+        ui: &mut Ui,
+        size: Vec2,
+        arms: &[ArmPose],
+        trails: &[(Color32, Vec<[f64; 3]>)],
+    ) -> egui::Response {
         let (rect, resp) = ui.allocate_exact_size(size, Sense::click_and_drag());
         if resp.dragged() {
             let d = resp.drag_delta();
@@ -42,30 +52,72 @@ impl PainterView {
         }
         let painter = ui.painter_at(rect);
         let dark = ui.visuals().dark_mode;
-        painter.rect_filled(rect, 4.0, if dark { Color32::from_gray(28) } else { Color32::from_gray(236) });
+        painter.rect_filled(
+            rect,
+            4.0,
+            if dark {
+                Color32::from_gray(28)
+            } else {
+                Color32::from_gray(236)
+            },
+        );
         let proj = Projector::new(rect, self.yaw, self.pitch, self.zoom);
         // Floor grid (1.6 m square, 0.2 m cells).
-        let grid = if dark { Color32::from_gray(70) } else { Color32::from_gray(190) };
+        let grid = if dark {
+            Color32::from_gray(70)
+        } else {
+            Color32::from_gray(190)
+        };
         for i in -4..=4 {
             let a = i as f64 * 0.2;
-            painter.line_segment([proj.p([a, -0.8, 0.0]), proj.p([a, 0.8, 0.0])], Stroke::new(1.0, grid));
-            painter.line_segment([proj.p([-0.8, a, 0.0]), proj.p([0.8, a, 0.0])], Stroke::new(1.0, grid));
+            painter.line_segment(
+                [proj.p([a, -0.8, 0.0]), proj.p([a, 0.8, 0.0])],
+                Stroke::new(1.0, grid),
+            );
+            painter.line_segment(
+                [proj.p([-0.8, a, 0.0]), proj.p([0.8, a, 0.0])],
+                Stroke::new(1.0, grid),
+            );
         }
         // Pedestal.
-        let ped = if dark { Color32::from_gray(150) } else { Color32::from_gray(110) };
-        painter.line_segment([proj.p([0.0, 0.0, 0.0]), proj.p([0.0, 0.0, smclab_core::kinematics::SHOULDER_HEIGHT])], Stroke::new(proj.w(0.09), ped));
+        let ped = if dark {
+            Color32::from_gray(150)
+        } else {
+            Color32::from_gray(110)
+        };
+        painter.line_segment(
+            [
+                proj.p([0.0, 0.0, 0.0]),
+                proj.p([0.0, 0.0, smclab_core::kinematics::SHOULDER_HEIGHT]),
+            ],
+            Stroke::new(proj.w(0.09), ped),
+        );
         for (color, pts) in trails {
             let line: Vec<Pos2> = pts.iter().map(|p| proj.p(*p)).collect();
-            painter.add(egui::Shape::line(line, Stroke::new(1.5, color.gamma_multiply(0.8))));
+            painter.add(egui::Shape::line(
+                line,
+                Stroke::new(1.5, color.gamma_multiply(0.8)),
+            ));
         }
         for arm in arms {
             let f = link_frames(&arm.q);
-            let pts: Vec<[f64; 3]> = f.iter().map(|m| origin(m)).map(|p| [p.x, p.y, p.z]).collect();
-            let color = if arm.translucent { arm.color.gamma_multiply(0.35) } else { arm.color };
+            let pts: Vec<[f64; 3]> = f
+                .iter()
+                .map(|m| origin(m))
+                .map(|p| [p.x, p.y, p.z])
+                .collect();
+            let color = if arm.translucent {
+                arm.color.gamma_multiply(0.35)
+            } else {
+                arm.color
+            };
             // shoulder → (offset) → elbow → wrist → flange
             let widths = [0.07, 0.07, 0.06, 0.05, 0.03];
             for k in 0..5 {
-                painter.line_segment([proj.p(pts[k]), proj.p(pts[k + 1])], Stroke::new(proj.w(widths[k]), color));
+                painter.line_segment(
+                    [proj.p(pts[k]), proj.p(pts[k + 1])],
+                    Stroke::new(proj.w(widths[k]), color),
+                );
             }
             for p in &pts[1..5] {
                 painter.circle_filled(proj.p(*p), proj.w(0.045), color);
@@ -85,7 +137,12 @@ struct Projector {
 impl Projector {
     fn new(rect: Rect, yaw: f32, pitch: f32, zoom: f32) -> Self {
         let scale = rect.height().min(rect.width()) * 0.62 * zoom;
-        Projector { c: rect.center() + Vec2::new(0.0, rect.height() * 0.32), scale, yaw, pitch }
+        Projector {
+            c: rect.center() + Vec2::new(0.0, rect.height() * 0.32),
+            scale,
+            yaw,
+            pitch,
+        }
     }
 
     fn p(&self, v: [f64; 3]) -> Pos2 {
@@ -97,7 +154,10 @@ impl Projector {
         let depth = yr * cp + z * sp;
         let up = z * cp - yr * sp;
         let persp = 3.0 / (3.0 + depth);
-        Pos2::new(self.c.x + xr * self.scale * persp, self.c.y - up * self.scale * persp)
+        Pos2::new(
+            self.c.x + xr * self.scale * persp,
+            self.c.y - up * self.scale * persp,
+        )
     }
 
     fn w(&self, metres: f32) -> f32 {

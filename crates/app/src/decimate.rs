@@ -9,15 +9,29 @@ pub fn visible_range(len: usize, dt: f64, x0: f64, x1: f64) -> std::ops::Range<u
     }
     let lo = ((x0 / dt).floor() - 1.0).max(0.0);
     let hi = ((x1 / dt).ceil() + 2.0).max(0.0);
-    let lo = if lo.is_finite() { (lo as usize).min(len) } else { 0 };
-    let hi = if hi.is_finite() { (hi as usize).min(len) } else { len };
+    let lo = if lo.is_finite() {
+        (lo as usize).min(len)
+    } else {
+        0
+    };
+    let hi = if hi.is_finite() {
+        (hi as usize).min(len)
+    } else {
+        len
+    };
     lo..hi.max(lo)
 }
 
 /// Reduces the samples `range` of (t, y) to at most `2 × columns` points: for each column, the
 /// minimum and the maximum in their time order. Non-finite values are skipped (a plot never
 /// receives a NaN). When the range already fits, every finite sample is returned.
-pub fn min_max(t: &[f64], y: impl Fn(usize) -> f64, range: std::ops::Range<usize>, columns: usize, out: &mut Vec<[f64; 2]>) {
+pub fn min_max(
+    t: &[f64],
+    y: impl Fn(usize) -> f64,
+    range: std::ops::Range<usize>,
+    columns: usize,
+    out: &mut Vec<[f64; 2]>,
+) {
     out.clear();
     let range = range.start.min(t.len())..range.end.min(t.len());
     let n = range.len();
@@ -72,7 +86,15 @@ mod tests {
     fn keeps_extremes_and_bounds_the_count() {
         let n = 30_001;
         let t: Vec<f64> = (0..n).map(|k| k as f64 * 1e-3).collect();
-        let y = |k: usize| if k == 12_345 { 100.0 } else if k == 20_000 { -50.0 } else { (k as f64 * 1e-3).sin() };
+        let y = |k: usize| {
+            if k == 12_345 {
+                100.0
+            } else if k == 20_000 {
+                -50.0
+            } else {
+                (k as f64 * 1e-3).sin()
+            }
+        };
         let mut out = Vec::new();
         min_max(&t, y, 0..n, 500, &mut out);
         assert!(out.len() <= 1000, "{}", out.len());

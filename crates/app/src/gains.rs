@@ -19,12 +19,18 @@ pub struct GainPanel {
     pub parse_errors: HashMap<&'static str, String>,
     /// Keys edited per joint (else one value for all three joints).
     per_joint: HashMap<&'static str, bool>,
+    /// Set when a preset was chosen or values were reset (a history entry, not an edit);
+    /// taken by `work.rs` on the next frame.
+    pub deliberate: bool,
 }
 
 const GROUPS: [(Group, &str); 7] = [
     (Group::Run, "Run"),
     (Group::Initial, "Initial state"),
-    (Group::Trajectory, "Desired trajectory θd = c + A sin(ωt + φ)"),
+    (
+        Group::Trajectory,
+        "Desired trajectory θd = c + A sin(ωt + φ)",
+    ),
     (Group::Plant, "Plant: friction, disturbance, model error"),
     (Group::Smc, "SMC"),
     (Group::Nftsmc, "NFTSMC"),
@@ -42,7 +48,9 @@ fn group_controller(g: Group) -> Option<ControllerId> {
 
 /// The preset the scenario derives from (the base of the reset buttons).
 pub fn base_of(scn: &Scenario) -> Scenario {
-    presets::get(&scn.preset).map(|p| p.scenario()).unwrap_or_else(Scenario::paper)
+    presets::get(&scn.preset)
+        .map(|p| p.scenario())
+        .unwrap_or_else(Scenario::paper)
 }
 
 impl GainPanel {
@@ -58,30 +66,49 @@ impl GainPanel {
         ui.horizontal_wrapped(|ui| {
             ui.label("Preset");
             let mut chosen = None;
-            egui::ComboBox::from_id_salt("preset").selected_text(edit.preset.clone()).show_ui(ui, |ui| {
-                for p in presets::all() {
-                    if ui.selectable_label(edit.preset == p.name, &p.title).on_hover_text(drawable(&p.description)).clicked() {
-                        chosen = Some(p.scenario());
+            egui::ComboBox::from_id_salt("preset")
+                .selected_text(edit.preset.clone())
+                .show_ui(ui, |ui| {
+                    for p in presets::all() {
+                        if ui
+                            .selectable_label(edit.preset == p.name, &p.title)
+                            .on_hover_text(drawable(&p.description))
+                            .clicked()
+                        {
+                            chosen = Some(p.scenario());
+                        }
                     }
-                }
-            });
+                });
             if let Some(s) = chosen {
                 *edit = s;
                 self.resync();
+                self.deliberate = true;
             }
-            let r = ui.button("Reset all").on_hover_text("Every key back to the preset's value (the paper's Table 1)");
+            let r = ui
+                .button("Reset all")
+                .on_hover_text("Every key back to the preset's value (the paper's Table 1)");
             hook.widget("reset_all", r.rect, zoom);
             if r.clicked() {
                 *edit = base_of(edit);
                 self.resync();
+                self.deliberate = true;
             }
         });
-        let errs_here: Vec<&ParamError> = errors.iter().filter(|e| params::spec(&e.key).is_none()).collect();
+        let errs_here: Vec<&ParamError> = errors
+            .iter()
+            .filter(|e| params::spec(&e.key).is_none())
+            .collect();
         for e in errs_here {
-            ui.colored_label(colors::error(dark), drawable(&format!("{}: {}", e.key, e.message)));
+            ui.colored_label(
+                colors::error(dark),
+                drawable(&format!("{}: {}", e.key, e.message)),
+            );
         }
         if !errors.is_empty() || !self.parse_errors.is_empty() {
-            ui.colored_label(colors::error(dark), "! Invalid values below: the plots show the last valid scenario.");
+            ui.colored_label(
+                colors::error(dark),
+                "! Invalid values below: the plots show the last valid scenario.",
+            );
         }
         ui.separator();
 
@@ -91,7 +118,9 @@ impl GainPanel {
             if let Some(c) = ctrl {
                 text = text.color(colors::controller(c));
             }
-            let has_error = PARAMS.iter().filter(|p| p.group == group).any(|p| errors.iter().any(|e| e.key == p.key) || self.parse_errors.contains_key(p.key));
+            let has_error = PARAMS.iter().filter(|p| p.group == group).any(|p| {
+                errors.iter().any(|e| e.key == p.key) || self.parse_errors.contains_key(p.key)
+            });
             if has_error {
                 text = text.color(colors::error(dark));
             }
@@ -107,6 +136,7 @@ impl GainPanel {
                         hook.widget(&format!("reset:{}", c.as_str()), r.rect, zoom);
                         if r.clicked() {
                             let base = base_of(edit);
+                            self.deliberate = true;
                             match c {
                                 ControllerId::Smc => edit.smc = base.smc,
                                 ControllerId::Nftsmc => edit.nftsmc = base.nftsmc,
@@ -135,10 +165,32 @@ impl GainPanel {
         }
     }
 
-    fn param_row(&mut self, ui: &mut Ui, spec: &'static ParamSpec, edit: &mut Scenario, errors: &[ParamError], hook: &mut Hook, zoom: f32, dark: bool) {
+    fn param_row(
+        &mut self,
+        ui: &mut Ui,
+        spec: &'static ParamSpec,
+        edit: &mut Scenario,
+        errors: &[ParamError],
+        hook: &mut Hook,
+        zoom: f32,
+        dark: bool,
+    ) {
         let key = spec.key;
-        let tooltip = drawable(&format!("{}\n\nkey: {}{}", spec.doc, key, if spec.unit.is_empty() { String::new() } else { format!("   unit: {}", spec.unit) }));
-        let name = if spec.symbol.is_empty() { key.to_string() } else { drawable(spec.symbol) };
+        let tooltip = drawable(&format!(
+            "{}\n\nkey: {}{}",
+            spec.doc,
+            key,
+            if spec.unit.is_empty() {
+                String::new()
+            } else {
+                format!("   unit: {}", spec.unit)
+            }
+        ));
+        let name = if spec.symbol.is_empty() {
+            key.to_string()
+        } else {
+            drawable(spec.symbol)
+        };
         ui.push_id(key, |ui| {
             match spec.kind {
                 Kind::Text => self.text_row(ui, spec, edit, &tooltip, hook, zoom),
@@ -150,7 +202,9 @@ impl GainPanel {
                     let per_joint = *self.per_joint.entry(key).or_insert(differ);
                     let mut per_joint_new = per_joint;
                     ui.horizontal(|ui| {
-                        let label = ui.label(RichText::new(&name).strong()).on_hover_text(&tooltip);
+                        let label = ui
+                            .label(RichText::new(&name).strong())
+                            .on_hover_text(&tooltip);
                         hook.widget(&format!("label:{key}"), label.rect, zoom);
                         if !spec.unit.is_empty() {
                             ui.weak(format!("[{}]", spec.unit)).on_hover_text(&tooltip);
@@ -158,7 +212,13 @@ impl GainPanel {
                         // Text entry in the key's own syntax.
                         let current = edit.get(key).unwrap_or_default();
                         let buf = self.texts.entry(key).or_insert_with(|| current.clone());
-                        let r = ui.add(TextEdit::singleline(buf).desired_width(110.0).hint_text(key)).on_hover_text(&tooltip);
+                        let r = ui
+                            .add(
+                                TextEdit::singleline(buf)
+                                    .desired_width(110.0)
+                                    .hint_text(key),
+                            )
+                            .on_hover_text(&tooltip);
                         hook.widget(&format!("text:{key}"), r.rect, zoom);
                         let commit = r.lost_focus();
                         if commit {
@@ -178,7 +238,9 @@ impl GainPanel {
                             }
                         }
                         if spec.kind == Kind::Joint {
-                            ui.checkbox(&mut per_joint_new, "per joint").on_hover_text("Off: one value for all three joints. On: a value per joint.");
+                            ui.checkbox(&mut per_joint_new, "per joint").on_hover_text(
+                                "Off: one value for all three joints. On: a value per joint.",
+                            );
                         }
                     });
                     if per_joint_new != per_joint {
@@ -200,7 +262,12 @@ impl GainPanel {
                         }
                         Some(FieldMut::Joint(v)) if per_joint_new => {
                             for j in 0..3 {
-                                let r = ui.add(make_slider(&mut v[j], spec, &format!("joint {}", j + 1), integer));
+                                let r = ui.add(make_slider(
+                                    &mut v[j],
+                                    spec,
+                                    &format!("joint {}", j + 1),
+                                    integer,
+                                ));
                                 hook.widget(&format!("slider:{key}:{}", j + 1), r.rect, zoom);
                                 changed |= r.changed();
                             }
@@ -223,21 +290,37 @@ impl GainPanel {
                         ui.colored_label(colors::error(dark), format!("! {}", drawable(msg)));
                     }
                     for e in errors.iter().filter(|e| e.key == key) {
-                        ui.colored_label(colors::error(dark), format!("! {}", drawable(&e.message)));
+                        ui.colored_label(
+                            colors::error(dark),
+                            format!("! {}", drawable(&e.message)),
+                        );
                     }
                 }
             }
         });
     }
 
-    fn text_row(&mut self, ui: &mut Ui, spec: &'static ParamSpec, edit: &mut Scenario, tooltip: &str, hook: &mut Hook, zoom: f32) {
+    fn text_row(
+        &mut self,
+        ui: &mut Ui,
+        spec: &'static ParamSpec,
+        edit: &mut Scenario,
+        tooltip: &str,
+        hook: &mut Hook,
+        zoom: f32,
+    ) {
         match spec.key {
             "controllers" => {
                 ui.horizontal_wrapped(|ui| {
                     ui.label("Controllers").on_hover_text(tooltip);
                     for c in ControllerId::ALL {
                         let mut on = edit.controllers.contains(&c);
-                        let r = ui.checkbox(&mut on, RichText::new(c.label()).color(colors::controller(c)).strong());
+                        let r = ui.checkbox(
+                            &mut on,
+                            RichText::new(c.label())
+                                .color(colors::controller(c))
+                                .strong(),
+                        );
                         hook.widget(&format!("controller:{}", c.as_str()), r.rect, zoom);
                         if r.changed() {
                             if on {
@@ -253,11 +336,13 @@ impl GainPanel {
             "integrator" => {
                 ui.horizontal(|ui| {
                     ui.label("Integrator").on_hover_text(tooltip);
-                    egui::ComboBox::from_id_salt("integrator").selected_text(edit.integrator.as_str()).show_ui(ui, |ui| {
-                        for i in Integrator::ALL {
-                            ui.selectable_value(&mut edit.integrator, i, i.as_str());
-                        }
-                    });
+                    egui::ComboBox::from_id_salt("integrator")
+                        .selected_text(edit.integrator.as_str())
+                        .show_ui(ui, |ui| {
+                            for i in Integrator::ALL {
+                                ui.selectable_value(&mut edit.integrator, i, i.as_str());
+                            }
+                        });
                 });
             }
             _ => {}

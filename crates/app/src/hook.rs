@@ -43,6 +43,13 @@ pub struct Hook {
     pub backend: String,
     /// Frames drawn so far.
     pub frame: u64,
+    /// When the first frame was drawn (ms since the page's navigation start in the browser).
+    pub first_frame_ms: Option<f64>,
+    /// Frames per second over the last (up to) 60 frames.
+    pub fps: f64,
+    /// CPU time of the last frame's UI code (ms), of which simulation.
+    pub ui_ms: f64,
+    pub sim_ms: f64,
     /// Playback time (s), whether playing, speed factor, horizon (s).
     pub t: f64,
     pub playing: bool,
@@ -67,12 +74,23 @@ pub struct Hook {
     pub widgets: BTreeMap<String, [f32; 4]>,
     /// 3D view: whether the wgpu arm view is active.
     pub arm_view: String,
+    /// Share link, presets, saved work, import/export (`work.rs`), at the top level.
+    #[serde(flatten)]
+    pub work: crate::work::WorkHook,
 }
 
 impl Hook {
     /// Records a widget's rectangle (egui points × zoom = CSS pixels).
     pub fn widget(&mut self, name: &str, rect: egui::Rect, zoom: f32) {
-        self.widgets.insert(name.to_string(), [rect.min.x * zoom, rect.min.y * zoom, rect.width() * zoom, rect.height() * zoom]);
+        self.widgets.insert(
+            name.to_string(),
+            [
+                rect.min.x * zoom,
+                rect.min.y * zoom,
+                rect.width() * zoom,
+                rect.height() * zoom,
+            ],
+        );
     }
 
     /// Publishes the hook as `window.__smclab` (wasm) and mirrors a short status into the
@@ -80,8 +98,12 @@ impl Hook {
     #[cfg(target_arch = "wasm32")]
     pub fn publish(&self) {
         use wasm_bindgen::JsValue;
-        let Ok(text) = serde_json::to_string(self) else { return };
-        let Some(window) = web_sys::window() else { return };
+        let Ok(text) = serde_json::to_string(self) else {
+            return;
+        };
+        let Some(window) = web_sys::window() else {
+            return;
+        };
         if let Ok(value) = js_sys::JSON::parse(&text) {
             // Keep a panic message written by the panic hook.
             let prev = js_sys::Reflect::get(&window, &JsValue::from_str("__smclab")).ok();
@@ -95,7 +117,11 @@ impl Hook {
             let _ = js_sys::Reflect::set(&window, &JsValue::from_str("__smclab"), &value);
         }
         if let Some(doc) = window.document() {
-            let title = if self.ready { "SMC Lab — ready" } else { "SMC Lab — computing" };
+            let title = if self.ready {
+                "SMC Lab — ready"
+            } else {
+                "SMC Lab — computing"
+            };
             if doc.title() != title {
                 doc.set_title(title);
             }

@@ -10,13 +10,18 @@ pub mod arm_view;
 pub mod clock;
 pub mod colors;
 pub mod decimate;
+pub mod export;
 pub mod gains;
 pub mod hook;
 pub mod metrics_view;
 pub mod plots;
+pub mod png;
 pub mod runs;
+pub mod share;
+pub mod storage;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+pub mod work;
 
 pub use app::TunerApp;
 

@@ -24,44 +24,53 @@ pub fn show(ui: &mut Ui, runs: &Runs) {
     let t_end = scn.t_end;
     ui.label(RichText::new("Table 2: E_j = mean |e_j| (rad)").strong())
         .on_hover_text("E_j = (1/N) Σ √(e_j²) over the logged samples of the window (EQUATIONS.md, Table 2 metric)");
-    egui::Grid::new("table2-grid").striped(true).num_columns(5).spacing([12.0, 3.0]).show(ui, |ui| {
-        ui.strong("");
-        ui.strong("window");
-        for j in 1..=NJ {
-            ui.strong(format!("E{j}"));
-        }
-        ui.end_row();
-        for &c in &scn.controllers {
-            let s = runs.slot(c);
-            let name = RichText::new(c.label()).color(colors::controller(c)).strong();
-            let mut first = true;
-            let mut label = |ui: &mut Ui| {
-                if std::mem::take(&mut first) {
-                    ui.label(name.clone());
-                } else {
-                    ui.label("");
-                }
-            };
-            if (t_end - 10.0).abs() > 1e-9 && (t_end - 30.0).abs() > 1e-9 {
-                label(ui);
-                ui.label(format!("[0, {} s]", fmt_sig(t_end)));
-                cells(ui, s.summary.as_ref().map(|m| m.mean_abs_error), false);
-                ui.end_row();
+    egui::Grid::new("table2-grid")
+        .striped(true)
+        .num_columns(5)
+        .spacing([12.0, 3.0])
+        .show(ui, |ui| {
+            ui.strong("");
+            ui.strong("window");
+            for j in 1..=NJ {
+                ui.strong(format!("E{j}"));
             }
-            for (w, v, p) in [(10, s.e10, paper::table2(c, 10)), (30, s.e30, paper::table2(c, 30))] {
-                label(ui);
-                ui.label(format!("[0, {w} s]"));
-                cells(ui, v, false);
-                ui.end_row();
-                if is_paper {
+            ui.end_row();
+            for &c in &scn.controllers {
+                let s = runs.slot(c);
+                let name = RichText::new(c.label())
+                    .color(colors::controller(c))
+                    .strong();
+                let mut first = true;
+                let mut label = |ui: &mut Ui| {
+                    if std::mem::take(&mut first) {
+                        ui.label(name.clone());
+                    } else {
+                        ui.label("");
+                    }
+                };
+                if (t_end - 10.0).abs() > 1e-9 && (t_end - 30.0).abs() > 1e-9 {
                     label(ui);
-                    ui.label(RichText::new(format!("paper, {w} s")).weak().italics());
-                    cells(ui, p, true);
+                    ui.label(format!("[0, {} s]", fmt_sig(t_end)));
+                    cells(ui, s.summary.as_ref().map(|m| m.mean_abs_error), false);
                     ui.end_row();
                 }
+                for (w, v, p) in [
+                    (10, s.e10, paper::table2(c, 10)),
+                    (30, s.e30, paper::table2(c, 30)),
+                ] {
+                    label(ui);
+                    ui.label(format!("[0, {w} s]"));
+                    cells(ui, v, false);
+                    ui.end_row();
+                    if is_paper {
+                        label(ui);
+                        ui.label(RichText::new(format!("paper, {w} s")).weak().italics());
+                        cells(ui, p, true);
+                        ui.end_row();
+                    }
+                }
             }
-        }
-    });
+        });
     if is_paper {
         ui.weak("Paper rows: the values printed in Table 2; its unstated θ(0) accounts for most of the 5–14 % gap.");
     }
@@ -105,7 +114,13 @@ pub fn show(ui: &mut Ui, runs: &Runs) {
     for &c in &scn.controllers {
         if let Some(run) = &runs.slot(c).run {
             if let Some((t, why)) = run.diverged() {
-                ui.colored_label(colors::error(dark), drawable(&format!("× {} diverged at t = {t:.3} s: {why}. Metrics cover [0, {t:.3} s].", c.label())));
+                ui.colored_label(
+                    colors::error(dark),
+                    drawable(&format!(
+                        "× {} diverged at t = {t:.3} s: {why}. Metrics cover [0, {t:.3} s].",
+                        c.label()
+                    )),
+                );
             }
         }
     }

@@ -85,18 +85,32 @@ pub struct PlotOptions {
 
 impl Default for PlotOptions {
     fn default() -> Self {
-        PlotOptions { figs: [true; 5], joints: [true, false, false], log_e: false }
+        PlotOptions {
+            figs: [true; 5],
+            joints: [true, false, false],
+            log_e: false,
+        }
     }
 }
 
-const JOINT_STYLES: [LineStyle; 3] = [LineStyle::Solid, LineStyle::Dashed { length: 8.0 }, LineStyle::Dotted { spacing: 4.0 }];
+const JOINT_STYLES: [LineStyle; 3] = [
+    LineStyle::Solid,
+    LineStyle::Dashed { length: 8.0 },
+    LineStyle::Dotted { spacing: 4.0 },
+];
 
 /// Floor of |e| on the log plot (|e| = 0 would be −∞).
 const LOG_FLOOR: f64 = 1e-16;
 
 /// Draws the selected figures stacked, each `height` points tall. Returns a time the user
 /// clicked on (to move the playback there).
-pub fn show(ui: &mut Ui, runs: &Runs, opts: &PlotOptions, t_play: f64, height: f32) -> (Option<f64>, Vec<(Fig, egui::Rect)>) {
+pub fn show(
+    ui: &mut Ui,
+    runs: &Runs,
+    opts: &PlotOptions,
+    t_play: f64,
+    height: f32,
+) -> (Option<f64>, Vec<(Fig, egui::Rect)>) {
     let group = Id::unique("smclab-plots");
     let dark = ui.visuals().dark_mode;
     let shown: Vec<(ControllerId, Arc<Run>)> = runs
@@ -126,7 +140,11 @@ pub fn show(ui: &mut Ui, runs: &Runs, opts: &PlotOptions, t_play: f64, height: f
             .height(height)
             .link_axis(group, [true, false])
             .link_cursor(group, [true, false])
-            .legend(Legend::default().position(Corner::RightTop).background_alpha(0.6))
+            .legend(
+                Legend::default()
+                    .position(Corner::RightTop)
+                    .background_alpha(0.6),
+            )
             .y_axis_label(ylabel)
             .y_axis_min_width(46.0)
             .include_x(0.0)
@@ -138,7 +156,11 @@ pub fn show(ui: &mut Ui, runs: &Runs, opts: &PlotOptions, t_play: f64, height: f
         if log {
             plot = plot.y_axis_formatter(|m, _| {
                 let k = m.value.round();
-                if (m.value - k).abs() < 1e-6 { format!("1e{k}") } else { String::new() }
+                if (m.value - k).abs() < 1e-6 {
+                    format!("1e{k}")
+                } else {
+                    String::new()
+                }
             });
         }
         let shown = &shown;
@@ -147,11 +169,19 @@ pub fn show(ui: &mut Ui, runs: &Runs, opts: &PlotOptions, t_play: f64, height: f
         let resp = plot.show(ui, |pu| {
             let bounds = pu.plot_bounds();
             let auto = pu.auto_bounds().x;
-            let (x0, x1) = if auto || !(bounds.width() > 0.0) { (0.0, t_end) } else { (bounds.min()[0], bounds.max()[0]) };
+            let (x0, x1) = if auto || !(bounds.width() > 0.0) {
+                (0.0, t_end)
+            } else {
+                (bounds.min()[0], bounds.max()[0])
+            };
             let columns = pu.response().rect.width().max(50.0) as usize;
             for &j in joints.iter() {
                 let style = JOINT_STYLES[j];
-                let jname = if joints.len() > 1 { format!(" {}", j + 1) } else { String::new() };
+                let jname = if joints.len() > 1 {
+                    format!(" {}", j + 1)
+                } else {
+                    String::new()
+                };
                 if fig == Fig::Theta {
                     if let Some((_, r)) = shown.first() {
                         let range = visible_range(r.len(), r.dt, x0, x1);
@@ -167,18 +197,42 @@ pub fn show(ui: &mut Ui, runs: &Runs, opts: &PlotOptions, t_play: f64, height: f
                 for (c, r) in shown.iter() {
                     let range = visible_range(r.len(), r.dt, x0, x1);
                     if log {
-                        min_max(&r.t, |k| r.e[k][j].abs().max(LOG_FLOOR).log10(), range, columns, buf);
+                        min_max(
+                            &r.t,
+                            |k| r.e[k][j].abs().max(LOG_FLOOR).log10(),
+                            range,
+                            columns,
+                            buf,
+                        );
                     } else {
                         min_max(&r.t, |k| fig.value(r, k, j), range, columns, buf);
                     }
-                    pu.line(Line::new(format!("{}{jname}", c.label()), std::mem::take(buf)).color(colors::controller(*c)).width(1.6).style(style));
+                    pu.line(
+                        Line::new(format!("{}{jname}", c.label()), std::mem::take(buf))
+                            .color(colors::controller(*c))
+                            .width(1.6)
+                            .style(style),
+                    );
                 }
             }
             for (c, r) in shown.iter() {
                 if let Some((t, _)) = r.diverged() {
-                    pu.vline(VLine::new(format!("{} diverged", c.label()), t).color(colors::controller(*c)).style(LineStyle::Dashed { length: 4.0 }).width(2.0));
+                    pu.vline(
+                        VLine::new(format!("{} diverged", c.label()), t)
+                            .color(colors::controller(*c))
+                            .style(LineStyle::Dashed { length: 4.0 })
+                            .width(2.0),
+                    );
                     let b = pu.plot_bounds();
-                    pu.text(Text::new(format!("{} diverged", c.label()), PlotPoint::new(t, b.max()[1]), format!("× {} diverged at {t:.3} s", c.label())).color(colors::error(dark)).anchor(egui::Align2::RIGHT_TOP));
+                    pu.text(
+                        Text::new(
+                            format!("{} diverged", c.label()),
+                            PlotPoint::new(t, b.max()[1]),
+                            format!("× {} diverged at {t:.3} s", c.label()),
+                        )
+                        .color(colors::error(dark))
+                        .anchor(egui::Align2::RIGHT_TOP),
+                    );
                 }
             }
             pu.vline(VLine::new("", t_play).color(colors::error(dark)).width(1.5));

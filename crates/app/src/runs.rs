@@ -33,7 +33,19 @@ pub struct Slot {
 
 impl Slot {
     fn new(id: ControllerId) -> Slot {
-        Slot { id, run: None, summary: None, e10: None, e30: None, job: None, job_ms: 0.0, last_ms: None, last_frames: 0, job_frames: 0, version: 0 }
+        Slot {
+            id,
+            run: None,
+            summary: None,
+            e10: None,
+            e30: None,
+            job: None,
+            job_ms: 0.0,
+            last_ms: None,
+            last_frames: 0,
+            job_frames: 0,
+            version: 0,
+        }
     }
 
     /// Fraction of the current job done (1 when idle).
@@ -43,7 +55,11 @@ impl Slot {
 
     fn finish(&mut self, run: Run) {
         self.summary = Summary::of(&run);
-        let e = |t: f64| (run.t_last() + 0.5 * run.dt >= t).then(|| metrics::error_stats(&run, 0.0, t).map(|s| s.mean_abs)).flatten();
+        let e = |t: f64| {
+            (run.t_last() + 0.5 * run.dt >= t)
+                .then(|| metrics::error_stats(&run, 0.0, t).map(|s| s.mean_abs))
+                .flatten()
+        };
         self.e10 = e(10.0);
         self.e30 = e(30.0);
         self.run = Some(Arc::new(run));
@@ -65,7 +81,11 @@ pub struct Runs {
 impl Runs {
     /// Starts every enabled controller of a valid scenario.
     pub fn new(scn: Scenario) -> Runs {
-        let mut r = Runs { slots: ControllerId::ALL.map(Slot::new), scenario: scn, last_frame_ms: 0.0 };
+        let mut r = Runs {
+            slots: ControllerId::ALL.map(Slot::new),
+            scenario: scn,
+            last_frame_ms: 0.0,
+        };
         for id in r.scenario.controllers.clone() {
             r.start(id);
         }
@@ -124,7 +144,9 @@ impl Runs {
         let order = self.scenario.controllers.clone();
         for id in order {
             let slot = &mut self.slots[id.index()];
-            let Some(job) = slot.job.as_mut() else { continue };
+            let Some(job) = slot.job.as_mut() else {
+                continue;
+            };
             slot.job_frames += 1;
             loop {
                 let s = now_ms();

@@ -7,13 +7,22 @@ use wasm_bindgen::JsValue;
 /// Writes a message into the page's error box and into `window.__smclab.last_error`/`panic`.
 pub fn report_error(msg: &str, is_panic: bool) {
     web_sys::console::error_1(&JsValue::from_str(msg));
-    let Some(window) = web_sys::window() else { return };
-    let hook = js_sys::Reflect::get(&window, &JsValue::from_str("__smclab")).ok().filter(|h| h.is_object()).unwrap_or_else(|| {
-        let o: JsValue = js_sys::Object::new().into();
-        let _ = js_sys::Reflect::set(&window, &JsValue::from_str("__smclab"), &o);
-        o
-    });
-    let _ = js_sys::Reflect::set(&hook, &JsValue::from_str("last_error"), &JsValue::from_str(msg));
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let hook = js_sys::Reflect::get(&window, &JsValue::from_str("__smclab"))
+        .ok()
+        .filter(|h| h.is_object())
+        .unwrap_or_else(|| {
+            let o: JsValue = js_sys::Object::new().into();
+            let _ = js_sys::Reflect::set(&window, &JsValue::from_str("__smclab"), &o);
+            o
+        });
+    let _ = js_sys::Reflect::set(
+        &hook,
+        &JsValue::from_str("last_error"),
+        &JsValue::from_str(msg),
+    );
     if is_panic {
         let _ = js_sys::Reflect::set(&hook, &JsValue::from_str("panic"), &JsValue::from_str(msg));
     }
@@ -38,18 +47,28 @@ pub fn start() {
     }));
     eframe::WebLogger::init(log::LevelFilter::Info).ok();
 
-    let web_options = eframe::WebOptions { depth_buffer: crate::DEPTH_BITS, ..Default::default() };
+    let web_options = eframe::WebOptions {
+        depth_buffer: crate::DEPTH_BITS,
+        ..Default::default()
+    };
     wasm_bindgen_futures::spawn_local(async move {
         let Some(document) = web_sys::window().and_then(|w| w.document()) else {
             report_error("no document", false);
             return;
         };
-        let Some(canvas) = document.get_element_by_id("the_canvas_id").and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok()) else {
+        let Some(canvas) = document
+            .get_element_by_id("the_canvas_id")
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
             report_error("the page has no <canvas id=\"the_canvas_id\">", false);
             return;
         };
         let result = eframe::WebRunner::new()
-            .start(canvas, web_options, Box::new(|cc| Ok(Box::new(crate::TunerApp::from_cc(cc)))))
+            .start(
+                canvas,
+                web_options,
+                Box::new(|cc| Ok(Box::new(crate::TunerApp::from_cc(cc)))),
+            )
             .await;
         match result {
             Ok(()) => {

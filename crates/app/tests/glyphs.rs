@@ -19,7 +19,9 @@ fn ui_text_uses_available_glyphs() {
     let mut text: String = String::new();
     for src in SOURCES {
         // Only string literals matter; comments may use anything.
-        for line in src.lines().filter(|l| !l.trim_start().starts_with("//") && !l.contains(".replace(") && !l.contains("assert")) {
+        for line in src.lines().filter(|l| {
+            !l.trim_start().starts_with("//") && !l.contains(".replace(") && !l.contains("assert")
+        }) {
             text.push_str(line);
         }
     }
@@ -36,9 +38,19 @@ fn ui_text_uses_available_glyphs() {
         text.push_str(&drawable(&p.description));
     }
     let mut missing: Vec<char> = ctx.fonts_mut(|f| {
-        text.chars().filter(|c| !c.is_ascii()).filter(|&c| !f.has_glyph(&egui::FontId::proportional(14.0), c)).collect()
+        text.chars()
+            .filter(|c| !c.is_ascii())
+            .filter(|&c| !f.has_glyph(&egui::FontId::proportional(14.0), c))
+            .collect()
     });
     missing.sort_unstable();
     missing.dedup();
-    assert!(missing.is_empty(), "glyphs missing from egui's fonts: {:?}", missing.iter().map(|c| format!("{c} U+{:04X}", *c as u32)).collect::<Vec<_>>());
+    assert!(
+        missing.is_empty(),
+        "glyphs missing from egui's fonts: {:?}",
+        missing
+            .iter()
+            .map(|c| format!("{c} U+{:04X}", *c as u32))
+            .collect::<Vec<_>>()
+    );
 }

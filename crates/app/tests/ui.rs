@@ -9,7 +9,9 @@ fn harness(t_end: f64) -> Harness<'static, TunerApp> {
     let mut scn = Scenario::paper();
     scn.t_end = t_end;
     let app = TunerApp::with_scenario(scn, "test".into());
-    Harness::builder().with_size(egui::vec2(1280.0, 720.0)).build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app)
+    Harness::builder()
+        .with_size(egui::vec2(1280.0, 720.0))
+        .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app)
 }
 
 fn settle(h: &mut Harness<'static, TunerApp>) {
@@ -53,8 +55,16 @@ fn an_invalid_value_is_reported_and_reset_all_restores_the_paper() {
     h.state_mut().edit.ftsmc.alpha = [1.5; 3];
     h.step();
     h.step();
-    assert!(h.state().errors.iter().any(|e| e.key == "ftsmc.alpha"), "{:?}", h.state().errors);
-    assert_eq!(h.state().runs.slot(ControllerId::Ftsmc).version, v, "the last valid run stays");
+    assert!(
+        h.state().errors.iter().any(|e| e.key == "ftsmc.alpha"),
+        "{:?}",
+        h.state().errors
+    );
+    assert_eq!(
+        h.state().runs.slot(ControllerId::Ftsmc).version,
+        v,
+        "the last valid run stays"
+    );
     assert!(!h.state().runs.busy());
     h.get_by_label("Reset all").click();
     h.step();
@@ -68,7 +78,9 @@ fn phone_width_renders_one_column() {
     let mut scn = Scenario::paper();
     scn.t_end = 0.5;
     let app = TunerApp::with_scenario(scn, "test".into());
-    let mut h = Harness::builder().with_size(egui::vec2(390.0, 844.0)).build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app);
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(390.0, 844.0))
+        .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app);
     settle(&mut h);
     // Gains fold away on a phone; the toggle is still there.
     let _ = h.get_by_label("Gains");
