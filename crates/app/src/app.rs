@@ -225,7 +225,7 @@ impl TunerApp {
         let zoom = ui.ctx().zoom_factor();
         let t_end = self.runs.scenario.t_end;
         {
-            ui.spacing_mut().slider_width = if narrow { (ui.available_width() - 90.0).max(80.0) } else { (ui.available_width() - 330.0).clamp(120.0, 420.0) };
+            ui.spacing_mut().slider_width = if narrow { (ui.available_width() - 90.0).max(80.0) } else { (ui.available_width() - 540.0).clamp(100.0, 420.0) };
             let scrub = ui.add(egui::Slider::new(&mut self.t, 0.0..=t_end).max_decimals(2).suffix(" s").text("t")).on_hover_text("Playback time: drag to scrub");
             self.hook.widget("scrubber", scrub.rect, zoom);
             if scrub.dragged() {
