@@ -225,7 +225,7 @@ impl TunerApp {
         let zoom = ui.ctx().zoom_factor();
         let t_end = self.runs.scenario.t_end;
         {
-            ui.spacing_mut().slider_width = if narrow { (ui.available_width() - 90.0).max(80.0) } else { (ui.available_width() - 540.0).clamp(100.0, 420.0) };
+            ui.spacing_mut().slider_width = if narrow { (ui.available_width() - 90.0).max(80.0) } else { (ui.available_width() - 620.0).clamp(100.0, 320.0) };
             let scrub = ui.add(egui::Slider::new(&mut self.t, 0.0..=t_end).max_decimals(2).suffix(" s").text("t")).on_hover_text("Playback time: drag to scrub");
             self.hook.widget("scrubber", scrub.rect, zoom);
             if scrub.dragged() {
@@ -243,7 +243,7 @@ impl TunerApp {
                 }
                 None => (1.0, "runs up to date".to_string()),
             };
-            let bar = ui.add(egui::ProgressBar::new(frac).desired_width(170.0).text(text)).on_hover_text("Re-simulation progress: the previous runs stay on screen until the new ones are complete");
+            let bar = ui.add(egui::ProgressBar::new(frac).desired_width(140.0).text(text)).on_hover_text("Re-simulation progress: the previous runs stay on screen until the new ones are complete");
             self.hook.widget("progress", bar.rect, zoom);
         }
     }

@@ -253,7 +253,7 @@ impl GainPanel {
                     }
                     let mut changed = false;
                     let integer = matches!(key, "nftsmc.l" | "nftsmc.q");
-                    ui.spacing_mut().slider_width = (ui.available_width() - 110.0).max(80.0);
+                    ui.spacing_mut().slider_width = (ui.available_width() - 150.0).max(60.0);
                     match edit.field_mut(key) {
                         Some(FieldMut::Number(x)) => {
                             let r = ui.add(make_slider(x, spec, "", integer));
