@@ -7,7 +7,7 @@ import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { serve } from "./serve.mjs";
-import { launch, hook, waitHook, centre, decodePng, countHue, distinctColours } from "./lib.mjs";
+import { launch, hook, waitHook, centre, decodePng, countHue, distinctColours, meanLuminance } from "./lib.mjs";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, "../..");
@@ -209,9 +209,15 @@ for (const mode of modes) {
     test("phone width, light theme and presentation mode render without errors", async () => {
       let h = await settled(page);
       const theme = centre(h, "theme");
+      const dark = await shot(page, `${mode}-dark`);
       await page.mouse.click(theme.x, theme.y);
       h = await waitHook(page, (h) => h.theme === "light", "light theme");
-      await shot(page, `${mode}-light`);
+      await page.waitForTimeout(400);
+      const light = await shot(page, `${mode}-light`);
+      // The plots' panel background really turns light.
+      const r = h.widgets["plot:theta"];
+      const lumDark = meanLuminance(dark, r), lumLight = meanLuminance(light, r);
+      assert.ok(lumLight > lumDark + 60 && lumLight > 150, `light theme drawn: luminance ${lumDark.toFixed(0)} -> ${lumLight.toFixed(0)}`);
       const pres = centre(h, "presentation");
       await page.mouse.click(pres.x, pres.y);
       h = await waitHook(page, (h) => h.presentation, "presentation mode");

@@ -191,3 +191,17 @@ export function countHue(img, rect, rgb, dh = 14) {
   }
   return n;
 }
+
+/** Mean luminance (0–255) inside a rect. */
+export function meanLuminance(img, rect) {
+  const [x0, y0, w, h] = rect.map(Math.round);
+  let sum = 0, n = 0;
+  for (let y = Math.max(0, y0); y < Math.min(img.height, y0 + h); y++) {
+    for (let x = Math.max(0, x0); x < Math.min(img.width, x0 + w); x++) {
+      const i = (y * img.width + x) * 4;
+      sum += 0.2126 * img.data[i] + 0.7152 * img.data[i + 1] + 0.0722 * img.data[i + 2];
+      n++;
+    }
+  }
+  return n ? sum / n : 0;
+}

@@ -588,6 +588,11 @@ impl TunerApp {
             sim_ms = self.runs.last_frame_ms;
             ui.ctx().request_repaint();
         }
+        // State changed by this frame's input (theme, zoom, playback, edits) shows in the next
+        // frame: draw it, rather than waiting for the next input event.
+        if ui.input(|i| !i.events.is_empty() || i.pointer.any_down()) {
+            ui.ctx().request_repaint();
+        }
         self.hook.sim_ms = sim_ms;
         self.hook.ui_ms = crate::clock::now_ms() - t0;
         self.fill_hook(ui);
