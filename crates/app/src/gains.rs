@@ -193,7 +193,12 @@ impl GainPanel {
         };
         ui.push_id(key, |ui| {
             match spec.kind {
-                Kind::Text => self.text_row(ui, spec, edit, &tooltip, hook, zoom),
+                Kind::Text => {
+                    self.text_row(ui, spec, edit, &tooltip, hook, zoom);
+                    for e in errors.iter().filter(|e| e.key == key) {
+                        ui.colored_label(colors::error(dark), format!("! {}", drawable(&e.message)));
+                    }
+                }
                 Kind::Scalar | Kind::Joint => {
                     let differ = match edit.field_mut(key) {
                         Some(FieldMut::Joint(v)) => !(v[0] == v[1] && v[1] == v[2]),

@@ -86,3 +86,15 @@ fn phone_width_renders_one_column() {
     let _ = h.get_by_label("Gains");
     assert!(h.query_by_label("Gains and scenario").is_none());
 }
+
+#[test]
+fn no_controller_is_an_inline_error_and_the_runs_stay() {
+    let mut h = harness(0.5);
+    settle(&mut h);
+    h.state_mut().edit.controllers.clear();
+    h.step();
+    h.step();
+    assert!(h.state().errors.iter().any(|e| e.key == "controllers"));
+    assert_eq!(h.state().runs.scenario.controllers.len(), 3, "the last valid scenario keeps running");
+    let _ = h.get_by_label("! choose at least one of smc, nftsmc, ftsmc");
+}
