@@ -20,4 +20,6 @@ if [ "$gz" -gt $((3 * 1024 * 1024)) ]; then
   echo "the gzipped .wasm exceeds 3 MB" >&2
   exit 1
 fi
+# tests/e2e/share.test.mjs compares the app with the CLI (found under $CARGO_TARGET_DIR).
+cargo build --release --locked -p smclab-cli
 exec node --test --test-concurrency=1 tests/e2e/

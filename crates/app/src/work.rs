@@ -3,10 +3,11 @@
 //! once per frame before the panels ([`Work::frame`]) and draws a tool strip under the top bar,
 //! the banner, and the "Presets and files" window.
 //!
-//! Order of things in a frame: (1) the address bar changed under the app (back/forward, a typed
-//! link) → decode and apply; (2) files that arrived (picker, drag-and-drop) and a finished
-//! screenshot are handled; (3) the running scenario of the previous frame is compared with the
-//! last one seen → the fragment and the saved work follow it ([`crate::share::FragmentSync`]);
+//! Order of things in a frame: (1) the running scenario of the previous frame is compared with
+//! the last one seen → the fragment and the saved work follow it
+//! ([`crate::share::FragmentSync`]), with the kind of change recorded by whatever caused it;
+//! (2) the address bar changed under the app (back/forward, a typed link) → decode and apply;
+//! (3) files that arrived (picker, drag-and-drop) and a finished screenshot are handled;
 //! (4) the UI.
 
 use crate::clock::now_ms;
@@ -315,19 +316,55 @@ impl Work {
             share::listen(&ctx);
         }
 
-        // (1) The address bar changed under the app.
+        // (1) The fragment and the saved work follow the running scenario of the previous frame
+        // (first, so that what (2) and (4) change is seen, with its kind, on the next frame).
+        let kind = std::mem::replace(&mut self.next_change, Change::Edit);
+        if self.seen.as_ref() != Some(&runs.scenario) {
+            let preset_changed = self
+                .seen
+                .as_ref()
+                .is_some_and(|s| s.preset != runs.scenario.preset);
+            let kind = match kind {
+                Change::Edit if gains_deliberate || preset_changed => Change::Deliberate,
+                k => k,
+            };
+            let frag = smclab_core::share::encode(&runs.scenario);
+            let navs = self.sync.change(&frag, now, kind);
+            self.write(navs);
+            self.seen = Some(runs.scenario.clone());
+            self.saved.last = Some(runs.scenario.clone());
+            self.save_due = Some(if kind == Change::Edit {
+                now + share::DEBOUNCE_MS
+            } else {
+                now
+            });
+        }
+        let navs = self.sync.tick(now);
+        self.write(navs);
+        if self.save_due.is_some_and(|t| now >= t) {
+            self.save_now();
+        }
+        if self.sync.is_pending() || self.save_due.is_some() {
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
+        }
+
+        // (2) The address bar changed under the app.
         if self.browser && cfg!(target_arch = "wasm32") {
             let frag = share::read_fragment();
             if self.sync.external(&frag) {
                 let d = smclab_core::share::decode(&frag);
                 self.notify("link", d.rejected);
+                // The address bar shows the canonical form at once (even when the scenario
+                // equals the one running, so no change would be observed).
+                let canonical = smclab_core::share::encode(&d.scenario);
+                let navs = self.sync.change(&canonical, now, Change::Immediate);
+                self.write(navs);
                 *edit = d.scenario;
-                self.next_change = Change::Immediate;
                 replaced = true;
             }
         }
 
-        // (2) Files and screenshots.
+        // (3) Files and screenshots.
         let dropped: Vec<egui::DroppedFileHandle> = ui.input(|i| i.raw.dropped_files.clone());
         for f in dropped {
             let name = f
@@ -379,37 +416,6 @@ impl Work {
             self.export("smclab.png", "image/png", &bytes);
         }
 
-        // (3) The fragment and the saved work follow the running scenario.
-        let kind = std::mem::replace(&mut self.next_change, Change::Edit);
-        if self.seen.as_ref() != Some(&runs.scenario) {
-            let preset_changed = self
-                .seen
-                .as_ref()
-                .is_some_and(|s| s.preset != runs.scenario.preset);
-            let kind = match kind {
-                Change::Edit if gains_deliberate || preset_changed => Change::Deliberate,
-                k => k,
-            };
-            let frag = smclab_core::share::encode(&runs.scenario);
-            let navs = self.sync.change(&frag, now, kind);
-            self.write(navs);
-            self.seen = Some(runs.scenario.clone());
-            self.saved.last = Some(runs.scenario.clone());
-            self.save_due = Some(if kind == Change::Edit {
-                now + share::DEBOUNCE_MS
-            } else {
-                now
-            });
-        }
-        let navs = self.sync.tick(now);
-        self.write(navs);
-        if self.save_due.is_some_and(|t| now >= t) {
-            self.save_now();
-        }
-        if self.sync.is_pending() || self.save_due.is_some() {
-            ctx.request_repaint_after(std::time::Duration::from_millis(100));
-        }
-
         // (4) UI.
         replaced |= self.ui(ui, edit, runs, hook, now);
         self.fill_hook(hook, runs);
@@ -432,7 +438,8 @@ impl Work {
     fn fill_hook(&self, hook: &mut Hook, runs: &Runs) {
         let w = &mut hook.work;
         w.fragment = self.sync.shown().to_string();
-        w.fragment_pending = self.sync.is_pending();
+        // A change recorded this frame is written on the next one.
+        w.fragment_pending = self.sync.is_pending() || self.next_change != Change::Edit;
         w.link = smclab_core::share::link(&share::page_url(), &runs.scenario);
         w.history_pushes = self.sync.pushes;
         w.history_replaces = self.sync.replaces;
@@ -528,8 +535,9 @@ impl Work {
                 let c = ui.add_enabled(!busy, egui::Button::new("CSV")).on_hover_text("Every logged sample of the runs on screen (the same file as `smclab run --trace`)").on_disabled_hover_text("Wait for the runs to finish");
                 hook.widget("export_csv", c.rect, zoom);
                 if c.clicked() {
-                    if let Some(text) = export::csv(runs) {
-                        self.export("smclab-trace.csv", "text/csv", text.as_bytes());
+                    match export::csv(runs) {
+                        Some(text) => self.export("smclab-trace.csv", "text/csv", text.as_bytes()),
+                        None => self.set_status("the runs are not complete yet: try again in a moment", true),
                     }
                 }
                 let j = ui.button("JSON").on_hover_text("The scenario as a JSON file (every key); import it again or run it with the CLI");
@@ -632,11 +640,13 @@ impl Work {
                     .max_height(110.0)
                     .show(ui, |ui| {
                         for n in &self.banner {
-                            for e in &n.items {
-                                ui.label(
-                                    RichText::new(drawable(&format!("• {}: {}", e.key, e.message)))
-                                        .color(fg),
-                                );
+                            for (line, count) in dedup_lines(&n.items) {
+                                let text = if count > 1 {
+                                    format!("• {line}  (×{count})")
+                                } else {
+                                    format!("• {line}")
+                                };
+                                ui.label(RichText::new(drawable(&text)).color(fg));
                             }
                         }
                     });
@@ -657,23 +667,6 @@ impl Work {
         zoom: f32,
     ) -> bool {
         let mut replaced = false;
-        ui.heading("Built-in presets");
-        ui.weak("Each is a data file under assets/presets/, read by the app and by `smclab run --set preset=…`.");
-        for p in presets::all() {
-            ui.horizontal(|ui| {
-                let current = runs.scenario.preset == p.name;
-                let b = ui.selectable_label(current, RichText::new(drawable(&p.title)).strong());
-                hook.widget(&format!("preset:{}", p.name), b.rect, zoom);
-                if b.clicked() {
-                    self.choose(edit, p.scenario());
-                    replaced = true;
-                }
-                ui.weak(&p.name);
-            });
-            ui.label(drawable(&p.description));
-            ui.add_space(4.0);
-        }
-        ui.separator();
         ui.heading("Your presets");
         ui.weak(format!("Saved in {}.", self.store.describe()));
         ui.horizontal(|ui| {
@@ -682,11 +675,11 @@ impl Work {
                     .hint_text("name")
                     .desired_width(180.0),
             );
-            hook.widget("save_name", t.rect, zoom);
+            visible_widget(ui, hook, "save_name", t.rect, zoom);
             let b = ui
                 .button("Save current scenario")
                 .on_hover_text("Saves the running scenario under this name");
-            hook.widget("save_preset", b.rect, zoom);
+            visible_widget(ui, hook, "save_preset", b.rect, zoom);
             if b.clicked()
                 || (t.lost_focus()
                     && ui.input(|i| i.key_pressed(egui::Key::Enter))
@@ -708,9 +701,9 @@ impl Work {
                 if let Some((j, text)) = &mut self.renaming {
                     if *j == i {
                         let t = ui.add(egui::TextEdit::singleline(text).desired_width(160.0));
-                        hook.widget(&format!("saved:{i}:name"), t.rect, zoom);
+                        visible_widget(ui, hook, &format!("saved:{i}:name"), t.rect, zoom);
                         let ok = ui.button("OK");
-                        hook.widget(&format!("saved:{i}:ok"), ok.rect, zoom);
+                        visible_widget(ui, hook, &format!("saved:{i}:ok"), ok.rect, zoom);
                         if ok.clicked()
                             || (t.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)))
                         {
@@ -735,7 +728,7 @@ impl Work {
                     ("delete", "Delete"),
                 ] {
                     let b = ui.small_button(label);
-                    hook.widget(&format!("saved:{i}:{what}"), b.rect, zoom);
+                    visible_widget(ui, hook, &format!("saved:{i}:{what}"), b.rect, zoom);
                     if b.clicked() {
                         action = Some((i, what));
                     }
@@ -792,7 +785,7 @@ impl Work {
                 !self.saved.presets.is_empty(),
                 egui::Button::new("Export all"),
             );
-            hook.widget("export_presets", b.rect, zoom);
+            visible_widget(ui, hook, "export_presets", b.rect, zoom);
             if b.clicked() {
                 let doc = storage::to_document(&Saved {
                     last: None,
@@ -801,7 +794,7 @@ impl Work {
                 self.export("smclab-presets.json", "application/json", doc.as_bytes());
             }
             let i = ui.button("Import…");
-            hook.widget("import_presets", i.rect, zoom);
+            visible_widget(ui, hook, "import_presets", i.rect, zoom);
             if i.clicked() {
                 self.pick_file(ui.ctx());
             }
@@ -822,6 +815,23 @@ impl Work {
                 }
             }
         });
+        ui.separator();
+        ui.heading("Built-in presets");
+        ui.weak("Each is a data file under assets/presets/, read by the app and by `smclab run --set preset=…`.");
+        for p in presets::all() {
+            ui.horizontal(|ui| {
+                let current = runs.scenario.preset == p.name;
+                let b = ui.selectable_label(current, RichText::new(drawable(&p.title)).strong());
+                visible_widget(ui, hook, &format!("preset:{}", p.name), b.rect, zoom);
+                if b.clicked() {
+                    self.choose(edit, p.scenario());
+                    replaced = true;
+                }
+                ui.weak(&p.name);
+            });
+            ui.label(drawable(&p.description));
+            ui.add_space(4.0);
+        }
         replaced
     }
 
@@ -897,6 +907,28 @@ fn make_file_input(ctx: &egui::Context, inbox: Inbox) -> Option<web_sys::HtmlInp
     Some(input)
 }
 
+/// The banner's lines, `key: reason`, with repeats of the same line folded into a count (a
+/// link of junk repeats one complaint many times).
+pub fn dedup_lines(items: &[ParamError]) -> Vec<(String, usize)> {
+    let mut out: Vec<(String, usize)> = Vec::new();
+    for e in items {
+        let line = format!("{}: {}", e.key, e.message);
+        match out.iter_mut().find(|(l, _)| *l == line) {
+            Some((_, n)) => *n += 1,
+            None => out.push((line, 1)),
+        }
+    }
+    out
+}
+
+/// Records a widget in the hook only when its centre is visible (the presets window scrolls:
+/// a test must not click a widget scrolled out of view).
+fn visible_widget(ui: &Ui, hook: &mut Hook, name: &str, rect: egui::Rect, zoom: f32) {
+    if ui.clip_rect().contains(rect.center()) {
+        hook.widget(name, rect, zoom);
+    }
+}
+
 /// The app at start-up: saved work and the address bar's link (wasm) or the data directory
 /// (native) decide the first scenario.
 pub fn startup_app(backend: String) -> crate::TunerApp {
@@ -957,6 +989,19 @@ mod tests {
                 assert_eq!(scn.smc.c, [3.0; 3], "{frag}: the rest applies");
             }
         }
+    }
+
+    #[test]
+    fn repeated_banner_lines_are_counted() {
+        let e = |k: &str| ParamError::new(k, "expected key=value");
+        let lines = dedup_lines(&[e("junk"), e("x"), e("junk"), e("junk")]);
+        assert_eq!(
+            lines,
+            vec![
+                ("junk: expected key=value".to_string(), 3),
+                ("x: expected key=value".to_string(), 1)
+            ]
+        );
     }
 
     #[test]
