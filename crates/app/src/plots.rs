@@ -8,7 +8,8 @@ use crate::runs::Runs;
 use egui::{Id, Ui};
 use egui_plot::{Corner, Legend, Line, LineStyle, Plot, PlotPoint, Text, VLine};
 use smclab_core::{ControllerId, Run};
-use std::sync::Arc;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
 
 /// The paper's Figs. 2–6.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -99,6 +100,34 @@ const JOINT_STYLES: [LineStyle; 3] = [
     LineStyle::Dotted { spacing: 4.0 },
 ];
 
+/// Decimated traces of the last frames, keyed by (figure, joint, series, log) and valid for one
+/// (run, visible window, width): during playback only the cursor moves, so the traces are not
+/// decimated again every frame.
+#[derive(Default)]
+struct TraceCache {
+    map: HashMap<(usize, usize, usize, bool), (TraceIdent, Vec<[f64; 2]>)>,
+}
+
+#[derive(Clone, Copy, PartialEq)]
+struct TraceIdent {
+    run: usize,
+    version: u64,
+    x0: u64,
+    x1: u64,
+    columns: usize,
+}
+
+impl TraceCache {
+    fn get(&mut self, key: (usize, usize, usize, bool), ident: TraceIdent, compute: impl FnOnce(&mut Vec<[f64; 2]>)) -> Vec<[f64; 2]> {
+        let entry = self.map.entry(key).or_insert_with(|| (TraceIdent { run: 0, version: 0, x0: 0, x1: 0, columns: 0 }, Vec::new()));
+        if entry.0 != ident || ident.run == 0 {
+            compute(&mut entry.1);
+            entry.0 = ident;
+        }
+        entry.1.clone()
+    }
+}
+
 /// Floor of |e| on the log plot (|e| = 0 would be −∞).
 const LOG_FLOOR: f64 = 1e-16;
 
@@ -113,17 +142,21 @@ pub fn show(
 ) -> (Option<f64>, Vec<(Fig, egui::Rect)>) {
     let group = Id::unique("smclab-plots");
     let dark = ui.visuals().dark_mode;
-    let shown: Vec<(ControllerId, Arc<Run>)> = runs
+    // (controller, run, version): the version tells a replaced run from its predecessor even
+    // if the allocator hands out the same address.
+    let shown: Vec<(ControllerId, Arc<Run>, u64)> = runs
         .scenario
         .controllers
         .iter()
-        .filter_map(|&c| runs.slot(c).run.clone().map(|r| (c, r)))
+        .filter_map(|&c| runs.slot(c).run.clone().map(|r| (c, r, runs.slot(c).version)))
         .collect();
     let t_end = runs.scenario.t_end;
     let joints: Vec<usize> = (0..3).filter(|&j| opts.joints[j]).collect();
     let mut clicked = None;
     let mut rects = Vec::new();
-    let mut buf = Vec::new();
+    let cache: Arc<Mutex<TraceCache>> = ui.ctx().memory_mut(|m| m.data.get_temp_mut_or_default::<Arc<Mutex<TraceCache>>>(Id::unique("smclab-trace-cache")).clone());
+    let Ok(mut cache) = cache.lock() else { return (None, Vec::new()) };
+    let cache = &mut *cache;
     for (fi, fig) in Fig::ALL.into_iter().enumerate() {
         if !opts.figs[fi] {
             continue;
@@ -165,7 +198,7 @@ pub fn show(
         }
         let shown = &shown;
         let joints = &joints;
-        let buf = &mut buf;
+        let cache = &mut *cache;
         let resp = plot.show(ui, |pu| {
             let bounds = pu.plot_bounds();
             let auto = pu.auto_bounds().x;
@@ -175,6 +208,7 @@ pub fn show(
                 (bounds.min()[0], bounds.max()[0])
             };
             let columns = pu.response().rect.width().max(50.0) as usize;
+            let ident = |r: &Arc<Run>, version: u64| TraceIdent { run: Arc::as_ptr(r) as usize, version, x0: x0.to_bits(), x1: x1.to_bits(), columns };
             for &j in joints.iter() {
                 let style = JOINT_STYLES[j];
                 let jname = if joints.len() > 1 {
@@ -183,39 +217,37 @@ pub fn show(
                     String::new()
                 };
                 if fig == Fig::Theta {
-                    if let Some((_, r)) = shown.first() {
-                        let range = visible_range(r.len(), r.dt, x0, x1);
-                        min_max(&r.t, |k| r.qd[k][j], range, columns, buf);
+                    if let Some((_, r, v)) = shown.first() {
+                        let pts = cache.get((fi, j, 0, false), ident(r, *v), |buf| {
+                            let range = visible_range(r.len(), r.dt, x0, x1);
+                            min_max(&r.t, |k| r.qd[k][j], range, columns, buf);
+                        });
                         pu.line(
-                            Line::new(format!("θd{jname}"), std::mem::take(buf))
+                            Line::new(format!("θd{jname}"), pts)
                                 .color(colors::desired(dark))
                                 .width(1.5)
                                 .style(LineStyle::Dashed { length: 6.0 }),
                         );
                     }
                 }
-                for (c, r) in shown.iter() {
-                    let range = visible_range(r.len(), r.dt, x0, x1);
-                    if log {
-                        min_max(
-                            &r.t,
-                            |k| r.e[k][j].abs().max(LOG_FLOOR).log10(),
-                            range,
-                            columns,
-                            buf,
-                        );
-                    } else {
-                        min_max(&r.t, |k| fig.value(r, k, j), range, columns, buf);
-                    }
+                for (c, r, v) in shown.iter() {
+                    let pts = cache.get((fi, j, 1 + c.index(), log), ident(r, *v), |buf| {
+                        let range = visible_range(r.len(), r.dt, x0, x1);
+                        if log {
+                            min_max(&r.t, |k| r.e[k][j].abs().max(LOG_FLOOR).log10(), range, columns, buf);
+                        } else {
+                            min_max(&r.t, |k| fig.value(r, k, j), range, columns, buf);
+                        }
+                    });
                     pu.line(
-                        Line::new(format!("{}{jname}", c.label()), std::mem::take(buf))
+                        Line::new(format!("{}{jname}", c.label()), pts)
                             .color(colors::controller(*c))
                             .width(1.6)
                             .style(style),
                     );
                 }
             }
-            for (c, r) in shown.iter() {
+            for (c, r, _) in shown.iter() {
                 if let Some((t, _)) = r.diverged() {
                     pu.vline(
                         VLine::new(format!("{} diverged", c.label()), t)
