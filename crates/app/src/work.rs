@@ -96,7 +96,8 @@ pub struct Work {
     copy: Option<CopyState>,
     inbox: Inbox,
     shot: Arc<Mutex<Option<Arc<egui::ColorImage>>>>,
-    shot_pending: bool,
+    /// A screenshot was requested (when, ms): it arrives a frame or two later.
+    shot_pending: Option<f64>,
     status: Option<(String, f64, bool)>,
     exports: u32,
     last_export: Option<String>,
@@ -132,7 +133,7 @@ impl Work {
             copy: None,
             inbox: Arc::default(),
             shot: Arc::default(),
-            shot_pending: false,
+            shot_pending: None,
             status: None,
             exports: 0,
             last_export: None,
@@ -159,6 +160,15 @@ impl Work {
         w.saved = saved;
         w.notify("saved work", notes);
         (w, scenario)
+    }
+
+    /// The fragment the address bar holds (without `#`) and the history writes so far
+    /// (pushes, replaces).
+    pub fn fragment(&self) -> &str {
+        self.sync.shown()
+    }
+    pub fn history_counts(&self) -> (u32, u32) {
+        (self.sync.pushes, self.sync.replaces)
     }
 
     /// Natively, drive a pretend address bar (tests).
@@ -411,9 +421,21 @@ impl Work {
         }
         let shot = self.shot.lock().ok().and_then(|mut s| s.take());
         if let Some(img) = shot {
-            self.shot_pending = false;
+            self.shot_pending = None;
             let bytes = png::encode_image(&img);
             self.export("smclab.png", "image/png", &bytes);
+        } else if let Some(t) = self.shot_pending {
+            if now - t > 10_000.0 {
+                self.shot_pending = None;
+                self.set_status(
+                    "PNG export failed: the renderer did not deliver a screenshot",
+                    true,
+                );
+            } else {
+                // The screenshot is taken when a frame is painted: keep painting (an idle,
+                // paused app would otherwise never deliver it).
+                ctx.request_repaint();
+            }
         }
 
         // (4) UI.
@@ -503,7 +525,7 @@ impl Work {
                             ui.weak("copying…");
                         }
                         Some(Ok(())) => {
-                            let l = ui.label(RichText::new("✔ Link copied").color(ok).strong());
+                            let l = ui.label(RichText::new("Link copied to the clipboard").color(ok).strong());
                             hook.widget("copy_confirmation", l.rect, zoom);
                             if now - c.at > CONFIRM_MS {
                                 close_copy = true;
@@ -546,10 +568,10 @@ impl Work {
                     let name = format!("smclab-{}.json", export::file_stem(&runs.scenario.preset));
                     self.export(&name, "application/json", runs.scenario.to_json_pretty().as_bytes());
                 }
-                let g = ui.add_enabled(!self.shot_pending, egui::Button::new("PNG")).on_hover_text("A picture of the window: the plots and the 3D view");
+                let g = ui.add_enabled(self.shot_pending.is_none(), egui::Button::new("PNG")).on_hover_text("A picture of the window: the plots and the 3D view");
                 hook.widget("export_png", g.rect, zoom);
                 if g.clicked() {
-                    self.shot_pending = true;
+                    self.shot_pending = Some(now);
                     let slot = self.shot.clone();
                     let ctx = ui.ctx().clone();
                     ui.ctx().send_viewport_cmd(egui::ViewportCommand::Screenshot(egui::ScreenshotCallback::new(move |img| {
@@ -617,7 +639,7 @@ impl Work {
                 ui.set_width(ui.available_width());
                 let mut close = false;
                 ui.horizontal(|ui| {
-                    ui.label(RichText::new("⚠").color(fg).strong());
+                    ui.label(RichText::new("(!)").color(fg).strong());
                     ui.label(
                         RichText::new(
                             self.banner
