@@ -54,8 +54,11 @@ async function click(page, name) {
   let h = await waitHook(page, (h) => h.widgets[name], `widget ${name}`);
   for (let tries = 0; tries < 50; tries++) {
     const r0 = JSON.stringify(h.widgets[name]);
-    await page.waitForTimeout(250);
-    h = await waitHook(page, (x) => x.widgets[name], `widget ${name}`);
+    const f0 = h.frame;
+    // Two more frames (the software renderer may draw only one per second), or 1.5 s of an
+    // idle app (which draws none).
+    const t0 = Date.now();
+    h = await waitHook(page, (x) => x.widgets[name] && (x.frame >= f0 + 2 || Date.now() - t0 > 1500), `widget ${name}`);
     if (JSON.stringify(h.widgets[name]) === r0) break;
   }
   const c = centre(h, name);
@@ -71,6 +74,14 @@ async function settled(page, pred, what) {
 }
 
 const historyLength = (page) => page.evaluate(() => history.length);
+
+/** Lets the app draw two more frames (or 3 s pass), e.g. so a clicked text field has focus
+ *  before typing. */
+async function frames(page) {
+  const f0 = (await hook(page)).frame;
+  const t0 = Date.now();
+  await waitHook(page, (h) => h.frame >= f0 + 2 || Date.now() - t0 > 3000, "two frames");
+}
 
 for (const mode of modes) {
   describe(`share links, presets and saved work in ${mode} mode`, { timeout: 900_000 }, () => {
@@ -210,7 +221,9 @@ for (const mode of modes) {
       if (!h.presets_open) await click(page, "presets_open");
       h = await waitHook(page, (h) => h.widgets.save_name, "the save field");
       await click(page, "save_name");
+      await frames(page);
       await page.keyboard.type("my tuned gains");
+      await frames(page);
       await click(page, "save_preset");
       h = await waitHook(page, (h) => h.saved_presets.includes("my tuned gains"), "the saved preset");
       // Rename it.
@@ -218,8 +231,10 @@ for (const mode of modes) {
       await click(page, `saved:${i}:rename`);
       await waitHook(page, (h) => h.widgets[`saved:${i}:name`], "the rename field");
       await click(page, `saved:${i}:name`);
+      await frames(page);
       await page.keyboard.press("Control+A");
       await page.keyboard.type("renamed gains");
+      await frames(page);
       await click(page, `saved:${i}:ok`);
       h = await waitHook(page, (h) => h.saved_presets.includes("renamed gains") && !h.saved_presets.includes("my tuned gains"), "the renamed preset");
 

@@ -946,7 +946,8 @@ pub fn dedup_lines(items: &[ParamError]) -> Vec<(String, usize)> {
 /// Records a widget in the hook only when its centre is visible (the presets window scrolls:
 /// a test must not click a widget scrolled out of view).
 fn visible_widget(ui: &Ui, hook: &mut Hook, name: &str, rect: egui::Rect, zoom: f32) {
-    if ui.clip_rect().contains(rect.center()) {
+    // A new window's first frame is an invisible sizing pass: its rectangles are not final.
+    if !ui.is_sizing_pass() && ui.clip_rect().contains(rect.center()) {
         hook.widget(name, rect, zoom);
     }
 }
