@@ -212,11 +212,16 @@ for (const mode of modes) {
       const dark = await shot(page, `${mode}-dark`);
       await page.mouse.click(theme.x, theme.y);
       h = await waitHook(page, (h) => h.theme === "light", "light theme");
-      await page.waitForTimeout(400);
-      const light = await shot(page, `${mode}-light`);
-      // The plots' panel background really turns light.
+      // The plots' panel background really turns light (frames are slow on a loaded machine
+      // with software rendering: poll for a few seconds).
       const r = h.widgets["plot:theta"];
-      const lumDark = meanLuminance(dark, r), lumLight = meanLuminance(light, r);
+      const lumDark = meanLuminance(dark, r);
+      let lumLight = 0;
+      for (let i = 0; i < 20 && !(lumLight > lumDark + 60 && lumLight > 150); i++) {
+        await page.waitForTimeout(300);
+        await page.mouse.move(640 + (i % 2), 715);
+        lumLight = meanLuminance(await shot(page, `${mode}-light`), r);
+      }
       assert.ok(lumLight > lumDark + 60 && lumLight > 150, `light theme drawn: luminance ${lumDark.toFixed(0)} -> ${lumLight.toFixed(0)}`);
       const pres = centre(h, "presentation");
       await page.mouse.click(pres.x, pres.y);
