@@ -18,6 +18,9 @@ pub const SIM_BUDGET_MS: f64 = 10.0;
 pub const NARROW: f32 = 900.0;
 /// Zoom factor of the presentation mode.
 pub const PRESENTATION_ZOOM: f32 = 1.45;
+/// An end-effector trail: colour and world points (m).
+type Trail = (Color32, Vec<[f64; 3]>);
+
 /// Seconds of end-effector trail behind each arm.
 pub const TRAIL_S: f64 = 4.0;
 
@@ -310,7 +313,7 @@ impl TunerApp {
     }
 
     /// The arms at the playback time: one per controller with a run, and the desired pose.
-    fn scene(&self) -> (Vec<ArmPose>, Vec<(Color32, Vec<[f64; 3]>)>) {
+    fn scene(&self) -> (Vec<ArmPose>, Vec<Trail>) {
         let mut arms = Vec::new();
         let mut trails = Vec::new();
         for &c in &self.runs.scenario.controllers {

@@ -103,7 +103,7 @@ impl PainterView {
             let f = link_frames(&arm.q);
             let pts: Vec<[f64; 3]> = f
                 .iter()
-                .map(|m| origin(m))
+                .map(origin)
                 .map(|p| [p.x, p.y, p.z])
                 .collect();
             let color = if arm.translucent {

@@ -3,6 +3,7 @@
 
 /// Index range of the samples of a trace sampled at `t_k = k·dt` (k < `len`) that cover the
 /// window [x0, x1], with one sample of margin on each side so lines reach the plot's edges.
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN dt or bounds: everything
 pub fn visible_range(len: usize, dt: f64, x0: f64, x1: f64) -> std::ops::Range<usize> {
     if len == 0 || !(dt > 0.0) || !(x1 >= x0) {
         return 0..len;

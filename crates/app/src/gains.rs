@@ -397,6 +397,21 @@ pub fn fmt_sig(x: f64) -> String {
     format!("{x:.decimals$}")
 }
 
+fn make_slider<'a>(v: &'a mut f64, spec: &ParamSpec, label: &str, integer: bool) -> Slider<'a> {
+    let (lo, hi) = spec.slider;
+    let mut s = Slider::new(v, lo..=hi)
+        .logarithmic(spec.log)
+        .clamping(SliderClamping::Never)
+        .custom_parser(|t| params::parse_number(t).ok())
+        .text(label.to_string());
+    if integer {
+        s = s.step_by(1.0);
+    } else if !spec.log {
+        s = s.max_decimals(4);
+    }
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -417,19 +432,4 @@ mod tests {
         assert_eq!(drawable("e\u{307}"), "\u{117}");
         assert_eq!(drawable("ϖ⁻¹"), "varpi ^-1");
     }
-}
-
-fn make_slider<'a>(v: &'a mut f64, spec: &ParamSpec, label: &str, integer: bool) -> Slider<'a> {
-    let (lo, hi) = spec.slider;
-    let mut s = Slider::new(v, lo..=hi)
-        .logarithmic(spec.log)
-        .clamping(SliderClamping::Never)
-        .custom_parser(|t| params::parse_number(t).ok())
-        .text(label.to_string());
-    if integer {
-        s = s.step_by(1.0);
-    } else if !spec.log {
-        s = s.max_decimals(4);
-    }
-    s
 }

@@ -103,9 +103,12 @@ const JOINT_STYLES: [LineStyle; 3] = [
 /// Decimated traces of the last frames, keyed by (figure, joint, series, log) and valid for one
 /// (run, visible window, width): during playback only the cursor moves, so the traces are not
 /// decimated again every frame.
+/// (figure, joint, series, log).
+type TraceKey = (usize, usize, usize, bool);
+
 #[derive(Default)]
 struct TraceCache {
-    map: HashMap<(usize, usize, usize, bool), (TraceIdent, Vec<[f64; 2]>)>,
+    map: HashMap<TraceKey, (TraceIdent, Vec<[f64; 2]>)>,
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -118,7 +121,7 @@ struct TraceIdent {
 }
 
 impl TraceCache {
-    fn get(&mut self, key: (usize, usize, usize, bool), ident: TraceIdent, compute: impl FnOnce(&mut Vec<[f64; 2]>)) -> Vec<[f64; 2]> {
+    fn get(&mut self, key: TraceKey, ident: TraceIdent, compute: impl FnOnce(&mut Vec<[f64; 2]>)) -> Vec<[f64; 2]> {
         let entry = self.map.entry(key).or_insert_with(|| (TraceIdent { run: 0, version: 0, x0: 0, x1: 0, columns: 0 }, Vec::new()));
         if entry.0 != ident || ident.run == 0 {
             compute(&mut entry.1);
@@ -202,7 +205,7 @@ pub fn show(
         let resp = plot.show(ui, |pu| {
             let bounds = pu.plot_bounds();
             let auto = pu.auto_bounds().x;
-            let (x0, x1) = if auto || !(bounds.width() > 0.0) {
+            let (x0, x1) = if auto || bounds.width().partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
                 (0.0, t_end)
             } else {
                 (bounds.min()[0], bounds.max()[0])
