@@ -203,23 +203,40 @@ impl TunerApp {
         {
             ui.heading(RichText::new("SMC Lab").strong());
             ui.separator();
-            let play = ui.button(if self.playing { "Pause" } else { "Play" }).on_hover_text("Play / pause (space)");
+            let play = ui
+                .button(if self.playing { "Pause" } else { "Play" })
+                .on_hover_text("Play / pause (space)");
             self.hook.widget("play", play.rect, zoom);
             if play.clicked() {
                 self.playing = !self.playing;
             }
             let t_end = self.runs.scenario.t_end;
             let step = self.step_size();
-            if ui.small_button("−10 ms").on_hover_text("Step back (left arrow; shift: ×10; Home: start)").clicked() {
+            if ui
+                .small_button("−10 ms")
+                .on_hover_text("Step back (left arrow; shift: ×10; Home: start)")
+                .clicked()
+            {
                 self.playing = false;
                 self.t = (self.t - step).max(0.0);
             }
-            if ui.small_button("+10 ms").on_hover_text("Step forward (right arrow; shift: ×10; End: end)").clicked() {
+            if ui
+                .small_button("+10 ms")
+                .on_hover_text("Step forward (right arrow; shift: ×10; End: end)")
+                .clicked()
+            {
                 self.playing = false;
                 self.t = (self.t + step).min(t_end);
             }
             ui.spacing_mut().slider_width = 90.0;
-            let sp = ui.add(egui::Slider::new(&mut self.speed, 0.1..=10.0).logarithmic(true).max_decimals(2).suffix("×")).on_hover_text("Playback speed");
+            let sp = ui
+                .add(
+                    egui::Slider::new(&mut self.speed, 0.1..=10.0)
+                        .logarithmic(true)
+                        .max_decimals(2)
+                        .suffix("×"),
+                )
+                .on_hover_text("Playback speed");
             self.hook.widget("speed", sp.rect, zoom);
         }
     }
@@ -228,8 +245,19 @@ impl TunerApp {
         let zoom = ui.ctx().zoom_factor();
         let t_end = self.runs.scenario.t_end;
         {
-            ui.spacing_mut().slider_width = if narrow { (ui.available_width() - 90.0).max(80.0) } else { (ui.available_width() - 620.0).clamp(100.0, 320.0) };
-            let scrub = ui.add(egui::Slider::new(&mut self.t, 0.0..=t_end).max_decimals(2).suffix(" s").text("t")).on_hover_text("Playback time: drag to scrub");
+            ui.spacing_mut().slider_width = if narrow {
+                (ui.available_width() - 90.0).max(80.0)
+            } else {
+                (ui.available_width() - 620.0).clamp(100.0, 320.0)
+            };
+            let scrub = ui
+                .add(
+                    egui::Slider::new(&mut self.t, 0.0..=t_end)
+                        .max_decimals(2)
+                        .suffix(" s")
+                        .text("t"),
+                )
+                .on_hover_text("Playback time: drag to scrub");
             self.hook.widget("scrubber", scrub.rect, zoom);
             if scrub.dragged() {
                 self.playing = false;
@@ -237,12 +265,18 @@ impl TunerApp {
             // Always the same size, so the layout never shifts when runs start or finish.
             let (frac, text) = match self.runs.progress() {
                 Some((p, ids)) => {
-                    let names: Vec<&str> = ids.iter().map(|c| match c {
-                        ControllerId::Smc => "SMC",
-                        ControllerId::Nftsmc => "NFTSMC",
-                        ControllerId::Ftsmc => "FTSMC",
-                    }).collect();
-                    (p as f32, format!("simulating {} {:.0}%", names.join("+"), p * 100.0))
+                    let names: Vec<&str> = ids
+                        .iter()
+                        .map(|c| match c {
+                            ControllerId::Smc => "SMC",
+                            ControllerId::Nftsmc => "NFTSMC",
+                            ControllerId::Ftsmc => "FTSMC",
+                        })
+                        .collect();
+                    (
+                        p as f32,
+                        format!("simulating {} {:.0}%", names.join("+"), p * 100.0),
+                    )
                 }
                 None => (1.0, "runs up to date".to_string()),
             };
@@ -254,18 +288,31 @@ impl TunerApp {
     fn toggles(&mut self, ui: &mut Ui) {
         let zoom = ui.ctx().zoom_factor();
         {
-            ui.toggle_value(&mut self.show_gains, "Gains").on_hover_text("Show / hide the gain panel");
+            ui.toggle_value(&mut self.show_gains, "Gains")
+                .on_hover_text("Show / hide the gain panel");
             ui.toggle_value(&mut self.show_metrics, "Metrics");
-            let theme = ui.button(if self.dark { "Light" } else { "Dark" }).on_hover_text("Light / dark theme");
+            let theme = ui
+                .button(if self.dark { "Light" } else { "Dark" })
+                .on_hover_text("Light / dark theme");
             self.hook.widget("theme", theme.rect, zoom);
             if theme.clicked() {
                 self.dark = !self.dark;
-                ui.ctx().set_theme(if self.dark { egui::Theme::Dark } else { egui::Theme::Light });
+                ui.ctx().set_theme(if self.dark {
+                    egui::Theme::Dark
+                } else {
+                    egui::Theme::Light
+                });
             }
-            let pres = ui.toggle_value(&mut self.presentation, "Present").on_hover_text("Presentation mode: larger text for projectors");
+            let pres = ui
+                .toggle_value(&mut self.presentation, "Present")
+                .on_hover_text("Presentation mode: larger text for projectors");
             self.hook.widget("presentation", pres.rect, zoom);
             if pres.changed() {
-                ui.ctx().set_zoom_factor(if self.presentation { PRESENTATION_ZOOM } else { 1.0 });
+                ui.ctx().set_zoom_factor(if self.presentation {
+                    PRESENTATION_ZOOM
+                } else {
+                    1.0
+                });
             }
         }
     }

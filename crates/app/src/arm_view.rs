@@ -101,11 +101,7 @@ impl PainterView {
         }
         for arm in arms {
             let f = link_frames(&arm.q);
-            let pts: Vec<[f64; 3]> = f
-                .iter()
-                .map(origin)
-                .map(|p| [p.x, p.y, p.z])
-                .collect();
+            let pts: Vec<[f64; 3]> = f.iter().map(origin).map(|p| [p.x, p.y, p.z]).collect();
             let color = if arm.translucent {
                 arm.color.gamma_multiply(0.35)
             } else {

@@ -196,7 +196,10 @@ impl GainPanel {
                 Kind::Text => {
                     self.text_row(ui, spec, edit, &tooltip, hook, zoom);
                     for e in errors.iter().filter(|e| e.key == key) {
-                        ui.colored_label(colors::error(dark), format!("! {}", drawable(&e.message)));
+                        ui.colored_label(
+                            colors::error(dark),
+                            format!("! {}", drawable(&e.message)),
+                        );
                     }
                 }
                 Kind::Scalar | Kind::Joint => {

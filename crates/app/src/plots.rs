@@ -121,8 +121,24 @@ struct TraceIdent {
 }
 
 impl TraceCache {
-    fn get(&mut self, key: TraceKey, ident: TraceIdent, compute: impl FnOnce(&mut Vec<[f64; 2]>)) -> Vec<[f64; 2]> {
-        let entry = self.map.entry(key).or_insert_with(|| (TraceIdent { run: 0, version: 0, x0: 0, x1: 0, columns: 0 }, Vec::new()));
+    fn get(
+        &mut self,
+        key: TraceKey,
+        ident: TraceIdent,
+        compute: impl FnOnce(&mut Vec<[f64; 2]>),
+    ) -> Vec<[f64; 2]> {
+        let entry = self.map.entry(key).or_insert_with(|| {
+            (
+                TraceIdent {
+                    run: 0,
+                    version: 0,
+                    x0: 0,
+                    x1: 0,
+                    columns: 0,
+                },
+                Vec::new(),
+            )
+        });
         if entry.0 != ident || ident.run == 0 {
             compute(&mut entry.1);
             entry.0 = ident;
@@ -151,14 +167,25 @@ pub fn show(
         .scenario
         .controllers
         .iter()
-        .filter_map(|&c| runs.slot(c).run.clone().map(|r| (c, r, runs.slot(c).version)))
+        .filter_map(|&c| {
+            runs.slot(c)
+                .run
+                .clone()
+                .map(|r| (c, r, runs.slot(c).version))
+        })
         .collect();
     let t_end = runs.scenario.t_end;
     let joints: Vec<usize> = (0..3).filter(|&j| opts.joints[j]).collect();
     let mut clicked = None;
     let mut rects = Vec::new();
-    let cache: Arc<Mutex<TraceCache>> = ui.ctx().memory_mut(|m| m.data.get_temp_mut_or_default::<Arc<Mutex<TraceCache>>>(Id::unique("smclab-trace-cache")).clone());
-    let Ok(mut cache) = cache.lock() else { return (None, Vec::new()) };
+    let cache: Arc<Mutex<TraceCache>> = ui.ctx().memory_mut(|m| {
+        m.data
+            .get_temp_mut_or_default::<Arc<Mutex<TraceCache>>>(Id::unique("smclab-trace-cache"))
+            .clone()
+    });
+    let Ok(mut cache) = cache.lock() else {
+        return (None, Vec::new());
+    };
     let cache = &mut *cache;
     for (fi, fig) in Fig::ALL.into_iter().enumerate() {
         if !opts.figs[fi] {
@@ -205,13 +232,20 @@ pub fn show(
         let resp = plot.show(ui, |pu| {
             let bounds = pu.plot_bounds();
             let auto = pu.auto_bounds().x;
-            let (x0, x1) = if auto || bounds.width().partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-                (0.0, t_end)
-            } else {
-                (bounds.min()[0], bounds.max()[0])
-            };
+            let (x0, x1) =
+                if auto || bounds.width().partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+                    (0.0, t_end)
+                } else {
+                    (bounds.min()[0], bounds.max()[0])
+                };
             let columns = pu.response().rect.width().max(50.0) as usize;
-            let ident = |r: &Arc<Run>, version: u64| TraceIdent { run: Arc::as_ptr(r) as usize, version, x0: x0.to_bits(), x1: x1.to_bits(), columns };
+            let ident = |r: &Arc<Run>, version: u64| TraceIdent {
+                run: Arc::as_ptr(r) as usize,
+                version,
+                x0: x0.to_bits(),
+                x1: x1.to_bits(),
+                columns,
+            };
             for &j in joints.iter() {
                 let style = JOINT_STYLES[j];
                 let jname = if joints.len() > 1 {
@@ -237,7 +271,13 @@ pub fn show(
                     let pts = cache.get((fi, j, 1 + c.index(), log), ident(r, *v), |buf| {
                         let range = visible_range(r.len(), r.dt, x0, x1);
                         if log {
-                            min_max(&r.t, |k| r.e[k][j].abs().max(LOG_FLOOR).log10(), range, columns, buf);
+                            min_max(
+                                &r.t,
+                                |k| r.e[k][j].abs().max(LOG_FLOOR).log10(),
+                                range,
+                                columns,
+                                buf,
+                            );
                         } else {
                             min_max(&r.t, |k| fig.value(r, k, j), range, columns, buf);
                         }

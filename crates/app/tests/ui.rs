@@ -95,6 +95,10 @@ fn no_controller_is_an_inline_error_and_the_runs_stay() {
     h.step();
     h.step();
     assert!(h.state().errors.iter().any(|e| e.key == "controllers"));
-    assert_eq!(h.state().runs.scenario.controllers.len(), 3, "the last valid scenario keeps running");
+    assert_eq!(
+        h.state().runs.scenario.controllers.len(),
+        3,
+        "the last valid scenario keeps running"
+    );
     let _ = h.get_by_label("! choose at least one of smc, nftsmc, ftsmc");
 }

@@ -126,17 +126,32 @@ fn strip_window_and_banner_text_use_available_glyphs() {
     let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
     out.textures_delta.clear();
     let mut text = String::new();
-    for src in [include_str!("../src/work.rs"), include_str!("../src/share.rs"), include_str!("../src/storage.rs"), include_str!("../src/export.rs")] {
-        for line in src.lines().filter(|l| !l.trim_start().starts_with("//") && !l.contains("assert")) {
+    for src in [
+        include_str!("../src/work.rs"),
+        include_str!("../src/share.rs"),
+        include_str!("../src/storage.rs"),
+        include_str!("../src/export.rs"),
+    ] {
+        for line in src
+            .lines()
+            .filter(|l| !l.trim_start().starts_with("//") && !l.contains("assert"))
+        {
             text.push_str(&smclab_app::gains::drawable(line));
         }
     }
     for p in smclab_core::presets::all() {
         text.push_str(&smclab_app::gains::drawable(&p.title));
     }
-    let mut missing: Vec<char> =
-        ctx.fonts_mut(|f| text.chars().filter(|c| !c.is_ascii()).filter(|&c| !f.has_glyph(&egui::FontId::proportional(14.0), c)).collect());
+    let mut missing: Vec<char> = ctx.fonts_mut(|f| {
+        text.chars()
+            .filter(|c| !c.is_ascii())
+            .filter(|&c| !f.has_glyph(&egui::FontId::proportional(14.0), c))
+            .collect()
+    });
     missing.sort_unstable();
     missing.dedup();
-    assert!(missing.is_empty(), "glyphs missing from egui's fonts: {missing:?}");
+    assert!(
+        missing.is_empty(),
+        "glyphs missing from egui's fonts: {missing:?}"
+    );
 }
