@@ -12,8 +12,11 @@ use smclab_core::kinematics::end_effector;
 use smclab_core::params::ParamError;
 use smclab_core::{ControllerId, Scenario};
 
-/// Milliseconds of simulation per frame while runs are pending (the tab stays responsive).
-pub const SIM_BUDGET_MS: f64 = 10.0;
+/// Milliseconds of simulation per frame while runs are pending. Large enough that one
+/// controller's 30 s paper run (≈ 25–30 ms in wasm on this machine kind) lands in the next
+/// frame, within the 50 ms change-to-frame budget; a longer run is spread over frames with the
+/// progress bar, so no frame blocks for more than about this long (the tab never freezes).
+pub const SIM_BUDGET_MS: f64 = 40.0;
 /// Below this width (points) the side panels fold into one scrolling column.
 pub const NARROW: f32 = 900.0;
 /// Zoom factor of the presentation mode.
