@@ -153,7 +153,7 @@ impl Simulator {
             k: 0,
             y,
             k1: [0.0; 3 * NJ],
-            phase: closed_loop_phase(scn, 0.0),
+            phase: scn.traj.phase_at(0.0),
             rotations: StageRotations::new(&scn.traj, scn.dt),
             run: Run::with_capacity(id, scn.dt, steps + 1),
         };
@@ -264,10 +264,6 @@ fn log_sample(
     r.s.push(aux.s);
     r.z.push([y[6], y[7], y[8]]);
     true
-}
-
-fn closed_loop_phase(scn: &Scenario, t: f64) -> Phase {
-    scn.traj.phase_at(t)
 }
 
 /// Why a state is not acceptable, if it is not.
