@@ -605,6 +605,7 @@ impl Work {
             let r = egui::Window::new("Presets and files")
                 .open(&mut open)
                 .default_width(440.0)
+                .default_height((ui.ctx().content_rect().height() - 140.0).max(240.0))
                 .default_pos([360.0, 90.0])
                 .vscroll(true)
                 .show(ui.ctx(), |ui| self.panel_ui(ui, edit, runs, hook, zoom));
