@@ -17,12 +17,14 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   rustup target add wasm32-unknown-unknown
 fi
 
-# 2. Chromium + ChromeDriver from Debian (never a downloaded browser).
-if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; then
-  log "installing chromium and chromium-driver from apt"
+# 2. Chromium + ChromeDriver from Debian (never a downloaded browser), and Mesa's software
+#    Vulkan driver (lavapipe) for the 3D view's offscreen GPU test.
+if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null \
+   || ! dpkg -s mesa-vulkan-drivers >/dev/null 2>&1; then
+  log "installing chromium, chromium-driver and mesa-vulkan-drivers from apt"
   SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
   $SUDO apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q chromium chromium-driver
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q chromium chromium-driver mesa-vulkan-drivers
 fi
 
 # 3. wasm-bindgen-cli (wasm-bindgen, wasm-bindgen-test-runner) at the Cargo.lock version.
