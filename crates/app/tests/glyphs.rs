@@ -1,6 +1,7 @@
 //! Every non-ASCII character the UI shows must be in egui's built-in fonts (natively a missing
 //! glyph is drawn as a box; kittest panics on it).
 
+mod common;
 const SOURCES: &[&str] = &[
     include_str!("../src/app.rs"),
     include_str!("../src/gains.rs"),
@@ -13,9 +14,6 @@ use smclab_app::gains::drawable;
 
 #[test]
 fn ui_text_uses_available_glyphs() {
-    let ctx = egui::Context::default();
-    let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
-    out.textures_delta.clear();
     let mut text: String = String::new();
     for src in SOURCES {
         // Only string literals matter; comments may use anything.
@@ -37,14 +35,7 @@ fn ui_text_uses_available_glyphs() {
     for p in smclab_core::presets::all() {
         text.push_str(&drawable(&p.description));
     }
-    let mut missing: Vec<char> = ctx.fonts_mut(|f| {
-        text.chars()
-            .filter(|c| !c.is_ascii())
-            .filter(|&c| !f.has_glyph(&egui::FontId::proportional(14.0), c))
-            .collect()
-    });
-    missing.sort_unstable();
-    missing.dedup();
+    let missing = common::missing_glyphs(&text);
     assert!(
         missing.is_empty(),
         "glyphs missing from egui's fonts: {:?}",

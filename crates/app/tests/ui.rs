@@ -1,5 +1,7 @@
 //! Native UI tests with egui_kittest (no GPU: the arm is drawn by the painter fallback).
 
+mod common;
+use common::settle;
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::Harness;
 use smclab_app::TunerApp;
@@ -9,20 +11,7 @@ fn harness(t_end: f64) -> Harness<'static, TunerApp> {
     let mut scn = Scenario::paper();
     scn.t_end = t_end;
     let app = TunerApp::with_scenario(scn, "test".into());
-    Harness::builder()
-        .with_size(egui::vec2(1280.0, 720.0))
-        .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app)
-}
-
-fn settle(h: &mut Harness<'static, TunerApp>) {
-    for _ in 0..5000 {
-        h.step();
-        if !h.state().runs.busy() {
-            h.step();
-            return;
-        }
-    }
-    panic!("runs never finished");
+    common::harness_for(app)
 }
 
 #[test]

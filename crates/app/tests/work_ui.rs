@@ -1,6 +1,8 @@
 //! Native UI tests (egui_kittest) of the share-link strip, the presets window and the banner
 //! (`work.rs`). The address bar is simulated natively: `FragmentSync` keeps what it would hold.
 
+mod common;
+use common::settle;
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::Harness;
 use smclab_app::work::Work;
@@ -15,20 +17,7 @@ fn harness(fragment: &str) -> Harness<'static, TunerApp> {
     scn.t_end = scn.t_end.min(1.0);
     let mut app = TunerApp::with_scenario(scn, "test".into());
     app.work = work;
-    Harness::builder()
-        .with_size(egui::vec2(1280.0, 720.0))
-        .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app)
-}
-
-fn settle(h: &mut Harness<'static, TunerApp>) {
-    for _ in 0..5000 {
-        h.step();
-        if !h.state().runs.busy() {
-            h.step();
-            return;
-        }
-    }
-    panic!("runs never finished");
+    common::harness_for(app)
 }
 
 #[test]
@@ -122,9 +111,6 @@ fn saving_a_named_preset_and_a_banner_from_an_import() {
 
 #[test]
 fn strip_window_and_banner_text_use_available_glyphs() {
-    let ctx = egui::Context::default();
-    let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
-    out.textures_delta.clear();
     let mut text = String::new();
     for src in [
         include_str!("../src/work.rs"),
@@ -142,14 +128,7 @@ fn strip_window_and_banner_text_use_available_glyphs() {
     for p in smclab_core::presets::all() {
         text.push_str(&smclab_app::gains::drawable(&p.title));
     }
-    let mut missing: Vec<char> = ctx.fonts_mut(|f| {
-        text.chars()
-            .filter(|c| !c.is_ascii())
-            .filter(|&c| !f.has_glyph(&egui::FontId::proportional(14.0), c))
-            .collect()
-    });
-    missing.sort_unstable();
-    missing.dedup();
+    let missing = common::missing_glyphs(&text);
     assert!(
         missing.is_empty(),
         "glyphs missing from egui's fonts: {missing:?}"
