@@ -1,9 +1,19 @@
 //! The JS-visible test hook `window.__smclab` (wasm only; natively it is kept but not published).
 //! Documented in `crates/app/README.md`. Browser tests read numbers here instead of scraping
-//! pixels, and find widgets by the rectangles listed under `widgets`.
+//! pixels, and find widgets by the rectangles listed under `widgets`. The field names are what
+//! `tests/e2e/` reads: keep them.
+//!
+//! The hook is filled in one place, [`Hook::fill`], from the app's state at the end of a frame.
 
+use crate::playback::Playback;
+use crate::runs::Runs;
+use crate::ui::View;
+use crate::widgets::Widgets;
 use serde::Serialize;
-use std::collections::BTreeMap;
+use smclab_core::kinematics::end_effector;
+use smclab_core::params::ParamError;
+use smclab_core::{ControllerId, Scenario};
+use std::collections::{BTreeMap, HashMap, VecDeque};
 
 /// Per-controller state.
 #[derive(Clone, Debug, Default, Serialize)]
@@ -77,6 +87,39 @@ pub struct Hook {
     /// Share link, presets, saved work, import/export (`work.rs`), at the top level.
     #[serde(flatten)]
     pub work: crate::work::WorkHook,
+    /// When the last 60 frames were drawn (ms), for `fps`.
+    #[serde(skip)]
+    frame_times: VecDeque<f64>,
+}
+
+/// What the hook is filled from.
+pub struct Sources<'a> {
+    /// Frames drawn so far, and now (ms, `clock::now_ms`).
+    pub frame: u64,
+    pub now_ms: f64,
+    pub backend: &'a str,
+    pub playback: &'a Playback,
+    pub view: &'a View,
+    pub runs: &'a Runs,
+    /// Validation errors of the edited scenario and syntax errors of the gain panel's entries.
+    pub errors: &'a [ParamError],
+    pub parse_errors: &'a HashMap<&'static str, String>,
+    pub widgets: &'a Widgets,
+    /// Which arm view drew (`wgpu`, `painter`).
+    pub arm_view: &'a str,
+    /// CPU time of this frame's UI code and of its simulation slice (ms).
+    pub ui_ms: f64,
+    pub sim_ms: f64,
+}
+
+/// A controller's status in the hook.
+fn status(run: Option<&smclab_core::Run>, enabled: bool) -> &'static str {
+    match (run, enabled) {
+        (_, false) => "off",
+        (None, true) => "running",
+        (Some(r), true) if r.diverged().is_some() => "diverged",
+        (Some(_), true) => "finished",
+    }
 }
 
 impl Hook {
@@ -91,6 +134,87 @@ impl Hook {
                 rect.height() * zoom,
             ],
         );
+    }
+
+    /// Fills every field from the app's state at the end of a frame.
+    pub fn fill(&mut self, s: &Sources<'_>) {
+        self.frame_times.push_back(s.now_ms);
+        while self.frame_times.len() > 60 {
+            self.frame_times.pop_front();
+        }
+        self.frame = s.frame;
+        if self.first_frame_ms.is_none() {
+            self.first_frame_ms = Some(s.now_ms);
+        }
+        self.fps = match (self.frame_times.front(), self.frame_times.back()) {
+            (Some(a), Some(b)) if b > a => (self.frame_times.len() - 1) as f64 * 1e3 / (b - a),
+            _ => 0.0,
+        };
+        self.ui_ms = s.ui_ms;
+        self.sim_ms = s.sim_ms;
+        self.backend = s.backend.to_string();
+        let (runs, t) = (s.runs, s.playback.t);
+        self.t = t;
+        self.playing = s.playback.playing;
+        self.speed = s.playback.speed;
+        self.t_end = runs.scenario.t_end;
+        self.theme = if s.view.dark { "dark" } else { "light" }.into();
+        self.presentation = s.view.presentation;
+        self.busy = runs.busy();
+        let mut all_ready = true;
+        self.controllers.clear();
+        for c in ControllerId::ALL {
+            let slot = runs.slot(c);
+            let enabled = runs.scenario.controllers.contains(&c);
+            let mut ch = ControllerHook {
+                status: status(slot.run.as_deref(), enabled).into(),
+                progress: slot.progress(),
+                version: slot.version,
+                last_run_ms: slot.last_ms,
+                last_run_frames: slot.last_frames,
+                ..Default::default()
+            };
+            if enabled && slot.run.is_none() {
+                all_ready = false;
+            }
+            if let (Some(r), Some(m)) = (&slot.run, &slot.summary) {
+                ch.e = Some(m.mean_abs_error);
+                ch.e10 = slot.e10;
+                ch.e30 = slot.e30;
+                ch.steady_max_abs_error = Some(m.steady_max_abs_error);
+                ch.peak_torque = Some(m.peak_torque);
+                if let Some((t, why)) = r.diverged() {
+                    ch.diverged_t = Some(t);
+                    ch.diverged_reason = Some(why.to_string());
+                }
+                if !r.is_empty() {
+                    let q = r.q[r.index_at(t)];
+                    let p = end_effector(&q);
+                    ch.q = Some(q);
+                    ch.ee = Some([p.x, p.y, p.z]);
+                }
+            }
+            self.controllers.insert(c.as_str().to_string(), ch);
+        }
+        let qd = runs.scenario.traj.at(t).q;
+        let p = end_effector(&qd);
+        self.desired_q = qd;
+        self.desired_ee = [p.x, p.y, p.z];
+        self.ready = all_ready && s.frame > 1;
+        self.errors = s
+            .errors
+            .iter()
+            .map(|e| e.to_string())
+            .chain(s.parse_errors.iter().map(|(k, m)| format!("{k}: {m}")))
+            .collect();
+        self.scenario_diff = runs
+            .scenario
+            .diff(&Scenario::paper())
+            .into_iter()
+            .map(|(k, v)| format!("{k}={v}"))
+            .collect();
+        self.widgets.extend(s.widgets.0.clone());
+        self.arm_view = s.arm_view.to_string();
     }
 
     /// Publishes the hook as `window.__smclab` (wasm) and mirrors a short status into the

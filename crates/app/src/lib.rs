@@ -5,22 +5,26 @@
 //! PUMA560 of `smclab-core`, with the arm, the paper's figures, a gain panel and the metrics.
 //! All physics lives in the core; this crate only edits scenarios and draws runs.
 
+pub mod action;
 pub mod app;
 pub mod arm_view;
 pub mod clock;
 pub mod colors;
+pub mod controllers;
 pub mod decimate;
 pub mod export;
-pub mod gains;
+pub mod figures;
+pub mod format;
 pub mod hook;
-pub mod metrics_view;
-pub mod plots;
+pub mod playback;
 pub mod png;
 pub mod runs;
 pub mod share;
 pub mod storage;
+pub mod ui;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+pub mod widgets;
 pub mod work;
 
 pub use app::TunerApp;

@@ -11,7 +11,7 @@
 //! (4) the UI.
 
 use crate::clock::now_ms;
-use crate::gains::drawable;
+use crate::format::drawable;
 use crate::hook::Hook;
 use crate::runs::Runs;
 use crate::share::{self, Change, CopyResult, FragmentSync, Nav};
@@ -739,7 +739,10 @@ impl Work {
                     }
                 }
                 let l = ui.label(RichText::new(drawable(&p.name)).strong());
-                let diff = p.scenario.diff(&crate::gains::base_of(&p.scenario)).len();
+                let diff = p
+                    .scenario
+                    .diff(&crate::ui::gains::base_of(&p.scenario))
+                    .len();
                 l.on_hover_text(format!(
                     "preset {} + {diff} changed value(s)",
                     p.scenario.preset

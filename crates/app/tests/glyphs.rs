@@ -4,13 +4,23 @@
 mod common;
 const SOURCES: &[&str] = &[
     include_str!("../src/app.rs"),
-    include_str!("../src/gains.rs"),
-    include_str!("../src/plots.rs"),
-    include_str!("../src/metrics_view.rs"),
+    include_str!("../src/playback.rs"),
+    include_str!("../src/controllers.rs"),
+    include_str!("../src/ui/top.rs"),
+    include_str!("../src/ui/gains.rs"),
+    include_str!("../src/ui/plots.rs"),
+    include_str!("../src/ui/metrics.rs"),
+    include_str!("../src/ui/arm.rs"),
+    include_str!("../src/figures/time_series.rs"),
+    include_str!("../src/figures/theta.rs"),
+    include_str!("../src/figures/error.rs"),
+    include_str!("../src/figures/error_rate.rs"),
+    include_str!("../src/figures/torque.rs"),
+    include_str!("../src/figures/surface.rs"),
     include_str!("../src/arm_view.rs"),
 ];
 
-use smclab_app::gains::drawable;
+use smclab_app::format::drawable;
 
 #[test]
 fn ui_text_uses_available_glyphs() {

@@ -22,18 +22,18 @@ fn runs_complete_and_space_pauses() {
         let r = h.state().runs.slot(c).run.clone().expect("a run");
         assert_eq!(r.len(), 2001);
     }
-    assert!(h.state().playing);
+    assert!(h.state().playback.playing);
     h.key_press(egui::Key::Space);
     h.step();
-    assert!(!h.state().playing);
-    let t = h.state().t;
+    assert!(!h.state().playback.playing);
+    let t = h.state().playback.t;
     h.key_press(egui::Key::ArrowRight);
     h.step();
-    assert!((h.state().t - (t + 0.01)).abs() < 1e-9);
+    assert!((h.state().playback.t - (t + 0.01)).abs() < 1e-9);
     // The play button toggles too.
     h.get_by_label("Play").click();
     h.step();
-    assert!(h.state().playing);
+    assert!(h.state().playback.playing);
 }
 
 #[test]

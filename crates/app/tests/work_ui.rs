@@ -122,11 +122,11 @@ fn strip_window_and_banner_text_use_available_glyphs() {
             .lines()
             .filter(|l| !l.trim_start().starts_with("//") && !l.contains("assert"))
         {
-            text.push_str(&smclab_app::gains::drawable(line));
+            text.push_str(&smclab_app::format::drawable(line));
         }
     }
     for p in smclab_core::presets::all() {
-        text.push_str(&smclab_app::gains::drawable(&p.title));
+        text.push_str(&smclab_app::format::drawable(&p.title));
     }
     let missing = common::missing_glyphs(&text);
     assert!(

@@ -4,7 +4,8 @@
 //! Long format (one row per controller and quantity, one column per joint) so it stays narrow.
 
 use crate::colors;
-use crate::gains::{drawable, fmt_sig};
+use crate::controllers;
+use crate::format::{drawable, fmt_sig};
 use crate::runs::Runs;
 use egui::{RichText, Ui};
 use smclab_core::{paper, NJ};
@@ -38,7 +39,7 @@ pub fn show(ui: &mut Ui, runs: &Runs) {
             for &c in &scn.controllers {
                 let s = runs.slot(c);
                 let name = RichText::new(c.label())
-                    .color(colors::controller(c))
+                    .color(controllers::color(c))
                     .strong();
                 let mut first = true;
                 let mut label = |ui: &mut Ui| {
@@ -86,7 +87,7 @@ pub fn show(ui: &mut Ui, runs: &Runs) {
         for &c in &scn.controllers {
             let s = runs.slot(c);
             let Some(m) = &s.summary else {
-                ui.label(RichText::new(c.label()).color(colors::controller(c)).strong());
+                ui.label(RichText::new(c.label()).color(controllers::color(c)).strong());
                 ui.label("computing…");
                 ui.end_row();
                 continue;
@@ -99,7 +100,7 @@ pub fn show(ui: &mut Ui, runs: &Runs) {
             ];
             for (i, (what, tip, vals)) in rows.into_iter().enumerate() {
                 if i == 0 {
-                    ui.label(RichText::new(c.label()).color(colors::controller(c)).strong());
+                    ui.label(RichText::new(c.label()).color(controllers::color(c)).strong());
                 } else {
                     ui.label("");
                 }

@@ -2,9 +2,15 @@
 //! tooltip, a slider (with its own numeric entry) and a text entry in the syntax of share
 //! links and the CLI (`0.6`, `pi/6`, `0.2,-0.3,0.1`). Invalid values are shown inline with the
 //! reason from `Scenario::validate()`; the last valid scenario keeps running meanwhile.
+//!
+//! The panel edits a copy of the scenario and returns what it wants as actions: the copy as
+//! an edit, a preset or a reset.
 
+use crate::action::{Action, Why};
 use crate::colors;
-use crate::hook::Hook;
+use crate::controllers;
+use crate::format::{drawable, fmt_j3};
+use crate::widgets::Widgets;
 use egui::{RichText, Slider, SliderClamping, TextEdit, Ui};
 use smclab_core::params::{self, Group, Kind, ParamError, ParamSpec, PARAMS};
 use smclab_core::scenario::FieldMut;
@@ -19,12 +25,11 @@ pub struct GainPanel {
     pub parse_errors: HashMap<&'static str, String>,
     /// Keys edited per joint (else one value for all three joints).
     per_joint: HashMap<&'static str, bool>,
-    /// Set when a preset was chosen or values were reset (a history entry, not an edit);
-    /// taken by `work.rs` on the next frame.
-    pub deliberate: bool,
 }
 
-const GROUPS: [(Group, &str); 7] = [
+/// The groups that are not a controller's, in panel order; each controller's group follows
+/// (its heading from `controllers.rs`).
+const SCENARIO_GROUPS: [(Group, &str); 4] = [
     (Group::Run, "Run"),
     (Group::Initial, "Initial state"),
     (
@@ -32,18 +37,32 @@ const GROUPS: [(Group, &str); 7] = [
         "Desired trajectory θd = c + A sin(ωt + φ)",
     ),
     (Group::Plant, "Plant: friction, disturbance, model error"),
-    (Group::Smc, "SMC"),
-    (Group::Nftsmc, "NFTSMC"),
-    (Group::Ftsmc, "FTSMC (proposed)"),
 ];
 
-fn group_controller(g: Group) -> Option<ControllerId> {
-    match g {
-        Group::Smc => Some(ControllerId::Smc),
-        Group::Nftsmc => Some(ControllerId::Nftsmc),
-        Group::Ftsmc => Some(ControllerId::Ftsmc),
-        _ => None,
+fn groups() -> impl Iterator<Item = (Group, &'static str)> {
+    SCENARIO_GROUPS
+        .into_iter()
+        .chain(ControllerId::ALL.into_iter().map(|c| {
+            let s = controllers::style(c);
+            (s.group, s.heading)
+        }))
+}
+
+/// `scn` with `group`'s keys taken from `base`.
+fn with_group_of(mut scn: Scenario, base: &Scenario, group: Group) -> Scenario {
+    let mut base = base.clone();
+    for p in PARAMS.iter().filter(|p| p.group == group) {
+        match (scn.field_mut(p.key), base.field_mut(p.key)) {
+            (Some(FieldMut::Number(a)), Some(FieldMut::Number(b))) => *a = *b,
+            (Some(FieldMut::Joint(a)), Some(FieldMut::Joint(b))) => *a = *b,
+            _ => {
+                if let Some(v) = base.get(p.key) {
+                    let _ = scn.set(p.key, &v);
+                }
+            }
+        }
     }
+    scn
 }
 
 /// The preset the scenario derives from (the base of the reset buttons).
@@ -60,8 +79,44 @@ impl GainPanel {
         self.parse_errors.clear();
     }
 
-    pub fn ui(&mut self, ui: &mut Ui, edit: &mut Scenario, errors: &[ParamError], hook: &mut Hook) {
-        let zoom = ui.ctx().zoom_factor();
+    /// Forgets the text buffers and syntax errors of one controller's gains (its reset).
+    pub fn resync_controller(&mut self, c: ControllerId) {
+        let group = controllers::style(c).group;
+        for p in PARAMS.iter().filter(|p| p.group == group) {
+            self.texts.remove(p.key);
+            self.parse_errors.remove(p.key);
+        }
+    }
+
+    /// Draws the panel for `current`; returns the changes asked for.
+    pub fn ui(
+        &mut self,
+        ui: &mut Ui,
+        current: &Scenario,
+        errors: &[ParamError],
+        widgets: &mut Widgets,
+    ) -> Vec<Action> {
+        let mut actions = Vec::new();
+        let mut draft = current.clone();
+        let edit = &mut draft;
+        self.draw(ui, edit, errors, widgets, &mut actions);
+        if actions.is_empty() && draft != *current {
+            actions.push(Action::Load {
+                scenario: draft,
+                why: Why::Edit,
+            });
+        }
+        actions
+    }
+
+    fn draw(
+        &mut self,
+        ui: &mut Ui,
+        edit: &mut Scenario,
+        errors: &[ParamError],
+        widgets: &mut Widgets,
+        actions: &mut Vec<Action>,
+    ) {
         let dark = ui.visuals().dark_mode;
         ui.horizontal_wrapped(|ui| {
             ui.label("Preset");
@@ -80,18 +135,20 @@ impl GainPanel {
                     }
                 });
             if let Some(s) = chosen {
-                *edit = s;
-                self.resync();
-                self.deliberate = true;
+                actions.push(Action::Load {
+                    scenario: s,
+                    why: Why::Preset,
+                });
             }
             let r = ui
                 .button("Reset all")
                 .on_hover_text("Every key back to the preset's value (the paper's Table 1)");
-            hook.widget("reset_all", r.rect, zoom);
+            widgets.add(ui, "reset_all", r.rect);
             if r.clicked() {
-                *edit = base_of(edit);
-                self.resync();
-                self.deliberate = true;
+                actions.push(Action::Load {
+                    scenario: base_of(edit),
+                    why: Why::Reset(None),
+                });
             }
         });
         let errs_here: Vec<&ParamError> = errors
@@ -112,11 +169,11 @@ impl GainPanel {
         }
         ui.separator();
 
-        for (group, title) in GROUPS {
-            let ctrl = group_controller(group);
+        for (group, title) in groups() {
+            let ctrl = controllers::of_group(group);
             let mut text = RichText::new(title).strong();
             if let Some(c) = ctrl {
-                text = text.color(colors::controller(c));
+                text = text.color(controllers::color(c));
             }
             let has_error = PARAMS.iter().filter(|p| p.group == group).any(|p| {
                 errors.iter().any(|e| e.key == p.key) || self.parse_errors.contains_key(p.key)
@@ -133,24 +190,17 @@ impl GainPanel {
                             ui.weak("(not running)");
                         }
                         let r = ui.small_button(format!("Reset {}", c.label())).on_hover_text("This controller's gains back to the preset's values");
-                        hook.widget(&format!("reset:{}", c.as_str()), r.rect, zoom);
+                        widgets.add(ui, &format!("reset:{}", c.as_str()), r.rect);
                         if r.clicked() {
-                            let base = base_of(edit);
-                            self.deliberate = true;
-                            match c {
-                                ControllerId::Smc => edit.smc = base.smc,
-                                ControllerId::Nftsmc => edit.nftsmc = base.nftsmc,
-                                ControllerId::Ftsmc => edit.ftsmc = base.ftsmc,
-                            }
-                            for p in PARAMS.iter().filter(|p| p.group == group) {
-                                self.texts.remove(p.key);
-                                self.parse_errors.remove(p.key);
-                            }
+                            actions.push(Action::Load {
+                                scenario: with_group_of(edit.clone(), &base_of(edit), group),
+                                why: Why::Reset(Some(c)),
+                            });
                         }
                     });
                 }
                 for spec in PARAMS.iter().filter(|p| p.group == group && p.key != "preset") {
-                    self.param_row(ui, spec, edit, errors, hook, zoom, dark);
+                    self.param_row(ui, spec, edit, errors, widgets, dark);
                 }
                 if group == Group::Ftsmc {
                     let phi = edit.ftsmc.phi();
@@ -171,8 +221,7 @@ impl GainPanel {
         spec: &'static ParamSpec,
         edit: &mut Scenario,
         errors: &[ParamError],
-        hook: &mut Hook,
-        zoom: f32,
+        widgets: &mut Widgets,
         dark: bool,
     ) {
         let key = spec.key;
@@ -194,7 +243,7 @@ impl GainPanel {
         ui.push_id(key, |ui| {
             match spec.kind {
                 Kind::Text => {
-                    self.text_row(ui, spec, edit, &tooltip, hook, zoom);
+                    self.text_row(ui, spec, edit, &tooltip, widgets);
                     for e in errors.iter().filter(|e| e.key == key) {
                         ui.colored_label(
                             colors::error(dark),
@@ -213,7 +262,7 @@ impl GainPanel {
                         let label = ui
                             .label(RichText::new(&name).strong())
                             .on_hover_text(&tooltip);
-                        hook.widget(&format!("label:{key}"), label.rect, zoom);
+                        widgets.add(ui, &format!("label:{key}"), label.rect);
                         if !spec.unit.is_empty() {
                             ui.weak(format!("[{}]", spec.unit)).on_hover_text(&tooltip);
                         }
@@ -227,7 +276,7 @@ impl GainPanel {
                                     .hint_text(key),
                             )
                             .on_hover_text(&tooltip);
-                        hook.widget(&format!("text:{key}"), r.rect, zoom);
+                        widgets.add(ui, &format!("text:{key}"), r.rect);
                         let commit = r.lost_focus();
                         if commit {
                             let text = buf.clone();
@@ -265,7 +314,7 @@ impl GainPanel {
                     match edit.field_mut(key) {
                         Some(FieldMut::Number(x)) => {
                             let r = ui.add(make_slider(x, spec, "", integer));
-                            hook.widget(&format!("slider:{key}"), r.rect, zoom);
+                            widgets.add(ui, &format!("slider:{key}"), r.rect);
                             changed |= r.changed();
                         }
                         Some(FieldMut::Joint(v)) if per_joint_new => {
@@ -276,14 +325,14 @@ impl GainPanel {
                                     &format!("joint {}", j + 1),
                                     integer,
                                 ));
-                                hook.widget(&format!("slider:{key}:{}", j + 1), r.rect, zoom);
+                                widgets.add(ui, &format!("slider:{key}:{}", j + 1), r.rect);
                                 changed |= r.changed();
                             }
                         }
                         Some(FieldMut::Joint(v)) => {
                             let mut x = v[0];
                             let r = ui.add(make_slider(&mut x, spec, "all joints", integer));
-                            hook.widget(&format!("slider:{key}"), r.rect, zoom);
+                            widgets.add(ui, &format!("slider:{key}"), r.rect);
                             if r.changed() {
                                 *v = [x; 3];
                                 changed = true;
@@ -314,8 +363,7 @@ impl GainPanel {
         spec: &'static ParamSpec,
         edit: &mut Scenario,
         tooltip: &str,
-        hook: &mut Hook,
-        zoom: f32,
+        widgets: &mut Widgets,
     ) {
         match spec.key {
             "controllers" => {
@@ -326,10 +374,10 @@ impl GainPanel {
                         let r = ui.checkbox(
                             &mut on,
                             RichText::new(c.label())
-                                .color(colors::controller(c))
+                                .color(controllers::color(c))
                                 .strong(),
                         );
-                        hook.widget(&format!("controller:{}", c.as_str()), r.rect, zoom);
+                        widgets.add(ui, &format!("controller:{}", c.as_str()), r.rect);
                         if r.changed() {
                             if on {
                                 edit.controllers.push(c);
@@ -358,48 +406,6 @@ impl GainPanel {
     }
 }
 
-/// Text from the core made drawable with egui's built-in fonts (no combining dot, no ϖ/ϕ
-/// glyphs there): θ̇ → θ', θ̈ → θ'', M̂ → M^, ė → ė (precomposed), ϕ → φ, ϖ → varpi,
-/// ⁻¹ → ^-1, arrows spelled.
-pub fn drawable(s: &str) -> String {
-    s.replace("θ\u{307}", "θ'")
-        .replace("e\u{307}", "\u{117}")
-        .replace('\u{307}', "'")
-        .replace('\u{308}', "''")
-        .replace('\u{302}', "^")
-        .replace('ϕ', "φ")
-        .replace('ϖ', "varpi ")
-        .replace("⁻¹", "^-1")
-        .replace('⁻', "^-")
-        .replace('→', "->")
-        .replace('←', "<-")
-}
-
-/// Three numbers, or one when they agree.
-pub fn fmt_j3(v: &[f64; 3]) -> String {
-    if v[0] == v[1] && v[1] == v[2] {
-        fmt_sig(v[0])
-    } else {
-        format!("{}, {}, {}", fmt_sig(v[0]), fmt_sig(v[1]), fmt_sig(v[2]))
-    }
-}
-
-/// A number with 3 significant digits (scientific form when very small or large).
-pub fn fmt_sig(x: f64) -> String {
-    if !x.is_finite() {
-        return "—".into();
-    }
-    let a = x.abs();
-    if a == 0.0 {
-        return "0".into();
-    }
-    if !(1e-3..1e5).contains(&a) {
-        return format!("{x:.2e}");
-    }
-    let decimals = (2 - a.log10().floor() as i32).max(0) as usize;
-    format!("{x:.decimals$}")
-}
-
 fn make_slider<'a>(v: &'a mut f64, spec: &ParamSpec, label: &str, integer: bool) -> Slider<'a> {
     let (lo, hi) = spec.slider;
     let mut s = Slider::new(v, lo..=hi)
@@ -420,19 +426,17 @@ mod tests {
     use super::*;
 
     #[test]
-    fn significant_digits() {
-        assert_eq!(fmt_sig(0.0077864), "0.00779");
-        assert_eq!(fmt_sig(0.011943), "0.0119");
-        assert_eq!(fmt_sig(183.42), "183");
-        assert_eq!(fmt_sig(2.5), "2.50");
-        assert_eq!(fmt_sig(3.2e-7), "3.20e-7");
-        assert_eq!(fmt_sig(f64::NAN), "—");
-    }
-
-    #[test]
-    fn drawable_text() {
-        assert_eq!(drawable("θ\u{307}(0)"), "θ'(0)");
-        assert_eq!(drawable("e\u{307}"), "\u{117}");
-        assert_eq!(drawable("ϖ⁻¹"), "varpi ^-1");
+    fn a_controller_reset_takes_only_its_gains_from_the_base() {
+        let base = Scenario::paper();
+        let mut scn = base.clone();
+        scn.smc.c = [9.0; 3];
+        scn.ftsmc.alpha = [0.7, 0.8, 0.9];
+        scn.ftsmc.sigma1 = [1.0; 3];
+        let r = with_group_of(scn.clone(), &base, Group::Ftsmc);
+        assert_eq!(r.ftsmc, base.ftsmc);
+        assert_eq!(r.smc.c, [9.0; 3], "the other controllers keep their gains");
+        let r = with_group_of(scn, &base, Group::Smc);
+        assert_eq!(r.smc, base.smc);
+        assert_eq!(r.ftsmc.alpha, [0.7, 0.8, 0.9]);
     }
 }

@@ -1,0 +1,75 @@
+//! What the panels ask for. A frame collects a list of [`Action`]s from input and panels; the
+//! app applies them in one place (`TunerApp::apply`: the scenario, the history, saved work,
+//! the banner), then the runs recompute and the views draw. Panels never change the scenario
+//! themselves.
+
+use smclab_core::{ControllerId, Scenario};
+
+/// Why the edited scenario changes: how the address bar's history follows it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Why {
+    /// A slider or a typed value: the history entry is replaced, debounced.
+    Edit,
+    /// A built-in preset chosen (gain panel or presets window): one pushed entry.
+    Preset,
+    /// A reset button: every key (`None`) or one controller's gains. One pushed entry.
+    Reset(Option<ControllerId>),
+    /// One of the user's saved presets loaded: one pushed entry.
+    SavedPreset,
+    /// A scenario file imported: one pushed entry.
+    File,
+    /// The address bar changed under the app (back/forward, a typed link): the address bar is
+    /// made canonical at once, without a new entry.
+    Link,
+}
+
+/// The files the app writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExportFormat {
+    /// Every logged sample of the runs on screen.
+    Csv,
+    /// The scenario, every key.
+    Json,
+    /// A screenshot of the window.
+    Png,
+    /// The user's presets: all (`None`) or one.
+    Presets(Option<usize>),
+}
+
+/// One request from input or a panel.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Action {
+    /// Replace the edited scenario.
+    Load {
+        scenario: Scenario,
+        why: Why,
+    },
+    /// Load the user's preset at this index.
+    LoadSaved(usize),
+    /// A file's text arrived (picker, drop, path field), or the reason it could not be read.
+    Import {
+        name: String,
+        text: Result<String, String>,
+    },
+    /// Open the file picker.
+    PickFile,
+    Export(ExportFormat),
+    /// Save the running scenario as a preset under this name (made unique).
+    SavePreset {
+        name: String,
+    },
+    RenamePreset {
+        index: usize,
+        name: String,
+    },
+    DeletePreset(usize),
+    /// Copy the share link to the clipboard.
+    CopyLink,
+    /// Close the copy-link confirmation or fallback field.
+    CloseCopy,
+    DismissBanner,
+    /// Move the playback to this time and pause (a click in a plot).
+    Seek(f64),
+    SetDark(bool),
+    SetPresentation(bool),
+}

@@ -1,0 +1,28 @@
+//! The panels. Each draws from the app's state and returns [`crate::action::Action`]s; none
+//! changes the scenario itself. Widget rectangles go to [`crate::widgets::Widgets`].
+
+pub mod arm;
+pub mod gains;
+pub mod metrics;
+pub mod plots;
+pub mod top;
+
+/// What is shown (the view toggles of the top bar).
+#[derive(Clone, Debug)]
+pub struct View {
+    pub show_gains: bool,
+    pub show_metrics: bool,
+    pub presentation: bool,
+    pub dark: bool,
+}
+
+impl Default for View {
+    fn default() -> Self {
+        View {
+            show_gains: true,
+            show_metrics: true,
+            presentation: false,
+            dark: true,
+        }
+    }
+}
