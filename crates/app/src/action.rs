@@ -37,6 +37,8 @@ pub enum ExportFormat {
 }
 
 /// One request from input or a panel.
+// A frame carries a handful of these: boxing the scenario would buy nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq)]
 pub enum Action {
     /// Replace the edited scenario.

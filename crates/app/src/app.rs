@@ -8,8 +8,8 @@
 //! 5. the test hook is filled from the state ([`Hook::fill`]).
 
 use crate::action::{Action, Why};
-use crate::clock::now_ms;
 use crate::hook::{Hook, Sources};
+use crate::platform::{self, now_ms};
 use crate::playback::{self, Playback};
 use crate::runs::Runs;
 use crate::ui::arm::ArmPanel;
@@ -89,9 +89,7 @@ impl TunerApp {
         let backend = match cc.wgpu_render_state.as_ref() {
             Some(rs) => match rs.adapter.get_info().backend {
                 egui_wgpu::wgpu::Backend::BrowserWebGpu => "webgpu".to_string(),
-                egui_wgpu::wgpu::Backend::Gl if cfg!(target_arch = "wasm32") => {
-                    "webgl2".to_string()
-                }
+                egui_wgpu::wgpu::Backend::Gl if platform::IS_WEB => "webgl2".to_string(),
                 b => format!("{b:?}").to_lowercase(),
             },
             None => "none".to_string(),

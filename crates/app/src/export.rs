@@ -1,7 +1,7 @@
 //! Export: the current runs' traces as CSV (exactly what `smclab run --trace` writes for the
 //! same scenario: `smclab_core::run::runs_to_csv`), the scenario as JSON, and a PNG of the
-//! window. On the web a file is offered as a download (Blob + `<a download>`); natively it is
-//! written into the working directory.
+//! window. How a file leaves the app (a download on the web, a file in the working directory
+//! natively) is `platform::save_file`.
 
 use crate::runs::Runs;
 use smclab_core::Run;
@@ -22,55 +22,6 @@ pub fn csv(runs: &Runs) -> Option<String> {
         return None;
     }
     Some(smclab_core::run::runs_to_csv(list))
-}
-
-/// Offers `bytes` as a file named `name`. Returns where it went (for the status line).
-pub fn save_file(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
-    #[cfg(target_arch = "wasm32")]
-    {
-        use wasm_bindgen::JsCast as _;
-        let window = web_sys::window().ok_or("no window")?;
-        let document = window.document().ok_or("no document")?;
-        let array = js_sys::Uint8Array::from(bytes);
-        let parts = js_sys::Array::of1(&array);
-        let opts = web_sys::BlobPropertyBag::new();
-        opts.set_type(mime);
-        let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &opts)
-            .map_err(|e| format!("{e:?}"))?;
-        let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| format!("{e:?}"))?;
-        let a: web_sys::HtmlAnchorElement = document
-            .create_element("a")
-            .map_err(|e| format!("{e:?}"))?
-            .dyn_into()
-            .map_err(|_| "no <a>")?;
-        a.set_href(&url);
-        a.set_download(name);
-        let _ = a.style().set_property("display", "none");
-        if let Some(body) = document.body() {
-            let _ = body.append_child(&a);
-        }
-        a.click();
-        a.remove();
-        // Revoke later: the download reads the blob asynchronously.
-        let revoke = wasm_bindgen::closure::Closure::once_into_js(move || {
-            let _ = web_sys::Url::revoke_object_url(&url);
-        });
-        let _ = window
-            .set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 60_000);
-        Ok(format!("downloaded {name} ({})", human_bytes(bytes.len())))
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        let _ = mime;
-        let dir = std::env::current_dir().map_err(|e| e.to_string())?;
-        let path = dir.join(name);
-        std::fs::write(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
-        Ok(format!(
-            "wrote {} ({})",
-            path.display(),
-            human_bytes(bytes.len())
-        ))
-    }
 }
 
 pub fn human_bytes(n: usize) -> String {

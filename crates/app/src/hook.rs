@@ -5,6 +5,7 @@
 //!
 //! The hook is filled in one place, [`Hook::fill`], from the app's state at the end of a frame.
 
+use crate::platform;
 use crate::playback::Playback;
 use crate::runs::Runs;
 use crate::ui::View;
@@ -218,40 +219,13 @@ impl Hook {
     }
 
     /// Publishes the hook as `window.__smclab` (wasm) and mirrors a short status into the
-    /// page title.
-    #[cfg(target_arch = "wasm32")]
+    /// page title; natively tests read the app's state instead.
     pub fn publish(&self) {
-        use wasm_bindgen::JsValue;
-        let Ok(text) = serde_json::to_string(self) else {
+        if !platform::IS_WEB {
             return;
-        };
-        let Some(window) = web_sys::window() else {
-            return;
-        };
-        if let Ok(value) = js_sys::JSON::parse(&text) {
-            // Keep a panic message written by the panic hook.
-            let prev = js_sys::Reflect::get(&window, &JsValue::from_str("__smclab")).ok();
-            if let Some(prev) = prev.filter(|p| p.is_object()) {
-                if let Ok(err) = js_sys::Reflect::get(&prev, &JsValue::from_str("panic")) {
-                    if !err.is_undefined() {
-                        let _ = js_sys::Reflect::set(&value, &JsValue::from_str("panic"), &err);
-                    }
-                }
-            }
-            let _ = js_sys::Reflect::set(&window, &JsValue::from_str("__smclab"), &value);
         }
-        if let Some(doc) = window.document() {
-            let title = if self.ready {
-                "SMC Lab — ready"
-            } else {
-                "SMC Lab — computing"
-            };
-            if doc.title() != title {
-                doc.set_title(title);
-            }
+        if let Ok(text) = serde_json::to_string(self) {
+            platform::publish_hook(&text, self.ready);
         }
     }
-
-    #[cfg(not(target_arch = "wasm32"))]
-    pub fn publish(&self) {}
 }

@@ -8,7 +8,6 @@
 pub mod action;
 pub mod app;
 pub mod arm_view;
-pub mod clock;
 pub mod colors;
 pub mod controllers;
 pub mod decimate;
@@ -16,14 +15,13 @@ pub mod export;
 pub mod figures;
 pub mod format;
 pub mod hook;
+pub mod platform;
 pub mod playback;
 pub mod png;
 pub mod runs;
 pub mod share;
 pub mod storage;
 pub mod ui;
-#[cfg(target_arch = "wasm32")]
-pub mod web;
 pub mod widgets;
 pub mod work;
 

@@ -2,7 +2,7 @@
 //! slices of a few milliseconds per frame so the tab never freezes. The last complete run of a
 //! controller stays on screen until its replacement is ready.
 
-use crate::clock::now_ms;
+use crate::platform::now_ms;
 use smclab_core::metrics::{self, Summary};
 use smclab_core::{ControllerId, Run, Scenario, Simulator, NJ};
 use std::sync::Arc;

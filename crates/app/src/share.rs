@@ -9,8 +9,8 @@
 //! under the app (back/forward, an edited address bar) is reported by [`FragmentSync::external`]
 //! and decoded by the caller.
 //!
-//! The browser glue (`location.hash`, `history.replaceState/pushState`, the `hashchange` and
-//! `popstate` listeners, the clipboard) is below, wasm only; natively those are no-ops.
+//! The browser calls (`location.hash`, `history.replaceState/pushState`, the `hashchange` and
+//! `popstate` listeners) are in `platform`.
 
 /// Quiet time after the last edit before the fragment is rewritten (ms).
 pub const DEBOUNCE_MS: f64 = 300.0;
@@ -149,145 +149,6 @@ pub enum Change {
     Deliberate,
     /// Canonicalising the address bar after a link was opened: `replaceState` now.
     Immediate,
-}
-
-/// The fragment in the address bar, without `#` (empty natively).
-pub fn read_fragment() -> String {
-    #[cfg(target_arch = "wasm32")]
-    {
-        let h = web_sys::window()
-            .and_then(|w| w.location().hash().ok())
-            .unwrap_or_default();
-        h.strip_prefix('#').map(str::to_string).unwrap_or(h)
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        String::new()
-    }
-}
-
-/// The page's address without fragment (a placeholder natively).
-pub fn page_url() -> String {
-    #[cfg(target_arch = "wasm32")]
-    {
-        let href = web_sys::window()
-            .and_then(|w| w.location().href().ok())
-            .unwrap_or_default();
-        href.split('#').next().unwrap_or("").to_string()
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        "http://127.0.0.1:8080/".to_string()
-    }
-}
-
-/// Writes a history change.
-pub fn write(nav: &Nav) {
-    #[cfg(target_arch = "wasm32")]
-    {
-        use wasm_bindgen::JsValue;
-        let Some(history) = web_sys::window().and_then(|w| w.history().ok()) else {
-            return;
-        };
-        let url = format!("#{}", nav.fragment());
-        let r = match nav {
-            Nav::Replace(_) => history.replace_state_with_url(&JsValue::NULL, "", Some(&url)),
-            Nav::Push(_) => history.push_state_with_url(&JsValue::NULL, "", Some(&url)),
-        };
-        if let Err(e) = r {
-            log::warn!("history write failed: {e:?}");
-        }
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        let _ = nav;
-    }
-}
-
-/// Repaints when the fragment changes under the app (back/forward, a typed address), so a
-/// paused app notices it. Wasm only.
-pub fn listen(ctx: &egui::Context) {
-    #[cfg(target_arch = "wasm32")]
-    {
-        use wasm_bindgen::closure::Closure;
-        use wasm_bindgen::JsCast as _;
-        let Some(window) = web_sys::window() else {
-            return;
-        };
-        for event in ["hashchange", "popstate"] {
-            let ctx = ctx.clone();
-            let cb = Closure::<dyn FnMut()>::new(move || ctx.request_repaint());
-            let _ = window.add_event_listener_with_callback(event, cb.as_ref().unchecked_ref());
-            cb.forget();
-        }
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        let _ = ctx;
-    }
-}
-
-/// Outcome of a copy to the clipboard.
-pub type CopyResult = std::sync::Arc<std::sync::Mutex<Option<Result<(), String>>>>;
-
-/// Copies `text` to the clipboard (`navigator.clipboard.writeText` on the web, egui's
-/// clipboard natively); the outcome lands in `result` and a repaint is requested.
-pub fn copy_to_clipboard(ctx: &egui::Context, text: &str, result: CopyResult) {
-    #[cfg(target_arch = "wasm32")]
-    {
-        use wasm_bindgen::{JsCast as _, JsValue};
-        let set = |r: Result<(), String>| {
-            if let Ok(mut g) = result.lock() {
-                *g = Some(r);
-            }
-        };
-        let promise = (|| -> Result<js_sys::Promise, String> {
-            let window = web_sys::window().ok_or("no window")?;
-            let nav = js_sys::Reflect::get(&window, &JsValue::from_str("navigator"))
-                .map_err(|_| "no navigator")?;
-            let clip = js_sys::Reflect::get(&nav, &JsValue::from_str("clipboard"))
-                .map_err(|_| "no clipboard")?;
-            if clip.is_undefined() || clip.is_null() {
-                return Err(
-                    "the clipboard API is not available here (it needs https or localhost)".into(),
-                );
-            }
-            let f: js_sys::Function = js_sys::Reflect::get(&clip, &JsValue::from_str("writeText"))
-                .ok()
-                .and_then(|f| f.dyn_into().ok())
-                .ok_or("no clipboard.writeText")?;
-            f.call1(&clip, &JsValue::from_str(text))
-                .ok()
-                .and_then(|p| p.dyn_into::<js_sys::Promise>().ok())
-                .ok_or_else(|| "clipboard.writeText failed".to_string())
-        })();
-        match promise {
-            Err(e) => {
-                set(Err(e));
-                ctx.request_repaint();
-            }
-            Ok(p) => {
-                let ctx = ctx.clone();
-                wasm_bindgen_futures::spawn_local(async move {
-                    let r = wasm_bindgen_futures::JsFuture::from(p).await;
-                    if let Ok(mut g) = result.lock() {
-                        *g = Some(r.map(|_| ()).map_err(|e| {
-                            e.as_string()
-                                .unwrap_or_else(|| "the browser refused the clipboard".into())
-                        }));
-                    }
-                    ctx.request_repaint();
-                });
-            }
-        }
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        ctx.copy_text(text.to_string());
-        if let Ok(mut g) = result.lock() {
-            *g = Some(Ok(()));
-        }
-    }
 }
 
 #[cfg(test)]

@@ -10,11 +10,12 @@
 //! (3) files that arrived (picker, drag-and-drop) and a finished screenshot are handled;
 //! (4) the UI.
 
-use crate::clock::now_ms;
 use crate::format::drawable;
 use crate::hook::Hook;
+use crate::platform::now_ms;
+use crate::platform::{self, CopyResult};
 use crate::runs::Runs;
-use crate::share::{self, Change, CopyResult, FragmentSync, Nav};
+use crate::share::{self, Change, FragmentSync, Nav};
 use crate::storage::{self, Backend, Saved, UserPreset};
 use crate::{export, png};
 use egui::{Color32, RichText, Ui};
@@ -298,7 +299,7 @@ impl Work {
     }
 
     fn export(&mut self, name: &str, mime: &str, bytes: &[u8]) {
-        match export::save_file(name, mime, bytes) {
+        match platform::save_file(name, mime, bytes) {
             Ok(msg) => {
                 self.exports += 1;
                 self.last_export = Some(name.to_string());
@@ -323,7 +324,7 @@ impl Work {
         let mut replaced = false;
         if !self.listening {
             self.listening = true;
-            share::listen(&ctx);
+            platform::listen_navigation(&ctx);
         }
 
         // (1) The fragment and the saved work follow the running scenario of the previous frame
@@ -360,7 +361,7 @@ impl Work {
 
         // (2) The address bar changed under the app.
         if self.browser && cfg!(target_arch = "wasm32") {
-            let frag = share::read_fragment();
+            let frag = platform::read_fragment();
             if self.sync.external(&frag) {
                 let d = smclab_core::share::decode(&frag);
                 self.notify("link", d.rejected);
@@ -382,28 +383,7 @@ impl Work {
                 .file_name()
                 .map(|n| n.to_string_lossy().to_string())
                 .unwrap_or_else(|| "dropped file".into());
-            #[cfg(target_arch = "wasm32")]
-            {
-                let inbox = self.inbox.clone();
-                let ctx = ctx.clone();
-                wasm_bindgen_futures::spawn_local(async move {
-                    let r = f
-                        .bytes_async()
-                        .await
-                        .map(|b| String::from_utf8_lossy(&b).into_owned());
-                    if let Ok(mut q) = inbox.lock() {
-                        q.push((name, r));
-                    }
-                    ctx.request_repaint();
-                });
-            }
-            #[cfg(not(target_arch = "wasm32"))]
-            {
-                let r = f.bytes().map(|b| String::from_utf8_lossy(&b).into_owned());
-                if let Ok(mut q) = self.inbox.lock() {
-                    q.push((name, r));
-                }
-            }
+            platform::read_dropped(&ctx, f, name, &self.inbox);
         }
         let arrived: Vec<(String, Result<String, String>)> = self
             .inbox
@@ -447,10 +427,10 @@ impl Work {
     fn write(&mut self, navs: Vec<Nav>) {
         for nav in navs {
             if self.browser {
-                share::write(&nav);
+                platform::write_history(&nav);
                 #[cfg(target_arch = "wasm32")]
                 {
-                    let back = share::read_fragment();
+                    let back = platform::read_fragment();
                     self.sync.normalised(&back);
                 }
             }
@@ -462,7 +442,7 @@ impl Work {
         w.fragment = self.sync.shown().to_string();
         // A change recorded this frame is written on the next one.
         w.fragment_pending = self.sync.is_pending() || self.next_change != Change::Edit;
-        w.link = smclab_core::share::link(&share::page_url(), &runs.scenario);
+        w.link = smclab_core::share::link(&platform::page_url(), &runs.scenario);
         w.history_pushes = self.sync.pushes;
         w.history_replaces = self.sync.replaces;
         w.banner = self
@@ -509,12 +489,12 @@ impl Work {
         };
         egui::Panel::top("work").show(ui, |ui| {
             ui.horizontal_wrapped(|ui| {
-                let link = smclab_core::share::link(&share::page_url(), &runs.scenario);
+                let link = smclab_core::share::link(&platform::page_url(), &runs.scenario);
                 let b = ui.button("Copy link").on_hover_text(format!("Copy a link to this scenario (only the values that differ from the preset):\n{link}"));
                 hook.widget("copy_link", b.rect, zoom);
                 if b.clicked() {
                     let result: CopyResult = Arc::default();
-                    share::copy_to_clipboard(ui.ctx(), &link, result.clone());
+                    platform::copy_to_clipboard(ui.ctx(), &link, result.clone());
                     self.copy = Some(CopyState { link, at: now, result });
                 }
                 let mut close_copy = false;
@@ -959,7 +939,7 @@ fn visible_widget(ui: &Ui, hook: &mut Hook, name: &str, rect: egui::Rect, zoom: 
 /// The app at start-up: saved work and the address bar's link (wasm) or the data directory
 /// (native) decide the first scenario.
 pub fn startup_app(backend: String) -> crate::TunerApp {
-    let (work, scn) = Work::startup(storage::default_backend(), &share::read_fragment());
+    let (work, scn) = Work::startup(storage::default_backend(), &platform::read_fragment());
     let mut app = crate::TunerApp::with_scenario(scn, backend);
     app.work = work;
     app

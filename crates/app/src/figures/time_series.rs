@@ -14,6 +14,9 @@ use smclab_core::Run;
 use std::collections::HashMap;
 use std::sync::Arc;
 
+/// A quantity of a run: joint `j` at sample `k`.
+pub type Series = fn(&Run, usize, usize) -> f64;
+
 /// One quantity of a run against time, per joint.
 pub struct TimeSeries {
     pub key: &'static str,
@@ -21,10 +24,10 @@ pub struct TimeSeries {
     pub short: &'static str,
     pub unit: &'static str,
     /// The quantity of joint `j` at sample `k`.
-    pub value: fn(&Run, usize, usize) -> f64,
+    pub value: Series,
     /// A reference trace common to all controllers (θd on Fig. 2): legend name and value,
     /// drawn from the first run on screen.
-    pub reference: Option<(&'static str, fn(&Run, usize, usize) -> f64)>,
+    pub reference: Option<(&'static str, Series)>,
     /// Whether the plot controls' log-|e| option draws log10 |value| here.
     pub log_abs: bool,
 }
