@@ -103,6 +103,11 @@ impl TunerApp {
         app
     }
 
+    /// The test hook as filled at the end of the last frame.
+    pub fn hook(&self) -> &Hook {
+        &self.hook
+    }
+
     /// Applies the frame's actions, in order.
     fn apply(&mut self, actions: Vec<Action>, ctx: &egui::Context) {
         for a in actions {

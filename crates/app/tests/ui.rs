@@ -71,9 +71,24 @@ fn phone_width_renders_one_column() {
         .with_size(egui::vec2(390.0, 844.0))
         .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app);
     settle(&mut h);
-    // Gains fold away on a phone; the toggle is still there.
-    let _ = h.get_by_label("Gains");
-    assert!(h.query_by_label("Gains and scenario").is_none());
+    // Gains fold away on a phone (the panel's own buttons are not drawn); the toggle is there.
+    assert!(
+        h.query_by_label("Reset all").is_none(),
+        "the gain panel is folded away"
+    );
+    // One column: the plots under the arm, with the same right edge (the plot's left edge is
+    // inset by its axis labels), within the width.
+    let w = h.state().hook().widgets.clone();
+    let (arm, plot) = (w["arm"], w["plot:theta"]);
+    assert!(plot[1] >= arm[1] + arm[3], "plots under the arm: {arm:?} {plot:?}");
+    let right = |r: [f32; 4]| r[0] + r[2];
+    assert!((right(plot) - right(arm)).abs() < 20.0, "{arm:?} {plot:?}");
+    assert!(right(arm) <= 390.0 && right(plot) <= 390.0);
+    // The toggle unfolds the panel into the column.
+    h.get_by_label("Gains").click();
+    h.step();
+    h.step();
+    let _ = h.get_by_label("Reset all");
 }
 
 #[test]
