@@ -72,6 +72,49 @@ export function centre(h, name) {
   return { x: r[0] + r[2] / 2, y: r[1] + r[3] / 2, rect: r };
 }
 
+/** Clicks a widget of the hook once its rectangle has stayed put for a moment (a new egui
+ *  window lays itself out over its first frames; an idle app draws no frames at all). */
+export async function click(page, name) {
+  let h = await waitHook(page, (h) => h.widgets[name], `widget ${name}`);
+  for (let tries = 0; tries < 50; tries++) {
+    const r0 = JSON.stringify(h.widgets[name]);
+    const f0 = h.frame;
+    // Two more frames (the software renderer may draw only one per second), or 1.5 s of an
+    // idle app (which draws none).
+    const t0 = Date.now();
+    h = await waitHook(page, (x) => x.widgets[name] && (x.frame >= f0 + 2 || Date.now() - t0 > 1500), `widget ${name}`);
+    if (JSON.stringify(h.widgets[name]) === r0) break;
+  }
+  const c = centre(h, name);
+  // Hover first: an idle egui app lays out on the move, then sees the press on that layout.
+  await page.mouse.move(c.x, c.y);
+  await page.waitForTimeout(120);
+  await page.mouse.click(c.x, c.y);
+}
+
+/** Waits until every enabled run is complete for a scenario whose fragment satisfies `pred`. */
+export async function settled(page, pred, what) {
+  return waitHook(page, (h) => h.ready && !h.busy && !h.fragment_pending && pred(h), what, 300_000);
+}
+
+/** Lets the app draw two more frames (or 3 s pass), e.g. so a clicked text field has focus
+ *  before typing. */
+export async function frames(page) {
+  const f0 = (await hook(page)).frame;
+  const t0 = Date.now();
+  await waitHook(page, (h) => h.frame >= f0 + 2 || Date.now() - t0 > 3000, "two frames");
+}
+
+/** Drops a file with `text` on the app's canvas (the browser's drag-and-drop events). */
+export async function dropFile(page, name, text) {
+  const dt = await page.evaluateHandle(([name, text]) => {
+    const d = new DataTransfer();
+    d.items.add(new File([text], name, { type: "application/json" }));
+    return d;
+  }, [name, text]);
+  for (const ev of ["dragenter", "dragover", "drop"]) await page.dispatchEvent("#the_canvas_id", ev, { dataTransfer: dt });
+}
+
 /** Decodes an 8-bit RGB/RGBA, non-interlaced PNG (what Chromium's screenshots are). */
 export function decodePng(buf) {
   const sig = buf.subarray(0, 8).toString("hex");

@@ -11,7 +11,7 @@ import path from "node:path";
 import { execFileSync } from "node:child_process";
 import { fileURLToPath } from "node:url";
 import { serve } from "./serve.mjs";
-import { launch, hook, waitHook, centre, decodePng, distinctColours } from "./lib.mjs";
+import { launch, hook, waitHook, centre, decodePng, distinctColours, click, settled, frames } from "./lib.mjs";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, "../..");
@@ -48,40 +48,7 @@ async function shot(page, name) {
   return decodePng(buf);
 }
 
-/** Clicks a widget of the hook once its rectangle has stayed put for a moment (a new egui
- *  window lays itself out over its first frames; an idle app draws no frames at all). */
-async function click(page, name) {
-  let h = await waitHook(page, (h) => h.widgets[name], `widget ${name}`);
-  for (let tries = 0; tries < 50; tries++) {
-    const r0 = JSON.stringify(h.widgets[name]);
-    const f0 = h.frame;
-    // Two more frames (the software renderer may draw only one per second), or 1.5 s of an
-    // idle app (which draws none).
-    const t0 = Date.now();
-    h = await waitHook(page, (x) => x.widgets[name] && (x.frame >= f0 + 2 || Date.now() - t0 > 1500), `widget ${name}`);
-    if (JSON.stringify(h.widgets[name]) === r0) break;
-  }
-  const c = centre(h, name);
-  // Hover first: an idle egui app lays out on the move, then sees the press on that layout.
-  await page.mouse.move(c.x, c.y);
-  await page.waitForTimeout(120);
-  await page.mouse.click(c.x, c.y);
-}
-
-/** Waits until every enabled run is complete for a scenario whose fragment satisfies `pred`. */
-async function settled(page, pred, what) {
-  return waitHook(page, (h) => h.ready && !h.busy && !h.fragment_pending && pred(h), what, 300_000);
-}
-
 const historyLength = (page) => page.evaluate(() => history.length);
-
-/** Lets the app draw two more frames (or 3 s pass), e.g. so a clicked text field has focus
- *  before typing. */
-async function frames(page) {
-  const f0 = (await hook(page)).frame;
-  const t0 = Date.now();
-  await waitHook(page, (h) => h.frame >= f0 + 2 || Date.now() - t0 > 3000, "two frames");
-}
 
 for (const mode of modes) {
   describe(`share links, presets and saved work in ${mode} mode`, { timeout: 900_000 }, () => {

@@ -15,18 +15,23 @@ use crate::gains::drawable;
 use crate::hook::Hook;
 use crate::runs::Runs;
 use crate::share::{self, Change, CopyResult, FragmentSync, Nav};
-use crate::storage::{self, Backend, Saved, UserPreset};
+use crate::storage::{self, Backend, SaveError, Saved, Store, UserPreset};
 use crate::{export, png};
 use egui::{Color32, RichText, Ui};
 use serde::Serialize;
 use smclab_core::params::ParamError;
 use smclab_core::{presets, Scenario};
+use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
 
 /// Largest file imported (bytes).
 pub const MAX_IMPORT_BYTES: usize = 2 * 1024 * 1024;
 /// How long the "copied" confirmation and status lines stay (ms).
 const CONFIRM_MS: f64 = 4000.0;
+/// Lines of the banner drawn (the rest: "… and N more", and the whole list as a download).
+pub const BANNER_LINES: usize = 12;
+/// Banner entries listed in the test hook (its `banner_total` counts them all).
+pub const HOOK_BANNER_ITEMS: usize = 200;
 
 /// What the test hook shows of this module (flattened into `window.__smclab`).
 #[derive(Clone, Debug, Default, Serialize)]
@@ -40,10 +45,15 @@ pub struct WorkHook {
     /// History entries pushed and replaced by the app since the page loaded.
     pub history_pushes: u32,
     pub history_replaces: u32,
-    /// The banner's lines (`key: reason`), empty when no banner is shown, and its sources
-    /// (`link`, `import`, `saved work`).
+    /// The banner's entries (`key: reason`, the first [`HOOK_BANNER_ITEMS`]), empty when no
+    /// banner is shown, how many there are in all, and its sources (`link`, `import`,
+    /// `saved work`, `saving`).
     pub banner: Vec<String>,
+    pub banner_total: usize,
     pub banner_sources: Vec<String>,
+    /// Saved data found at start-up could not be read nor backed up: it is held (not
+    /// overwritten) until downloaded from the banner.
+    pub saved_held: bool,
     /// The running scenario's preset and its title.
     pub preset: String,
     pub preset_title: String,
@@ -60,16 +70,21 @@ pub struct WorkHook {
     pub presets_open: bool,
     /// Where saved work goes (`localStorage`, a directory, or memory).
     pub storage: String,
+    /// The size of the wasm memory (bytes; 0 natively): what any input may grow it to is
+    /// bounded, and the browser tests check it.
+    pub memory_bytes: u64,
 }
 
 /// A group of lines in the banner.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Notice {
-    /// `link`, `import`, `saved work`.
+    /// `link`, `import`, `saved work`, `saving`.
     pub source: String,
     /// Heading, e.g. "This link: 2 entries were rejected, the rest applies".
     pub title: String,
     pub items: Vec<ParamError>,
+    /// `items` as lines with repeats folded into a count (computed once, not per frame).
+    pub lines: Vec<(String, usize)>,
 }
 
 struct CopyState {
@@ -86,8 +101,7 @@ pub struct Work {
     seen: Option<Scenario>,
     /// How the next change of the running scenario reaches the history.
     next_change: Change,
-    store: Box<dyn Backend>,
-    pub saved: Saved,
+    pub store: Store,
     save_due: Option<f64>,
     pub banner: Vec<Notice>,
     pub show_panel: bool,
@@ -113,18 +127,17 @@ pub struct Work {
 impl Default for Work {
     /// No storage (memory) and no link: what tests and `TunerApp::with_scenario` use.
     fn default() -> Self {
-        Work::with_store(Box::new(storage::Memory::default()), "")
+        Work::with_store(Store::memory(), "")
     }
 }
 
 impl Work {
-    fn with_store(store: Box<dyn Backend>, fragment: &str) -> Work {
+    fn with_store(store: Store, fragment: &str) -> Work {
         Work {
             sync: FragmentSync::new(fragment),
             seen: None,
             next_change: Change::Immediate,
             store,
-            saved: Saved::default(),
             save_due: None,
             banner: Vec::new(),
             show_panel: false,
@@ -148,16 +161,15 @@ impl Work {
     /// Loads the saved work and picks the first scenario: a link in the address bar wins over
     /// the stored last scenario, which wins over the paper's. Rejections go to the banner.
     pub fn startup(store: Box<dyn Backend>, fragment: &str) -> (Work, Scenario) {
+        let (store, notes) = Store::open(store);
         let mut w = Work::with_store(store, fragment);
-        let (saved, notes) = storage::load(w.store.as_mut());
         let scenario = if !fragment.trim().is_empty() {
             let d = smclab_core::share::decode(fragment);
             w.notify("link", d.rejected);
             d.scenario
         } else {
-            saved.last.clone().unwrap_or_else(Scenario::paper)
+            w.store.saved().last.clone().unwrap_or_else(Scenario::paper)
         };
-        w.saved = saved;
         w.notify("saved work", notes);
         (w, scenario)
     }
@@ -193,12 +205,15 @@ impl Work {
                 "Imported file: {n} entr{} could not be used; the rest applies.",
                 if n == 1 { "y" } else { "ies" }
             ),
+            "saving" => "Your work was not saved:".to_string(),
             _ => "Saved work:".to_string(),
         };
+        let lines = dedup_lines(&items);
         self.banner.push(Notice {
             source: source.to_string(),
             title,
             items,
+            lines,
         });
     }
 
@@ -214,65 +229,50 @@ impl Work {
         self.next_change = Change::Deliberate;
     }
 
-    /// A file's text: a scenario (applied) or a presets/saved-work document (presets added).
-    /// Returns true when `edit` was replaced.
+    /// A file's text: a scenario (applied) or a presets/saved-work document (presets added, all
+    /// or none). Returns true when `edit` was replaced.
     pub fn import_text(&mut self, name: &str, text: &str, edit: &mut Scenario) -> bool {
+        let refuse = |w: &mut Work, why: String| {
+            w.notify("import", vec![ParamError::new(name, why.clone())]);
+            w.set_status(format!("import of {name} failed: {why}"), true);
+            false
+        };
         if text.len() > MAX_IMPORT_BYTES {
-            self.notify(
-                "import",
-                vec![ParamError::new(
-                    name,
-                    format!(
-                        "{} is larger than the {} limit; not read",
-                        export::human_bytes(text.len()),
-                        export::human_bytes(MAX_IMPORT_BYTES)
-                    ),
-                )],
+            let why = format!(
+                "{} is larger than the {} limit; not read",
+                export::human_bytes(text.len()),
+                export::human_bytes(MAX_IMPORT_BYTES)
             );
-            return false;
+            return refuse(self, why);
         }
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let value: serde_json::Value = match serde_json::from_str(text) {
             Ok(v @ serde_json::Value::Object(_)) => v,
             Ok(_) => {
-                self.notify(
-                    "import",
-                    vec![ParamError::new(
-                        name,
-                        "not a JSON object of scenario keys or presets; nothing applied",
-                    )],
-                );
-                return false;
+                return refuse(
+                    self,
+                    "not a JSON object of scenario keys or presets; nothing applied".into(),
+                )
             }
-            Err(e) => {
-                self.notify(
-                    "import",
-                    vec![ParamError::new(
-                        name,
-                        format!("not valid JSON ({e}); nothing applied"),
-                    )],
-                );
-                return false;
-            }
+            Err(e) => return refuse(self, format!("not valid JSON ({e}); nothing applied")),
         };
         if storage::is_document(&value) {
             match storage::parse_document(text) {
                 Ok((saved, notes)) => {
                     let n = saved.presets.len();
-                    for p in saved.presets {
-                        let name = storage::unique_name(&self.saved.presets, &p.name, None);
-                        self.saved.presets.push(UserPreset {
-                            name,
-                            scenario: p.scenario,
-                        });
+                    match self.store.add_presets(saved.presets) {
+                        Ok(_) => {
+                            self.notify("import", notes);
+                            self.set_status(format!("imported {n} preset(s) from {name}"), false);
+                        }
+                        Err(e) => {
+                            refuse(self, format!("{n} preset(s) not imported: {e}"));
+                        }
                     }
-                    self.save_now();
-                    self.notify("import", notes);
-                    self.set_status(format!("imported {n} preset(s) from {name}"), false);
                 }
-                Err(why) => self.notify(
-                    "import",
-                    vec![ParamError::new(name, format!("{why}; nothing imported"))],
-                ),
+                Err(why) => {
+                    refuse(self, format!("{why}; nothing imported"));
+                }
             }
             false
         } else {
@@ -284,16 +284,27 @@ impl Work {
         }
     }
 
-    fn save_now(&mut self) {
+    /// Writes the running scenario with the saved presets (the debounced save).
+    fn save_now(&mut self, last: &Scenario) {
         self.save_due = None;
-        if let Err(e) = storage::save(self.store.as_mut(), &self.saved) {
-            self.notify(
-                "saved work",
-                vec![ParamError::new(
-                    "saved work",
-                    format!("could not be saved: {e}"),
-                )],
-            );
+        match self.store.commit(self.store.with_last(last)) {
+            // While unreadable data is held, the banner already says why nothing is saved.
+            Ok(()) | Err(SaveError::Held) => self.notify("saving", Vec::new()),
+            Err(e) => self.notify("saving", vec![ParamError::new("saved work", e.to_string())]),
+        }
+    }
+
+    /// Reports the outcome of a change to the user's presets.
+    fn report(&mut self, r: Result<String, SaveError>) {
+        match r {
+            Ok(msg) => {
+                self.notify("saving", Vec::new());
+                self.set_status(msg, false);
+            }
+            Err(e) => {
+                self.set_status(format!("not saved: {e}"), true);
+                self.notify("saving", vec![ParamError::new("saved work", e.to_string())]);
+            }
         }
     }
 
@@ -342,7 +353,6 @@ impl Work {
             let navs = self.sync.change(&frag, now, kind);
             self.write(navs);
             self.seen = Some(runs.scenario.clone());
-            self.saved.last = Some(runs.scenario.clone());
             self.save_due = Some(if kind == Change::Edit {
                 now + share::DEBOUNCE_MS
             } else {
@@ -352,7 +362,7 @@ impl Work {
         let navs = self.sync.tick(now);
         self.write(navs);
         if self.save_due.is_some_and(|t| now >= t) {
-            self.save_now();
+            self.save_now(&runs.scenario);
         }
         if self.sync.is_pending() || self.save_due.is_some() {
             ctx.request_repaint_after(std::time::Duration::from_millis(100));
@@ -468,14 +478,25 @@ impl Work {
         w.banner = self
             .banner
             .iter()
-            .flat_map(|n| n.items.iter().map(|e| e.to_string()))
+            .flat_map(|n| n.items.iter())
+            .take(HOOK_BANNER_ITEMS)
+            .map(|e| e.to_string())
             .collect();
+        w.banner_total = self.banner.iter().map(|n| n.items.len()).sum();
         w.banner_sources = self.banner.iter().map(|n| n.source.clone()).collect();
         w.preset = runs.scenario.preset.clone();
         w.preset_title = presets::get(&runs.scenario.preset)
             .map(|p| p.title.clone())
             .unwrap_or_default();
-        w.saved_presets = self.saved.presets.iter().map(|p| p.name.clone()).collect();
+        w.saved_presets = self
+            .store
+            .saved()
+            .presets
+            .iter()
+            .map(|p| p.name.clone())
+            .collect();
+        w.saved_held = self.store.held().is_some();
+        w.memory_bytes = memory_bytes();
         w.copy_link =
             self.copy
                 .as_ref()
@@ -596,7 +617,7 @@ impl Work {
             if ui.input(|i| !i.raw.hovered_files.is_empty()) {
                 ui.label(RichText::new("Drop the JSON file to import it").strong().color(ok));
             }
-            if !self.banner.is_empty() {
+            if !self.banner.is_empty() || self.store.held().is_some() {
                 self.banner_ui(ui, hook, zoom, dark);
             }
         });
@@ -658,26 +679,99 @@ impl Work {
                         close = b.clicked();
                     });
                 });
+                let mut download = None;
+                if let Some(held) = self.store.held() {
+                    ui.horizontal_wrapped(|ui| {
+                        ui.label(
+                            RichText::new(
+                                "Your saved data could not be read and is kept unchanged; \
+                                 nothing is saved until you have a copy.",
+                            )
+                            .color(fg),
+                        )
+                        .on_hover_text(drawable(&held.why));
+                        if held.text.is_some() {
+                            let b = ui.button("Download it");
+                            hook.widget("banner_download_saved", b.rect, zoom);
+                            if b.clicked() {
+                                download = Some(BannerDownload::Held);
+                            }
+                        }
+                    });
+                }
+                // Only the first lines are laid out (an import can be rejected 150 000
+                // times); the whole list is a download.
+                let total: usize = self.banner.iter().map(|n| n.lines.len()).sum();
                 egui::ScrollArea::vertical()
                     .id_salt("banner")
                     .max_height(110.0)
                     .show(ui, |ui| {
-                        for n in &self.banner {
-                            for (line, count) in dedup_lines(&n.items) {
-                                let text = if count > 1 {
-                                    format!("• {line}  (×{count})")
-                                } else {
-                                    format!("• {line}")
-                                };
-                                ui.label(RichText::new(drawable(&text)).color(fg));
-                            }
+                        let lines = self.banner.iter().flat_map(|n| n.lines.iter());
+                        for (line, count) in lines.take(BANNER_LINES) {
+                            let text = if *count > 1 {
+                                format!("• {line}  (×{count})")
+                            } else {
+                                format!("• {line}")
+                            };
+                            ui.label(RichText::new(drawable(&text)).color(fg));
+                        }
+                        if total > BANNER_LINES {
+                            ui.horizontal(|ui| {
+                                let more = total - BANNER_LINES;
+                                ui.label(
+                                    RichText::new(format!("… and {more} more"))
+                                        .color(fg)
+                                        .strong(),
+                                );
+                                let b = ui.small_button("Download the full list");
+                                hook.widget("banner_download_list", b.rect, zoom);
+                                if b.clicked() {
+                                    download = Some(BannerDownload::List);
+                                }
+                            });
                         }
                     });
-                close
+                (close, download)
             });
         hook.widget("banner", r.response.rect, zoom);
-        if r.inner {
+        let (close, download) = r.inner;
+        match download {
+            Some(BannerDownload::Held) => self.download_held(),
+            Some(BannerDownload::List) => {
+                let mut text = String::new();
+                for n in &self.banner {
+                    text.push_str(&n.title);
+                    text.push('\n');
+                    for e in &n.items {
+                        text.push_str(&format!("{}: {}\n", e.key, e.message));
+                    }
+                }
+                self.export("smclab-rejections.txt", "text/plain", text.as_bytes());
+            }
+            None => {}
+        }
+        if close {
             self.banner.clear();
+        }
+    }
+
+    /// Saves a copy of the held (unreadable) saved data as a file; once that worked, the store
+    /// may be written again, and the work of this session is saved at once.
+    fn download_held(&mut self) {
+        let Some(text) = self.store.held().and_then(|h| h.text.clone()) else {
+            return;
+        };
+        let name = "smclab-saved-unreadable.json";
+        match export::save_file(name, "application/json", text.as_bytes()) {
+            Ok(msg) => {
+                self.exports += 1;
+                self.last_export = Some(name.to_string());
+                self.store.release();
+                self.banner.retain(|n| n.source != "saved work");
+                self.save_due = Some(0.0);
+                self.set_status(format!("{msg}; saving resumes"), false);
+            }
+            Err(e) => self.set_status(format!("the download of {name} failed: {e}"), true),
         }
     }
 
@@ -708,81 +802,94 @@ impl Work {
                     && ui.input(|i| i.key_pressed(egui::Key::Enter))
                     && !self.new_name.trim().is_empty())
             {
-                let name = storage::unique_name(&self.saved.presets, &self.new_name, None);
-                self.saved.presets.push(UserPreset {
-                    name: name.clone(),
+                let p = UserPreset {
+                    name: self.new_name.clone(),
                     scenario: runs.scenario.clone(),
-                });
-                self.new_name.clear();
-                self.save_now();
-                self.set_status(format!("saved preset '{name}'"), false);
+                };
+                let r = self.store.add_presets(vec![p]);
+                if r.is_ok() {
+                    self.new_name.clear();
+                }
+                self.report(r.map(|n| format!("saved preset '{}'", n.join(""))));
             }
         });
         let mut action: Option<(usize, &'static str)> = None;
-        for (i, p) in self.saved.presets.iter().enumerate() {
-            ui.horizontal(|ui| {
-                if let Some((j, text)) = &mut self.renaming {
-                    if *j == i {
-                        let t = ui.add(egui::TextEdit::singleline(text).desired_width(160.0));
-                        visible_widget(ui, hook, &format!("saved:{i}:name"), t.rect, zoom);
-                        let ok = ui.button("OK");
-                        visible_widget(ui, hook, &format!("saved:{i}:ok"), ok.rect, zoom);
-                        if ok.clicked()
-                            || (t.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)))
-                        {
-                            action = Some((i, "rename_ok"));
+        let count = self.store.saved().presets.len();
+        // Only the rows in view are laid out: thousands of presets cost nothing per frame.
+        let row_h = ui.spacing().interact_size.y + ui.spacing().item_spacing.y;
+        egui::ScrollArea::vertical()
+            .id_salt("user_presets")
+            .max_height(row_h * 8.0)
+            .auto_shrink([false, true])
+            .show_rows(ui, row_h, count, |ui, rows| {
+                for i in rows {
+                    let Some(p) = self.store.saved().presets.get(i) else {
+                        continue;
+                    };
+                    ui.horizontal(|ui| {
+                        if let Some((j, text)) = &mut self.renaming {
+                            if *j == i {
+                                let t =
+                                    ui.add(egui::TextEdit::singleline(text).desired_width(160.0));
+                                visible_widget(ui, hook, &format!("saved:{i}:name"), t.rect, zoom);
+                                let ok = ui.button("OK");
+                                visible_widget(ui, hook, &format!("saved:{i}:ok"), ok.rect, zoom);
+                                if ok.clicked()
+                                    || (t.lost_focus()
+                                        && ui.input(|i| i.key_pressed(egui::Key::Enter)))
+                                {
+                                    action = Some((i, "rename_ok"));
+                                }
+                                if ui.button("Cancel").clicked() {
+                                    action = Some((i, "rename_cancel"));
+                                }
+                                return;
+                            }
                         }
-                        if ui.button("Cancel").clicked() {
-                            action = Some((i, "rename_cancel"));
+                        let l = ui.label(RichText::new(drawable(&p.name)).strong());
+                        let diff = p.scenario.diff(&crate::gains::base_of(&p.scenario)).len();
+                        l.on_hover_text(format!(
+                            "preset {} + {diff} changed value(s)",
+                            p.scenario.preset
+                        ));
+                        for (what, label) in [
+                            ("load", "Load"),
+                            ("rename", "Rename"),
+                            ("export", "Export"),
+                            ("delete", "Delete"),
+                        ] {
+                            let b = ui.small_button(label);
+                            visible_widget(ui, hook, &format!("saved:{i}:{what}"), b.rect, zoom);
+                            if b.clicked() {
+                                action = Some((i, what));
+                            }
                         }
-                        return;
-                    }
-                }
-                let l = ui.label(RichText::new(drawable(&p.name)).strong());
-                let diff = p.scenario.diff(&crate::gains::base_of(&p.scenario)).len();
-                l.on_hover_text(format!(
-                    "preset {} + {diff} changed value(s)",
-                    p.scenario.preset
-                ));
-                for (what, label) in [
-                    ("load", "Load"),
-                    ("rename", "Rename"),
-                    ("export", "Export"),
-                    ("delete", "Delete"),
-                ] {
-                    let b = ui.small_button(label);
-                    visible_widget(ui, hook, &format!("saved:{i}:{what}"), b.rect, zoom);
-                    if b.clicked() {
-                        action = Some((i, what));
-                    }
+                    });
                 }
             });
-        }
         if let Some((i, what)) = action {
+            let presets = &self.store.saved().presets;
             match what {
                 "load" => {
-                    if let Some(p) = self.saved.presets.get(i) {
+                    if let Some(p) = presets.get(i) {
                         let scn = p.scenario.clone();
                         self.set_status(format!("loaded preset '{}'", p.name), false);
                         self.choose(edit, scn);
                         replaced = true;
                     }
                 }
-                "rename" => self.renaming = self.saved.presets.get(i).map(|p| (i, p.name.clone())),
+                "rename" => self.renaming = presets.get(i).map(|p| (i, p.name.clone())),
                 "rename_ok" => {
                     if let Some((_, text)) = self.renaming.take() {
                         if !text.trim().is_empty() {
-                            let name = storage::unique_name(&self.saved.presets, &text, Some(i));
-                            if let Some(p) = self.saved.presets.get_mut(i) {
-                                p.name = name;
-                            }
-                            self.save_now();
+                            let r = self.store.rename(i, &text);
+                            self.report(r.map(|n| format!("renamed to '{n}'")));
                         }
                     }
                 }
                 "rename_cancel" => self.renaming = None,
                 "export" => {
-                    if let Some(p) = self.saved.presets.get(i).cloned() {
+                    if let Some(p) = presets.get(i).cloned() {
                         let doc = storage::to_document(&Saved {
                             last: None,
                             presets: vec![p.clone()],
@@ -794,25 +901,29 @@ impl Work {
                         );
                     }
                 }
-                "delete" if i < self.saved.presets.len() => {
-                    let p = self.saved.presets.remove(i);
+                "delete" => {
                     self.renaming = None;
-                    self.save_now();
-                    self.set_status(format!("deleted preset '{}'", p.name), false);
+                    let r = self.store.delete(i);
+                    if let Ok(Some(p)) = &r {
+                        let msg = format!("deleted preset '{}'", p.name);
+                        self.report(Ok(msg));
+                    } else if let Err(e) = r {
+                        self.report(Err(e));
+                    }
                 }
                 _ => {}
             }
         }
         ui.horizontal(|ui| {
             let b = ui.add_enabled(
-                !self.saved.presets.is_empty(),
+                !self.store.saved().presets.is_empty(),
                 egui::Button::new("Export all"),
             );
             visible_widget(ui, hook, "export_presets", b.rect, zoom);
             if b.clicked() {
                 let doc = storage::to_document(&Saved {
                     last: None,
-                    presets: self.saved.presets.clone(),
+                    presets: self.store.saved().presets.clone(),
                 });
                 self.export("smclab-presets.json", "application/json", doc.as_bytes());
             }
@@ -930,18 +1041,43 @@ fn make_file_input(ctx: &egui::Context, inbox: Inbox) -> Option<web_sys::HtmlInp
     Some(input)
 }
 
+/// What a banner button downloads.
+enum BannerDownload {
+    /// The unreadable saved data the store holds.
+    Held,
+    /// Every line of the banner.
+    List,
+}
+
 /// The banner's lines, `key: reason`, with repeats of the same line folded into a count (a
-/// link of junk repeats one complaint many times).
+/// link of junk repeats one complaint many times), in first-seen order; linear in the number
+/// of items.
 pub fn dedup_lines(items: &[ParamError]) -> Vec<(String, usize)> {
     let mut out: Vec<(String, usize)> = Vec::new();
+    let mut at: HashMap<String, usize> = HashMap::new();
     for e in items {
         let line = format!("{}: {}", e.key, e.message);
-        match out.iter_mut().find(|(l, _)| *l == line) {
-            Some((_, n)) => *n += 1,
-            None => out.push((line, 1)),
+        match at.get(&line) {
+            Some(&i) => out[i].1 += 1,
+            None => {
+                at.insert(line.clone(), out.len());
+                out.push((line, 1));
+            }
         }
     }
     out
+}
+
+/// The wasm memory's size in bytes (0 natively).
+fn memory_bytes() -> u64 {
+    #[cfg(target_arch = "wasm32")]
+    {
+        core::arch::wasm32::memory_size(0) as u64 * 65_536
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        0
+    }
 }
 
 /// Records a widget in the hook only when its centre is visible (the presets window scrolls:
@@ -1062,10 +1198,12 @@ mod tests {
         assert_eq!(e2, s);
         assert!(w.banner.is_empty());
         // A presets file: added, names made unique, scenario untouched.
-        w.saved.presets.push(UserPreset {
-            name: "mine".into(),
-            scenario: Scenario::paper(),
-        });
+        w.store
+            .add_presets(vec![UserPreset {
+                name: "mine".into(),
+                scenario: Scenario::paper(),
+            }])
+            .expect("saved");
         let doc = storage::to_document(&Saved {
             last: None,
             presets: vec![UserPreset {
@@ -1075,14 +1213,15 @@ mod tests {
         });
         assert!(!w.import_text("p.json", &doc, &mut e2));
         assert_eq!(
-            w.saved
+            w.store
+                .saved()
                 .presets
                 .iter()
                 .map(|p| p.name.as_str())
                 .collect::<Vec<_>>(),
             ["mine", "mine (2)"]
         );
-        assert_eq!(w.saved.presets[1].scenario, s);
+        assert_eq!(w.store.saved().presets[1].scenario, s);
         // Garbage: nothing applied, the banner says why.
         let before = e2.clone();
         assert!(!w.import_text("g.json", "\u{0}\u{1}garbage", &mut e2));
@@ -1091,5 +1230,11 @@ mod tests {
             .banner
             .iter()
             .any(|n| n.items.iter().any(|e| e.message.contains("not valid JSON"))));
+        // The status line names the failed import, not the previous one.
+        let status = w.status.as_ref().map(|s| s.0.clone()).unwrap_or_default();
+        assert!(
+            status.contains("import of g.json failed"),
+            "status: {status}"
+        );
     }
 }

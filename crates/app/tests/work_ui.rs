@@ -89,8 +89,8 @@ fn saving_a_named_preset_and_a_banner_from_an_import() {
     h.step();
     h.get_by_label("Save current scenario").click();
     h.step();
-    assert_eq!(h.state().work.saved.presets.len(), 1);
-    assert_eq!(h.state().work.saved.presets[0].name, "untitled");
+    assert_eq!(h.state().work.store.saved().presets.len(), 1);
+    assert_eq!(h.state().work.store.saved().presets[0].name, "untitled");
     let mut edit = h.state().edit.clone();
     let mut bad = Scenario::paper();
     bad.smc.xi = [0.02; 3];
@@ -115,7 +115,9 @@ fn strip_window_and_banner_text_use_available_glyphs() {
     for src in [
         include_str!("../src/work.rs"),
         include_str!("../src/share.rs"),
-        include_str!("../src/storage.rs"),
+        include_str!("../src/storage/mod.rs"),
+        include_str!("../src/storage/document.rs"),
+        include_str!("../src/storage/backend.rs"),
         include_str!("../src/export.rs"),
     ] {
         for line in src

@@ -1,0 +1,219 @@
+// Browser tests of issue 12: saved work is never lost (over the storage quota, unreadable data
+// too large to back up), big imports never freeze the tab (thousands of presets sharing a name,
+// a file of 150 000 unknown keys), in WebGPU and WebGL2 modes. Run by scripts/test-web.sh.
+//
+// The bounds asserted here are generous (this machine renders on the CPU, under load): they
+// catch a freeze (the same inputs took 21 s to > 290 s before), not a slow frame. Measured
+// times are in docs/benchmarks.md.
+import { test, describe, before, after } from "node:test";
+import assert from "node:assert/strict";
+import fs from "node:fs";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import { serve } from "./serve.mjs";
+import { launch, hook, waitHook, click, settled, dropFile } from "./lib.mjs";
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+const ROOT = path.resolve(HERE, "../..");
+const OUT = path.join(HERE, "out");
+fs.mkdirSync(OUT, { recursive: true });
+const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
+
+/** Longest UI frame allowed after a big input has been taken in (ms of the hook's `ui_ms`). */
+const FRAME_MS = 250;
+/** Longest single frame allowed for taking the input itself. */
+const IMPORT_FRAME_MS = 3000;
+/** The wasm memory the app may reach on any of these inputs. */
+const MEMORY_BYTES = 512 << 20;
+
+let server = null;
+let baseUrl = process.env.SMCLAB_URL;
+
+before(async () => {
+  if (!baseUrl) {
+    const dist = process.env.SMCLAB_DIST ?? path.join(ROOT, "dist");
+    assert.ok(fs.existsSync(path.join(dist, "index.html")), "dist/index.html missing: run `trunk build --release` first");
+    const s = await serve(dist, 0);
+    server = s.server;
+    baseUrl = s.url;
+  }
+});
+
+after(() => server?.close());
+
+const presetsFile = (names) =>
+  JSON.stringify({ schema: 1, presets: names.map((name) => ({ name, scenario: { smc: { c: 2 } } })) });
+
+/** Polls the hook until `pred`, recording the longest `ui_ms` seen on the way and after. */
+async function watchFrames(page, pred, what, timeoutMs = 180_000) {
+  let longest = 0;
+  let frames = 0;
+  let last = -1;
+  const h = await waitHook(
+    page,
+    (h) => {
+      if (h.frame !== last) {
+        last = h.frame;
+        frames++;
+        longest = Math.max(longest, h.ui_ms);
+      }
+      return pred(h);
+    },
+    what,
+    timeoutMs,
+  );
+  return { h, longest, frames };
+}
+
+/** Then a few more frames (the app keeps drawing while the banner or the window is open). */
+async function laterFrames(page, n = 4) {
+  const f0 = (await hook(page)).frame;
+  const seen = [];
+  let last = f0;
+  const t0 = Date.now();
+  while (seen.length < n && Date.now() - t0 < 60_000) {
+    // Moving the mouse makes egui draw a frame.
+    await page.mouse.move(300 + seen.length * 7, 400);
+    await page.waitForTimeout(150);
+    const h = await hook(page);
+    if (h.frame !== last) {
+      last = h.frame;
+      seen.push(h.ui_ms);
+    }
+  }
+  return seen;
+}
+
+for (const mode of modes) {
+  describe(`saved work and big inputs in ${mode} mode`, { timeout: 1_200_000 }, () => {
+    let browser, page;
+    const problems = [];
+
+    before(async () => {
+      browser = await launch(mode);
+      page = browser.context.pages()[0] ?? (await browser.context.newPage());
+      page.on("console", (msg) => {
+        if (msg.type() === "error") problems.push(`console error: ${msg.text()}`);
+      });
+      page.on("pageerror", (err) => problems.push(`page error: ${err.message}`));
+    });
+
+    after(async () => {
+      await browser?.close();
+    });
+
+    test("2 800 imported presets are stored small and survive a reload", async () => {
+      await page.goto(baseUrl, { waitUntil: "load" });
+      await page.evaluate(() => localStorage.clear());
+      await page.goto(baseUrl, { waitUntil: "load" });
+      await settled(page, () => true, "first start");
+      const names = Array.from({ length: 2800 }, (_, i) => `p${i}`);
+      await dropFile(page, "many.json", presetsFile(names));
+      let h = await waitHook(page, (h) => h.saved_presets.length === 2800, "2 800 presets imported", 120_000);
+      assert.equal(h.status, "imported 2800 preset(s) from many.json");
+      const stored = await page.evaluate(() => localStorage.getItem("smclab.saved"));
+      // ~40 bytes a preset (its difference from the paper preset), not ~1.5 kB.
+      assert.ok(stored.length < 250_000, `stored ${stored.length} characters`);
+      await page.reload({ waitUntil: "load" });
+      h = await settled(page, (h) => h.saved_presets.length > 0, "the presets after a reload");
+      assert.equal(h.saved_presets.length, 2800);
+      assert.equal(h.saved_presets[2799], "p2799");
+      assert.deepEqual(h.banner, [], "nothing to report after the reload");
+      assert.equal(h.saved_held, false);
+    });
+
+    test("unreadable saved data too large to back up is held, offered for download, never overwritten", async () => {
+      const junk = "x".repeat(4_500_000);
+      await page.evaluate((junk) => {
+        localStorage.clear();
+        localStorage.setItem("smclab.saved", junk);
+      }, junk);
+      await page.goto(`${baseUrl}#v=1&preset=paper&t_end=2`, { waitUntil: "load" });
+      let h = await settled(page, (h) => h.saved_held, "the held data");
+      assert.ok(h.banner.some((l) => l.includes("could not be read") && l.includes("download")), h.banner.join("\n"));
+      assert.ok(h.widgets.banner_download_saved, "a Download button in the banner");
+      await page.screenshot({ path: path.join(OUT, `${mode}-limits-held.png`) });
+      // Changes are not written over it (the save debounce is 400 ms).
+      await page.goto(`${baseUrl}#v=1&preset=paper&t_end=2&smc.c=3`, { waitUntil: "load" });
+      h = await settled(page, (h) => h.saved_held && h.fragment.includes("smc.c=3"), "an edit while held");
+      await page.waitForTimeout(1500);
+      assert.equal(await page.evaluate(() => localStorage.getItem("smclab.saved").length), junk.length, "not overwritten");
+      // Dismissing the other notes keeps the way to download it.
+      if (h.widgets.banner_close) await click(page, "banner_close");
+      h = await waitHook(page, (h) => h.widgets.banner_download_saved, "the download button stays");
+      const [d] = await Promise.all([page.waitForEvent("download", { timeout: 60_000 }), click(page, "banner_download_saved")]);
+      assert.equal(d.suggestedFilename(), "smclab-saved-unreadable.json");
+      const file = path.join(OUT, `${mode}-held.json`);
+      await d.saveAs(file);
+      assert.equal(fs.statSync(file).size, junk.length, "the download is the held data, whole");
+      assert.ok(fs.readFileSync(file, "utf8") === junk);
+      fs.rmSync(file);
+      // Then saving resumes.
+      h = await waitHook(page, (h) => !h.saved_held, "released after the download");
+      await waitHook(page, () => true, "a frame");
+      const doc = await page.waitForFunction(() => {
+        const t = localStorage.getItem("smclab.saved");
+        return t && t.startsWith("{") ? t : null;
+      }, null, { timeout: 30_000 });
+      const v = JSON.parse(await doc.jsonValue());
+      assert.equal(v.schema, 1);
+      assert.equal(v.last["smc.c"], "3", "the running scenario is saved");
+    });
+
+    test("thousands of presets with one name import in bounded time with unique names", async () => {
+      await page.evaluate(() => localStorage.clear());
+      await page.goto(baseUrl, { waitUntil: "load" });
+      await settled(page, () => true, "start");
+      // 4 000 named `dup` (168 kB); then 10 000 (5 000 `dup`, 5 000 one 200-character name).
+      await dropFile(page, "dups.json", presetsFile(Array(4000).fill("dup")));
+      let w = await watchFrames(page, (h) => h.saved_presets.length === 4000, "4 000 presets named dup", 120_000);
+      assert.equal(new Set(w.h.saved_presets).size, 4000, "names made unique");
+      assert.equal(w.h.saved_presets[3999], "dup (4000)");
+      assert.ok(w.longest < IMPORT_FRAME_MS, `longest frame ${w.longest} ms`);
+      const long = "n".repeat(200);
+      const names = Array.from({ length: 10_000 }, (_, i) => (i % 2 ? long : "dup"));
+      await dropFile(page, "dups2.json", presetsFile(names));
+      w = await watchFrames(page, (h) => h.saved_presets.length === 14_000 || h.banner_sources.includes("import"), "10 000 more", 180_000);
+      assert.equal(w.h.saved_presets.length, 14_000, `${w.h.status}; ${w.h.banner.join("\n")}`);
+      assert.equal(new Set(w.h.saved_presets).size, 14_000);
+      assert.ok(w.longest < IMPORT_FRAME_MS, `longest frame ${w.longest} ms`);
+      // The presets window lists them without slowing every frame.
+      await click(page, "presets_open");
+      await waitHook(page, (h) => h.presets_open && h.widgets["saved:0:load"], "the window with the list");
+      const later = await laterFrames(page);
+      assert.ok(later.length > 0 && Math.max(...later) < FRAME_MS, `frames after: ${later} ms`);
+      await page.screenshot({ path: path.join(OUT, `${mode}-limits-many-presets.png`) });
+      await click(page, "presets_open");
+      const h = await hook(page);
+      assert.ok(h.memory_bytes < MEMORY_BYTES, `wasm memory ${h.memory_bytes}`);
+    });
+
+    test("a file of 150 000 unknown keys: a short banner with the count, the full list as a download", async () => {
+      const keys = {};
+      for (let i = 0; i < 150_000; i++) keys[`k${i}`] = 1;
+      keys.smc = { c: 3 };
+      const text = JSON.stringify(keys);
+      assert.ok(text.length > 1_500_000 && text.length < 2_000_000, `${text.length} bytes`);
+      await dropFile(page, "unknown.json", text);
+      const w = await watchFrames(page, (h) => h.banner_total >= 150_000, "the import's banner", 180_000);
+      assert.ok(w.longest < IMPORT_FRAME_MS, `longest frame ${w.longest} ms`);
+      assert.equal(w.h.banner_total, 150_000);
+      assert.ok(w.h.banner.length <= 200, `the hook lists ${w.h.banner.length}`);
+      assert.ok(w.h.banner[0].startsWith("k0: unknown key"), w.h.banner[0]);
+      const h = await settled(page, (h) => h.scenario_diff.includes("smc.c=3"), "the rest applies");
+      assert.ok(h.widgets.banner_download_list, "a download of the full list");
+      const later = await laterFrames(page);
+      assert.ok(later.length > 0 && Math.max(...later) < FRAME_MS, `frames after: ${later} ms`);
+      await page.screenshot({ path: path.join(OUT, `${mode}-limits-unknown-keys.png`) });
+      const [d] = await Promise.all([page.waitForEvent("download", { timeout: 60_000 }), click(page, "banner_download_list")]);
+      const file = path.join(OUT, `${mode}-rejections.txt`);
+      await d.saveAs(file);
+      const lines = fs.readFileSync(file, "utf8").split("\n").filter((l) => l.startsWith("k"));
+      assert.equal(lines.length, 150_000);
+      fs.rmSync(file);
+      const m = (await hook(page)).memory_bytes;
+      assert.ok(m < MEMORY_BYTES, `wasm memory ${m}`);
+      assert.deepEqual(problems, []);
+    });
+  });
+}
