@@ -80,7 +80,10 @@ fn phone_width_renders_one_column() {
     // inset by its axis labels), within the width.
     let w = h.state().hook().widgets.clone();
     let (arm, plot) = (w["arm"], w["plot:theta"]);
-    assert!(plot[1] >= arm[1] + arm[3], "plots under the arm: {arm:?} {plot:?}");
+    assert!(
+        plot[1] >= arm[1] + arm[3],
+        "plots under the arm: {arm:?} {plot:?}"
+    );
     let right = |r: [f32; 4]| r[0] + r[2];
     assert!((right(plot) - right(arm)).abs() < 20.0, "{arm:?} {plot:?}");
     assert!(right(arm) <= 390.0 && right(plot) <= 390.0);
