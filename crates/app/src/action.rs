@@ -34,6 +34,11 @@ pub enum ExportFormat {
     Png,
     /// The user's presets: all (`None`) or one.
     Presets(Option<usize>),
+    /// Every line of the banner (it draws only the first ones).
+    Rejections,
+    /// Saved data found unreadable at start-up and held unchanged; once it is downloaded,
+    /// saving resumes.
+    HeldSavedData,
 }
 
 /// One request from input or a panel.

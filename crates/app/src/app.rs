@@ -1,20 +1,27 @@
 //! The tuner. One frame is one loop:
 //!
-//! 1. input: playback keys and time; the session's input (the address bar, arrived files);
+//! 1. input: playback keys and time; the session's input (the address bar changed under the
+//!    app, files that arrived, a screenshot) as actions;
 //! 2. panels draw from the state and return [`Action`]s (they never change the scenario);
-//! 3. [`TunerApp::apply`] applies the actions in one place (scenario, history, saved work,
-//!    banner, playback, theme);
-//! 4. the runs recompute for the edited scenario when it is valid;
+//! 3. [`TunerApp::apply`] applies the actions in one place (scenario, saved work, banner,
+//!    exports, playback, theme);
+//! 4. the runs recompute for the edited scenario when it is valid, and the address bar and the
+//!    saved work follow the running scenario in the same frame ([`Session::follow`], with the
+//!    [`Why`] of the change);
 //! 5. the test hook is filled from the state ([`Hook::fill`]).
+//!
+//! Times are the frame time egui is given (`InputState::time`), so tests drive them.
 
 use crate::action::{Action, Why};
 use crate::hook::{Hook, Sources};
 use crate::platform::{self, now_ms};
 use crate::playback::{self, Playback};
 use crate::runs::Runs;
+use crate::session::Session;
 use crate::ui::arm::ArmPanel;
 use crate::ui::gains::GainPanel;
 use crate::ui::plots::PlotsPanel;
+use crate::ui::presets::PresetsWindow;
 use crate::ui::{self, View};
 use crate::widgets::Widgets;
 use egui::{Ui, Vec2};
@@ -42,6 +49,7 @@ pub struct TunerApp {
     gains: GainPanel,
     plots: PlotsPanel,
     arm: ArmPanel,
+    presets: PresetsWindow,
     view: View,
     backend: String,
     widgets: Widgets,
@@ -49,10 +57,10 @@ pub struct TunerApp {
     frame: u64,
     layout_init: bool,
     was_narrow: bool,
-    /// Why the edited scenario last changed, for the next change of the running one.
+    /// Why the edited scenario changed in this frame (the strongest reason), for the history.
     why: Why,
-    /// Share link, presets, saved work, import/export (`work.rs`).
-    pub work: crate::work::Work,
+    /// Share link, saved work, banner, import/export (`session/`).
+    pub session: Session,
 }
 
 impl TunerApp {
@@ -61,8 +69,13 @@ impl TunerApp {
         TunerApp::with_scenario(Scenario::paper(), backend)
     }
 
-    /// The app for any valid scenario (tests use short horizons).
+    /// The app for any valid scenario (tests use short horizons), without saved work.
     pub fn with_scenario(scn: Scenario, backend: String) -> TunerApp {
+        TunerApp::with_session(scn, Session::default(), backend)
+    }
+
+    /// The app for a scenario and a session (`Session::startup` picks both).
+    pub fn with_session(scn: Scenario, session: Session, backend: String) -> TunerApp {
         TunerApp {
             edit: scn.clone(),
             errors: Vec::new(),
@@ -72,6 +85,7 @@ impl TunerApp {
             gains: GainPanel::default(),
             plots: PlotsPanel::default(),
             arm: ArmPanel::default(),
+            presets: PresetsWindow::default(),
             view: View::default(),
             backend,
             widgets: Widgets::default(),
@@ -80,7 +94,7 @@ impl TunerApp {
             layout_init: false,
             was_narrow: false,
             why: Why::Edit,
-            work: crate::work::Work::default(),
+            session,
         }
     }
 
@@ -95,7 +109,8 @@ impl TunerApp {
             None => "none".to_string(),
         };
         log::info!("SMC Lab: renderer backend {backend}");
-        let mut app = crate::work::startup_app(backend);
+        let (session, scn) = Session::for_platform();
+        let mut app = TunerApp::with_session(scn, session, backend);
         app.arm.arm3d = cc
             .wgpu_render_state
             .as_ref()
@@ -108,8 +123,8 @@ impl TunerApp {
         &self.hook
     }
 
-    /// Applies the frame's actions, in order.
-    fn apply(&mut self, actions: Vec<Action>, ctx: &egui::Context) {
+    /// Applies the frame's actions, in order (`now`: the frame time, ms).
+    fn apply(&mut self, actions: Vec<Action>, ctx: &egui::Context, now: f64) {
         for a in actions {
             match a {
                 Action::Load { scenario, why } => self.load(scenario, why),
@@ -122,7 +137,18 @@ impl TunerApp {
                     self.view.presentation = on;
                     ctx.set_zoom_factor(if on { PRESENTATION_ZOOM } else { 1.0 });
                 }
-                other => log::warn!("not handled yet: {other:?}"),
+                other => {
+                    let out = self.session.apply(other, &self.runs, ctx, now);
+                    if let Some((scenario, why)) = out.load {
+                        self.load(scenario, why);
+                    }
+                    if out.open_presets {
+                        self.presets.open = true;
+                    }
+                    if out.saved {
+                        self.presets.saved();
+                    }
+                }
             }
         }
     }
@@ -252,9 +278,9 @@ impl TunerApp {
     /// One frame of the whole UI (eframe calls this through [`eframe::App::ui`]).
     pub fn frame_ui(&mut self, ui: &mut Ui) {
         let t0 = now_ms();
+        let now = ui.input(|i| i.time) * 1e3;
         self.frame += 1;
         self.widgets.clear();
-        self.hook.widgets.clear();
 
         // (1) Input.
         let (t_end, dt) = (self.runs.scenario.t_end, self.runs.scenario.dt);
@@ -270,6 +296,7 @@ impl TunerApp {
             self.layout_init = true;
             set_theme(ui.ctx(), self.view.dark);
         }
+        let input = self.session.input(ui.ctx(), now);
 
         // (2) Panels.
         let mut actions = Vec::new();
@@ -283,18 +310,29 @@ impl TunerApp {
                 &mut self.widgets,
             ));
         });
-        let deliberate = std::mem::replace(&mut self.why, Why::Edit) != Why::Edit;
-        if self
-            .work
-            .frame(ui, &mut self.edit, &self.runs, deliberate, &mut self.hook)
-        {
-            self.gains.resync();
-        }
+        egui::Panel::top("work").show(ui, |ui| {
+            actions.extend(ui::strip::ui(
+                ui,
+                &self.session,
+                &self.runs,
+                &mut self.presets.open,
+                now,
+                &mut self.widgets,
+            ));
+        });
+        actions.extend(
+            self.presets
+                .ui(ui.ctx(), &self.session, &self.runs, &mut self.widgets),
+        );
         actions.extend(self.panels(ui, narrow));
+        // Input last: a link or a file wins over an edit drawn from the old scenario.
+        actions.extend(input);
 
-        // (3) Actions, (4) runs.
-        self.apply(actions, ui.ctx());
+        // (3) Actions, (4) runs, and the address bar and saved work follow them.
+        self.apply(actions, ui.ctx(), now);
         let sim_ms = self.recompute();
+        let why = std::mem::replace(&mut self.why, Why::Edit);
+        self.session.follow(ui.ctx(), &self.runs.scenario, why, now);
         if sim_ms.is_some() {
             ui.ctx().request_repaint();
         }
@@ -316,6 +354,8 @@ impl TunerApp {
             errors: &self.errors,
             parse_errors: &self.gains.parse_errors,
             widgets: &self.widgets,
+            session: &self.session,
+            presets_open: self.presets.open,
             arm_view: &arm_view,
             ui_ms: now_ms() - t0,
             sim_ms: sim_ms.unwrap_or(0.0),

@@ -24,16 +24,6 @@ pub fn csv(runs: &Runs) -> Option<String> {
     Some(smclab_core::run::runs_to_csv(list))
 }
 
-pub fn human_bytes(n: usize) -> String {
-    if n >= 1 << 20 {
-        format!("{:.1} MB", n as f64 / (1u64 << 20) as f64)
-    } else if n >= 1 << 10 {
-        format!("{:.1} kB", n as f64 / 1024.0)
-    } else {
-        format!("{n} B")
-    }
-}
-
 /// A file name stem from a preset name (letters, digits, `-`, `_`).
 pub fn file_stem(name: &str) -> String {
     let s: String = name
@@ -90,6 +80,5 @@ mod tests {
     fn names() {
         assert_eq!(file_stem("my gains: α=0.7"), "my-gains----0-7");
         assert_eq!(file_stem("///"), "scenario");
-        assert_eq!(human_bytes(2048), "2.0 kB");
     }
 }

@@ -43,6 +43,17 @@ pub fn fmt_sig(x: f64) -> String {
     format!("{x:.decimals$}")
 }
 
+/// A size for messages: `2.0 kB`, `1.5 MB`.
+pub fn human_bytes(n: usize) -> String {
+    if n >= 1 << 20 {
+        format!("{:.1} MB", n as f64 / (1u64 << 20) as f64)
+    } else if n >= 1 << 10 {
+        format!("{:.1} kB", n as f64 / 1024.0)
+    } else {
+        format!("{n} B")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -57,6 +68,7 @@ mod tests {
         assert_eq!(fmt_sig(f64::NAN), "—");
         assert_eq!(fmt_j3(&[1.0, 1.0, 1.0]), "1.00");
         assert_eq!(fmt_j3(&[1.0, 2.0, 3.0]), "1.00, 2.00, 3.00");
+        assert_eq!(human_bytes(2048), "2.0 kB");
     }
 
     #[test]

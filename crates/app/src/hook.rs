@@ -8,12 +8,16 @@
 use crate::platform;
 use crate::playback::Playback;
 use crate::runs::Runs;
+use crate::session::Session;
 use crate::ui::View;
 use crate::widgets::Widgets;
 use serde::Serialize;
 use smclab_core::kinematics::end_effector;
 use smclab_core::params::ParamError;
-use smclab_core::{ControllerId, Scenario};
+use smclab_core::{presets, ControllerId, Scenario};
+
+/// Banner entries listed in the hook (its `banner_total` counts them all).
+pub const HOOK_BANNER_ITEMS: usize = 200;
 use std::collections::{BTreeMap, HashMap, VecDeque};
 
 /// Per-controller state.
@@ -85,12 +89,54 @@ pub struct Hook {
     pub widgets: BTreeMap<String, [f32; 4]>,
     /// 3D view: whether the wgpu arm view is active.
     pub arm_view: String,
-    /// Share link, presets, saved work, import/export (`work.rs`), at the top level.
+    /// Share link, presets, saved work, import/export (`session/`), at the top level.
     #[serde(flatten)]
-    pub work: crate::work::WorkHook,
+    pub work: WorkHook,
     /// When the last 60 frames were drawn (ms), for `fps`.
     #[serde(skip)]
     frame_times: VecDeque<f64>,
+}
+
+/// What the hook shows of the session and the presets window (flattened into `window.__smclab`).
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct WorkHook {
+    /// The fragment in the address bar (without `#`), as the app last wrote or read it.
+    pub fragment: String,
+    /// A fragment write is waiting for the debounce.
+    pub fragment_pending: bool,
+    /// The share link of the running scenario.
+    pub link: String,
+    /// History entries pushed and replaced by the app since the page loaded.
+    pub history_pushes: u32,
+    pub history_replaces: u32,
+    /// The banner's entries (`key: reason`, the first `HOOK_BANNER_ITEMS`), empty when no
+    /// banner is shown, how many there are in all, and its sources (`link`, `import`,
+    /// `saved work`, `saving`).
+    pub banner: Vec<String>,
+    pub banner_total: usize,
+    pub banner_sources: Vec<String>,
+    /// Saved data found at start-up could not be read nor backed up: it is held (not
+    /// overwritten) until downloaded from the banner.
+    pub saved_held: bool,
+    /// The running scenario's preset and its title.
+    pub preset: String,
+    pub preset_title: String,
+    /// Names of the user's saved presets.
+    pub saved_presets: Vec<String>,
+    /// Copy-link state: `copied`, `copying`, or `fallback: <reason>` (the link is then shown in
+    /// a selectable field); null when nothing is shown.
+    pub copy_link: Option<String>,
+    /// The last status line (exports, imports), and the number of files exported.
+    pub status: Option<String>,
+    pub exports: u32,
+    pub last_export: Option<String>,
+    /// Whether the presets window is open.
+    pub presets_open: bool,
+    /// Where saved work goes (`localStorage`, a directory, or memory).
+    pub storage: String,
+    /// The size of the wasm memory (bytes; 0 natively): what any input may grow it to is
+    /// bounded, and the browser tests check it.
+    pub memory_bytes: u64,
 }
 
 /// What the hook is filled from.
@@ -106,6 +152,9 @@ pub struct Sources<'a> {
     pub errors: &'a [ParamError],
     pub parse_errors: &'a HashMap<&'static str, String>,
     pub widgets: &'a Widgets,
+    pub session: &'a Session,
+    /// Whether the presets window is open.
+    pub presets_open: bool,
     /// Which arm view drew (`wgpu`, `painter`).
     pub arm_view: &'a str,
     /// CPU time of this frame's UI code and of its simulation slice (ms).
@@ -123,20 +172,48 @@ fn status(run: Option<&smclab_core::Run>, enabled: bool) -> &'static str {
     }
 }
 
-impl Hook {
-    /// Records a widget's rectangle (egui points × zoom = CSS pixels).
-    pub fn widget(&mut self, name: &str, rect: egui::Rect, zoom: f32) {
-        self.widgets.insert(
-            name.to_string(),
-            [
-                rect.min.x * zoom,
-                rect.min.y * zoom,
-                rect.width() * zoom,
-                rect.height() * zoom,
-            ],
-        );
+/// The session's part of the hook.
+fn work_hook(session: &Session, running: &Scenario, presets_open: bool) -> WorkHook {
+    let banner = &session.banner;
+    let (pushes, replaces) = session.history_counts();
+    WorkHook {
+        fragment: session.fragment().to_string(),
+        fragment_pending: session.fragment_pending(),
+        link: smclab_core::share::link(&platform::page_url(), running),
+        history_pushes: pushes,
+        history_replaces: replaces,
+        banner: banner
+            .iter()
+            .flat_map(|n| n.items.iter())
+            .take(HOOK_BANNER_ITEMS)
+            .map(|e| e.to_string())
+            .collect(),
+        banner_total: banner.iter().map(|n| n.items.len()).sum(),
+        banner_sources: banner
+            .iter()
+            .map(|n| n.source.as_str().to_string())
+            .collect(),
+        saved_held: session.store.held().is_some(),
+        preset: running.preset.clone(),
+        preset_title: presets::get(&running.preset)
+            .map(|p| p.title.clone())
+            .unwrap_or_default(),
+        saved_presets: session.presets().iter().map(|p| p.name.clone()).collect(),
+        copy_link: session.copy.as_ref().map(|c| match c.outcome() {
+            None => "copying".to_string(),
+            Some(Ok(())) => "copied".to_string(),
+            Some(Err(e)) => format!("fallback: {e}"),
+        }),
+        status: session.status.as_ref().map(|s| s.text.clone()),
+        exports: session.exports,
+        last_export: session.last_export.clone(),
+        presets_open,
+        storage: session.storage(),
+        memory_bytes: platform::memory_bytes(),
     }
+}
 
+impl Hook {
     /// Fills every field from the app's state at the end of a frame.
     pub fn fill(&mut self, s: &Sources<'_>) {
         self.frame_times.push_back(s.now_ms);
@@ -214,8 +291,9 @@ impl Hook {
             .into_iter()
             .map(|(k, v)| format!("{k}={v}"))
             .collect();
-        self.widgets.extend(s.widgets.0.clone());
+        self.widgets = s.widgets.0.clone();
         self.arm_view = s.arm_view.to_string();
+        self.work = work_hook(s.session, &runs.scenario, s.presets_open);
     }
 
     /// Publishes the hook as `window.__smclab` (wasm) and mirrors a short status into the

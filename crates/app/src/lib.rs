@@ -19,11 +19,11 @@ pub mod platform;
 pub mod playback;
 pub mod png;
 pub mod runs;
+pub mod session;
 pub mod share;
 pub mod storage;
 pub mod ui;
 pub mod widgets;
-pub mod work;
 
 pub use app::TunerApp;
 

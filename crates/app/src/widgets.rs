@@ -11,7 +11,11 @@ pub struct Widgets(pub BTreeMap<String, [f32; 4]>);
 impl Widgets {
     /// Records a widget's rectangle (egui points × zoom = CSS pixels).
     pub fn add(&mut self, ui: &Ui, name: &str, rect: Rect) {
-        let zoom = ui.ctx().zoom_factor();
+        self.add_zoomed(ui.ctx().zoom_factor(), name, rect);
+    }
+
+    /// Records a rectangle in points at this zoom factor.
+    pub fn add_zoomed(&mut self, zoom: f32, name: &str, rect: Rect) {
         self.0.insert(
             name.to_string(),
             [

@@ -1,8 +1,8 @@
-//! Saved work through the app's session (`Work`): what a user imports survives a reload, and
+//! Saved work through the app's session (`Session`): what a user imports survives a reload, and
 //! nothing the app does overwrites data it could not read (issue 12, item 1).
 
+use smclab_app::session::Session;
 use smclab_app::storage::{Backend, Memory, KEY};
-use smclab_app::work::Work;
 use std::sync::{Arc, Mutex};
 
 /// One store seen by successive "page loads".
@@ -42,14 +42,14 @@ fn presets_file(names: &[String]) -> String {
 fn imported_presets_survive_a_reload_in_a_browser_sized_quota() {
     // Chromium's localStorage holds about 5 M characters per origin.
     let store = Shared(Arc::new(Mutex::new(Memory::with_quota(5_000_000))));
-    let (mut w, mut edit) = Work::startup(Box::new(store.clone()), "");
+    let (mut w, _) = Session::startup(Box::new(store.clone()), "");
     let names: Vec<String> = (0..2800).map(|i| format!("p{i}")).collect();
-    assert!(!w.import_text("many.json", &presets_file(&names), &mut edit));
+    assert_eq!(w.import_text("many.json", &presets_file(&names), 0.0), None);
     assert_eq!(w.store.saved().presets.len(), 2800);
     let doc = stored(&store).expect("written");
     assert!(doc.len() < 250_000, "{} bytes", doc.len());
     // Reload.
-    let (w2, _) = Work::startup(Box::new(store.clone()), "");
+    let (w2, _) = Session::startup(Box::new(store.clone()), "");
     assert!(w2.banner.is_empty(), "{:?}", w2.banner);
     assert_eq!(w2.store.saved().presets.len(), 2800);
     assert_eq!(w2.store.saved().presets[2799].name, "p2799");
@@ -59,19 +59,22 @@ fn imported_presets_survive_a_reload_in_a_browser_sized_quota() {
 #[test]
 fn an_import_that_would_not_fit_is_refused_whole_and_the_old_presets_kept() {
     let store = Shared(Arc::new(Mutex::new(Memory::default())));
-    let (mut w, mut edit) = Work::startup(Box::new(store.clone()), "");
-    assert!(!w.import_text("one.json", &presets_file(&["mine".into()]), &mut edit));
+    let (mut w, _) = Session::startup(Box::new(store.clone()), "");
+    assert_eq!(
+        w.import_text("one.json", &presets_file(&["mine".into()]), 0.0),
+        None
+    );
     let before = stored(&store);
     // 17 000 distinct 80-character names: a file under the 2 MB import limit whose presets
     // would take more than the 2 MB document limit once stored (each also names its preset).
     let names: Vec<String> = (0..17_000).map(|i| format!("{i:0>80}")).collect();
     let file = presets_file(&names);
     assert!(
-        file.len() < smclab_app::work::MAX_IMPORT_BYTES,
+        file.len() < smclab_app::platform::MAX_IMPORT_BYTES,
         "{}",
         file.len()
     );
-    w.import_text("big.json", &file, &mut edit);
+    w.import_text("big.json", &file, 0.0);
     assert_eq!(w.store.saved().presets.len(), 1, "nothing imported");
     assert_eq!(stored(&store), before, "the stored document unchanged");
     assert!(
@@ -90,7 +93,7 @@ fn data_that_cannot_be_read_nor_backed_up_is_never_overwritten() {
     let mut m = Memory::with_quota(5_000_000);
     m.set(KEY, &junk).expect("set");
     let store = Shared(Arc::new(Mutex::new(m)));
-    let (mut w, mut edit) = Work::startup(Box::new(store.clone()), "");
+    let (mut w, _) = Session::startup(Box::new(store.clone()), "");
     assert!(w.store.held().is_some());
     assert!(
         w.banner
@@ -102,9 +105,9 @@ fn data_that_cannot_be_read_nor_backed_up_is_never_overwritten() {
     );
     // A preset import is refused, not written over the data (the debounced save of the running
     // scenario goes through the same `Store::commit`, tested in storage/tests.rs).
-    w.import_text("one.json", &presets_file(&["mine".into()]), &mut edit);
+    w.import_text("one.json", &presets_file(&["mine".into()]), 0.0);
     assert!(w.store.saved().presets.is_empty(), "refused while held");
-    let (w2, _) = Work::startup(Box::new(store.clone()), "");
+    let (w2, _) = Session::startup(Box::new(store.clone()), "");
     assert_eq!(stored(&store).map(|t| t.len()), Some(junk.len()));
     assert!(w2.store.held().is_some(), "still held on the next load");
 }

@@ -47,7 +47,7 @@ pub fn save_file(name: &str, _mime: &str, bytes: &[u8]) -> Result<String, String
     Ok(format!(
         "wrote {} ({})",
         path.display(),
-        crate::export::human_bytes(bytes.len())
+        crate::format::human_bytes(bytes.len())
     ))
 }
 
@@ -68,3 +68,24 @@ pub fn read_dropped(
 
 /// Publishes the test hook (nothing natively: tests read the app's state).
 pub fn publish_hook(_json: &str, _ready: bool) {}
+
+/// No file picker natively: the presets window's path field does the job.
+#[derive(Default)]
+pub struct FilePicker {}
+
+impl FilePicker {
+    /// `Ok(false)`: there is no picker here.
+    pub fn open(&mut self, _ctx: &egui::Context, _inbox: &Inbox) -> Result<bool, String> {
+        Ok(false)
+    }
+}
+
+/// Reads a file by path.
+pub fn read_file(path: &str) -> Result<String, String> {
+    std::fs::read_to_string(path).map_err(|e| e.to_string())
+}
+
+/// The wasm memory's size in bytes (0 natively).
+pub fn memory_bytes() -> u64 {
+    0
+}

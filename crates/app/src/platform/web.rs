@@ -146,8 +146,14 @@ pub fn save_file(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String>
         .set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 60_000);
     Ok(format!(
         "downloaded {name} ({})",
-        crate::export::human_bytes(bytes.len())
+        crate::format::human_bytes(bytes.len())
     ))
+}
+
+/// The wasm memory's size in bytes: what any input may grow it to is bounded, and the browser
+/// tests check it.
+pub fn memory_bytes() -> u64 {
+    core::arch::wasm32::memory_size(0) as u64 * 65_536
 }
 
 /// Reads a dropped file into the inbox (asynchronously; a repaint follows).
@@ -234,4 +240,77 @@ pub fn report_error(msg: &str, is_panic: bool) {
             el.remove();
         }
     }
+}
+
+/// The browser's file picker: a hidden `<input type="file">`, made on first use; what it reads
+/// arrives in the inbox.
+#[derive(Default)]
+pub struct FilePicker {
+    input: Option<web_sys::HtmlInputElement>,
+}
+
+impl FilePicker {
+    /// Opens the picker. `Ok(false)` would mean "no picker on this platform".
+    pub fn open(&mut self, ctx: &egui::Context, inbox: &Inbox) -> Result<bool, String> {
+        if self.input.is_none() {
+            self.input = make_file_input(ctx, inbox.clone());
+        }
+        match &self.input {
+            Some(input) => {
+                input.click();
+                Ok(true)
+            }
+            None => Err("the browser has no file picker here".into()),
+        }
+    }
+}
+
+/// Reads a file by path (there is no file system in the browser).
+pub fn read_file(path: &str) -> Result<String, String> {
+    Err(format!("{path}: no file system in the browser"))
+}
+
+fn make_file_input(ctx: &egui::Context, inbox: Inbox) -> Option<web_sys::HtmlInputElement> {
+    use wasm_bindgen::closure::Closure;
+    let document = web_sys::window()?.document()?;
+    let input: web_sys::HtmlInputElement =
+        document.create_element("input").ok()?.dyn_into().ok()?;
+    input.set_type("file");
+    input.set_accept(".json,application/json");
+    input.set_id("smclab_import");
+    let _ = input.style().set_property("display", "none");
+    document.body()?.append_child(&input).ok()?;
+    let ctx = ctx.clone();
+    let el = input.clone();
+    let cb = Closure::<dyn FnMut()>::new(move || {
+        let Some(files) = el.files() else { return };
+        for i in 0..files.length() {
+            let Some(file) = files.get(i) else { continue };
+            let inbox = inbox.clone();
+            let ctx = ctx.clone();
+            wasm_bindgen_futures::spawn_local(async move {
+                let name = file.name();
+                let r = if file.size() > super::MAX_IMPORT_BYTES as f64 {
+                    Err(format!(
+                        "{} is larger than the {} limit",
+                        crate::format::human_bytes(file.size() as usize),
+                        crate::format::human_bytes(super::MAX_IMPORT_BYTES)
+                    ))
+                } else {
+                    wasm_bindgen_futures::JsFuture::from(file.text())
+                        .await
+                        .map(|v| v.as_string().unwrap_or_default())
+                        .map_err(|e| format!("{e:?}"))
+                };
+                if let Ok(mut q) = inbox.lock() {
+                    q.push((name, r));
+                }
+                ctx.request_repaint();
+            });
+        }
+        el.set_value("");
+    });
+    input.set_onchange(Some(cb.as_ref().unchecked_ref()));
+    cb.forget();
+    Some(input)
 }

@@ -89,8 +89,8 @@ impl std::fmt::Display for SaveError {
                 f,
                 "the saved work would take {}, more than the {} limit; nothing was changed \
                  (delete or export some presets first)",
-                crate::export::human_bytes(*bytes),
-                crate::export::human_bytes(MAX_SAVE_BYTES)
+                crate::format::human_bytes(*bytes),
+                crate::format::human_bytes(MAX_SAVE_BYTES)
             ),
             SaveError::Held => f.write_str(
                 "the saved data found at start-up could not be read and is kept as it was: \

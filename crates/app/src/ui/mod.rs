@@ -2,9 +2,12 @@
 //! changes the scenario itself. Widget rectangles go to [`crate::widgets::Widgets`].
 
 pub mod arm;
+pub mod banner;
 pub mod gains;
 pub mod metrics;
 pub mod plots;
+pub mod presets;
+pub mod strip;
 pub mod top;
 
 /// What is shown (the view toggles of the top bar).

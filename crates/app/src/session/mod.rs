@@ -1,0 +1,498 @@
+//! The session, without UI: the address bar and the saved work follow the running scenario;
+//! the banner; files that arrive (picker, drop) and the screenshot being waited for; the
+//! status line and the export counters. The app calls it at three points of a frame:
+//! [`Session::input`] (before the panels: the address bar changed under the app, files,
+//! the screenshot), [`Session::apply`] (the actions that are its business) and
+//! [`Session::follow`] (after the runs took the new scenario: history and saved work, in the
+//! same frame). Times are the frame time the app is given (ms), never a clock read here.
+
+pub mod banner;
+mod import;
+
+use crate::action::{Action, ExportFormat, Why};
+use crate::platform::{self, CopyResult, FilePicker, Inbox};
+use crate::runs::Runs;
+use crate::share::{self, Change, FragmentSync, Nav};
+use crate::storage::{self, Backend, SaveError, Saved, Store, UserPreset};
+use crate::{export, png};
+use banner::{Banner, Source};
+use smclab_core::params::ParamError;
+use smclab_core::{presets, Scenario};
+use std::sync::{Arc, Mutex};
+
+/// How long the "copied" confirmation stays, and twice that the status line (ms).
+pub const CONFIRM_MS: f64 = 4000.0;
+/// How long a screenshot is waited for (ms).
+const SHOT_TIMEOUT_MS: f64 = 10_000.0;
+
+/// The copy-link state.
+pub struct Copy {
+    pub link: String,
+    /// When the copy was asked for (ms, frame time).
+    pub at: f64,
+    pub result: CopyResult,
+}
+
+impl Copy {
+    /// `None` while the browser decides, then the outcome.
+    pub fn outcome(&self) -> Option<Result<(), String>> {
+        self.result.lock().ok().and_then(|r| r.clone())
+    }
+}
+
+/// A status line (exports, imports).
+#[derive(Clone, Debug)]
+pub struct Status {
+    pub text: String,
+    /// When it was set (ms, frame time).
+    pub at: f64,
+    pub error: bool,
+}
+
+/// What applying an action asks of the app.
+#[derive(Default)]
+pub struct Outcome {
+    /// A scenario to load, and why.
+    pub load: Option<(Scenario, Why)>,
+    /// Open the presets window (natively, where the file picker is its path field).
+    pub open_presets: bool,
+    /// A preset was saved (the window clears its name field).
+    pub saved: bool,
+}
+
+type Shot = Arc<Mutex<Option<Arc<egui::ColorImage>>>>;
+
+pub struct Session {
+    sync: FragmentSync,
+    /// The running scenario last seen (the fragment and the saved work follow it).
+    seen: Option<Scenario>,
+    pub store: Store,
+    save_due: Option<f64>,
+    pub banner: Banner,
+    pub copy: Option<Copy>,
+    inbox: Inbox,
+    picker: FilePicker,
+    shot: Shot,
+    /// A screenshot was requested (when, ms): it arrives a frame or two later.
+    shot_pending: Option<f64>,
+    pub status: Option<Status>,
+    pub exports: u32,
+    pub last_export: Option<String>,
+    listening: bool,
+    /// Whether the address bar is driven (false in native tests without a browser).
+    browser: bool,
+}
+
+impl Default for Session {
+    /// No storage (memory) and no link: what tests and `TunerApp::with_scenario` use.
+    fn default() -> Self {
+        Session::with_store(Store::memory(), "")
+    }
+}
+
+impl Session {
+    fn with_store(store: Store, fragment: &str) -> Session {
+        Session {
+            sync: FragmentSync::new(fragment),
+            seen: None,
+            store,
+            save_due: None,
+            banner: Banner::default(),
+            copy: None,
+            inbox: Arc::default(),
+            picker: FilePicker::default(),
+            shot: Arc::default(),
+            shot_pending: None,
+            status: None,
+            exports: 0,
+            last_export: None,
+            listening: false,
+            browser: platform::IS_WEB,
+        }
+    }
+
+    /// Loads the saved work and picks the first scenario: a link in the address bar wins over
+    /// the stored last scenario, which wins over the paper's. Rejections go to the banner.
+    pub fn startup(backend: Box<dyn Backend>, fragment: &str) -> (Session, Scenario) {
+        let (store, notes) = Store::open(backend);
+        let mut s = Session::with_store(store, fragment);
+        let scenario = if !fragment.trim().is_empty() {
+            let d = smclab_core::share::decode(fragment);
+            s.notify(Source::Link, d.rejected);
+            d.scenario
+        } else {
+            s.store.saved().last.clone().unwrap_or_else(Scenario::paper)
+        };
+        s.notify(Source::SavedWork, notes);
+        (s, scenario)
+    }
+
+    /// The session of this platform: its storage and the address bar's link.
+    pub fn for_platform() -> (Session, Scenario) {
+        Session::startup(platform::default_backend(), &platform::read_fragment())
+    }
+
+    /// The fragment the address bar holds (without `#`) and the history writes so far
+    /// (pushes, replaces).
+    pub fn fragment(&self) -> &str {
+        self.sync.shown()
+    }
+    pub fn history_counts(&self) -> (u32, u32) {
+        (self.sync.pushes, self.sync.replaces)
+    }
+    /// A fragment write is waiting for the debounce.
+    pub fn fragment_pending(&self) -> bool {
+        self.sync.is_pending()
+    }
+    /// Where saved work goes.
+    pub fn storage(&self) -> String {
+        self.store.describe()
+    }
+    /// The user's presets.
+    pub fn presets(&self) -> &[UserPreset] {
+        &self.store.saved().presets
+    }
+    /// A screenshot is being waited for.
+    pub fn shot_pending(&self) -> bool {
+        self.shot_pending.is_some()
+    }
+
+    /// Natively, drive a pretend address bar (tests).
+    pub fn set_browser(&mut self, on: bool) {
+        self.browser = on;
+    }
+
+    /// Replaces the banner's lines from `source` (removed when `items` is empty).
+    pub fn notify(&mut self, source: Source, items: Vec<ParamError>) {
+        self.banner.notify(source, items);
+    }
+
+    fn set_status(&mut self, text: impl Into<String>, error: bool, now: f64) {
+        let text = text.into();
+        log::info!("{text}");
+        self.status = Some(Status {
+            text,
+            at: now,
+            error,
+        });
+    }
+
+    /// Writes the running scenario with the saved presets (the debounced save).
+    fn save_now(&mut self, last: &Scenario) {
+        self.save_due = None;
+        match self.store.commit(self.store.with_last(last)) {
+            // While unreadable data is held, the banner already says why nothing is saved.
+            Ok(()) | Err(SaveError::Held) => self.notify(Source::Saving, Vec::new()),
+            Err(e) => self.notify(
+                Source::Saving,
+                vec![ParamError::new("saved work", e.to_string())],
+            ),
+        }
+    }
+
+    /// Reports the outcome of a change to the user's presets.
+    fn report(&mut self, r: Result<String, SaveError>, now: f64) {
+        match r {
+            Ok(msg) => {
+                self.notify(Source::Saving, Vec::new());
+                self.set_status(msg, false, now);
+            }
+            Err(e) => {
+                self.set_status(format!("not saved: {e}"), true, now);
+                self.notify(
+                    Source::Saving,
+                    vec![ParamError::new("saved work", e.to_string())],
+                );
+            }
+        }
+    }
+
+    /// Saves a copy of the held (unreadable) saved data as a file; once that worked, the store
+    /// may be written again, and the work of this session is saved at once.
+    fn download_held(&mut self, now: f64) {
+        let Some(text) = self.store.held().and_then(|h| h.text.clone()) else {
+            return;
+        };
+        let name = "smclab-saved-unreadable.json";
+        match platform::save_file(name, "application/json", text.as_bytes()) {
+            Ok(msg) => {
+                self.exports += 1;
+                self.last_export = Some(name.to_string());
+                self.store.release();
+                self.banner.remove(Source::SavedWork);
+                self.save_due = Some(0.0);
+                self.set_status(format!("{msg}; saving resumes"), false, now);
+            }
+            Err(e) => self.set_status(format!("the download of {name} failed: {e}"), true, now),
+        }
+    }
+
+    fn export(&mut self, name: &str, mime: &str, bytes: &[u8], now: f64) {
+        match platform::save_file(name, mime, bytes) {
+            Ok(msg) => {
+                self.exports += 1;
+                self.last_export = Some(name.to_string());
+                self.set_status(msg, false, now);
+            }
+            Err(e) => self.set_status(format!("export of {name} failed: {e}"), true, now),
+        }
+    }
+
+    fn write(&mut self, navs: Vec<Nav>) {
+        for nav in navs {
+            if self.browser {
+                platform::write_history(&nav);
+                if platform::IS_WEB {
+                    let back = platform::read_fragment();
+                    self.sync.normalised(&back);
+                }
+            }
+        }
+    }
+
+    /// Before the panels: the address bar changed under the app (decoded → a load), files
+    /// that arrived (→ imports), the screenshot that arrived (→ the PNG export).
+    pub fn input(&mut self, ctx: &egui::Context, now: f64) -> Vec<Action> {
+        let mut actions = Vec::new();
+        if !self.listening {
+            self.listening = true;
+            platform::listen_navigation(ctx);
+        }
+        if self.browser && platform::IS_WEB {
+            let frag = platform::read_fragment();
+            if self.sync.external(&frag) {
+                let d = smclab_core::share::decode(&frag);
+                self.notify(Source::Link, d.rejected);
+                // The address bar shows the canonical form at once (even when the scenario
+                // equals the one running, so no change would be observed).
+                let canonical = smclab_core::share::encode(&d.scenario);
+                let navs = self.sync.change(&canonical, now, Change::Immediate);
+                self.write(navs);
+                actions.push(Action::Load {
+                    scenario: d.scenario,
+                    why: Why::Link,
+                });
+            }
+        }
+        let dropped: Vec<egui::DroppedFileHandle> = ctx.input(|i| i.raw.dropped_files.clone());
+        for f in dropped {
+            let name = f
+                .path()
+                .file_name()
+                .map(|n| n.to_string_lossy().to_string())
+                .unwrap_or_else(|| "dropped file".into());
+            platform::read_dropped(ctx, f, name, &self.inbox);
+        }
+        let arrived = self
+            .inbox
+            .lock()
+            .map(|mut q| std::mem::take(&mut *q))
+            .unwrap_or_default();
+        for (name, text) in arrived {
+            actions.push(Action::Import { name, text });
+        }
+        let shot = self.shot.lock().ok().and_then(|mut s| s.take());
+        if let Some(img) = shot {
+            self.shot_pending = None;
+            let bytes = png::encode_image(&img);
+            self.export("smclab.png", "image/png", &bytes, now);
+        } else if let Some(t) = self.shot_pending {
+            if now - t > SHOT_TIMEOUT_MS {
+                self.shot_pending = None;
+                self.set_status(
+                    "PNG export failed: the renderer did not deliver a screenshot",
+                    true,
+                    now,
+                );
+            } else {
+                // The screenshot is taken when a frame is painted: keep painting (an idle,
+                // paused app would otherwise never deliver it).
+                ctx.request_repaint();
+            }
+        }
+        if let Some(c) = &self.copy {
+            if c.outcome() == Some(Ok(())) && now - c.at > CONFIRM_MS {
+                self.copy = None;
+            }
+        }
+        actions
+    }
+
+    /// After the runs took the frame's scenario: the fragment and the saved work follow the
+    /// running scenario, `why` saying how the history records a change.
+    pub fn follow(&mut self, ctx: &egui::Context, running: &Scenario, why: Why, now: f64) {
+        if self.seen.as_ref() != Some(running) {
+            let preset_changed = self
+                .seen
+                .as_ref()
+                .is_some_and(|s| s.preset != running.preset);
+            let kind = match why {
+                Why::Edit if preset_changed => Change::Deliberate,
+                Why::Edit => Change::Edit,
+                Why::Link => Change::Immediate,
+                _ => Change::Deliberate,
+            };
+            let frag = smclab_core::share::encode(running);
+            let navs = self.sync.change(&frag, now, kind);
+            self.write(navs);
+            self.seen = Some(running.clone());
+            self.save_due = Some(if kind == Change::Edit {
+                now + share::DEBOUNCE_MS
+            } else {
+                now
+            });
+        }
+        let navs = self.sync.tick(now);
+        self.write(navs);
+        if self.save_due.is_some_and(|t| now >= t) {
+            self.save_now(running);
+        }
+        if self.sync.is_pending() || self.save_due.is_some() {
+            ctx.request_repaint_after(std::time::Duration::from_millis(100));
+        }
+        if self
+            .copy
+            .as_ref()
+            .is_some_and(|c| c.outcome() == Some(Ok(())))
+        {
+            // The confirmation goes away after a while, also in an idle app.
+            ctx.request_repaint_after(std::time::Duration::from_millis(250));
+        }
+    }
+
+    /// Applies an action that is the session's business (the others are ignored).
+    pub fn apply(&mut self, action: Action, runs: &Runs, ctx: &egui::Context, now: f64) -> Outcome {
+        let mut out = Outcome::default();
+        match action {
+            Action::Import { name, text } => match text {
+                Ok(text) => {
+                    out.load = self.import_text(&name, &text, now).map(|s| (s, Why::File));
+                }
+                Err(e) => self.notify(
+                    Source::Import,
+                    vec![ParamError::new(name, format!("could not be read: {e}"))],
+                ),
+            },
+            Action::LoadSaved(i) => {
+                if let Some(p) = self.store.saved().presets.get(i) {
+                    let scn = p.scenario.clone();
+                    let msg = format!("loaded preset '{}'", p.name);
+                    self.set_status(msg, false, now);
+                    out.load = Some((scn, Why::SavedPreset));
+                }
+            }
+            Action::SavePreset { name } => {
+                let p = UserPreset {
+                    name,
+                    scenario: runs.scenario.clone(),
+                };
+                let r = self.store.add_presets(vec![p]);
+                out.saved = r.is_ok();
+                self.report(r.map(|n| format!("saved preset '{}'", n.join(""))), now);
+            }
+            Action::RenamePreset { index, name } if !name.trim().is_empty() => {
+                let r = self.store.rename(index, &name);
+                self.report(r.map(|n| format!("renamed to '{n}'")), now);
+            }
+            Action::DeletePreset(i) => match self.store.delete(i) {
+                Ok(Some(p)) => self.report(Ok(format!("deleted preset '{}'", p.name)), now),
+                Ok(None) => {}
+                Err(e) => self.report(Err(e), now),
+            },
+            Action::Export(format) => self.export_as(format, runs, ctx, now),
+            Action::PickFile => match self.picker.open(ctx, &self.inbox) {
+                Ok(true) => {}
+                Ok(false) => {
+                    out.open_presets = true;
+                    self.set_status(
+                        "type the file's path under \"Import from path\" (or drop the file on the window)",
+                        false,
+                        now,
+                    );
+                }
+                Err(e) => self.set_status(e, true, now),
+            },
+            Action::CopyLink => {
+                let link = smclab_core::share::link(&platform::page_url(), &runs.scenario);
+                let result: CopyResult = Arc::default();
+                platform::copy_to_clipboard(ctx, &link, result.clone());
+                self.copy = Some(Copy {
+                    link,
+                    at: now,
+                    result,
+                });
+            }
+            Action::CloseCopy => self.copy = None,
+            Action::DismissBanner => self.banner.clear(),
+            _ => {}
+        }
+        out
+    }
+
+    fn export_as(&mut self, format: ExportFormat, runs: &Runs, ctx: &egui::Context, now: f64) {
+        match format {
+            ExportFormat::Csv => match export::csv(runs) {
+                Some(text) => self.export("smclab-trace.csv", "text/csv", text.as_bytes(), now),
+                None => self.set_status(
+                    "the runs are not complete yet: try again in a moment",
+                    true,
+                    now,
+                ),
+            },
+            ExportFormat::Json => {
+                let name = format!("smclab-{}.json", export::file_stem(&runs.scenario.preset));
+                let text = runs.scenario.to_json_pretty();
+                self.export(&name, "application/json", text.as_bytes(), now);
+            }
+            ExportFormat::Png => {
+                if self.shot_pending.is_some() {
+                    return;
+                }
+                self.shot_pending = Some(now);
+                let slot = self.shot.clone();
+                let repaint = ctx.clone();
+                ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(
+                    egui::ScreenshotCallback::new(move |img| {
+                        if let Ok(mut s) = slot.lock() {
+                            *s = Some(img);
+                        }
+                        repaint.request_repaint();
+                    }),
+                ));
+            }
+            ExportFormat::Rejections => {
+                let text = self.banner.full_text();
+                self.export("smclab-rejections.txt", "text/plain", text.as_bytes(), now);
+            }
+            ExportFormat::HeldSavedData => self.download_held(now),
+            ExportFormat::Presets(which) => {
+                let saved = self.store.saved();
+                let (name, presets) = match which {
+                    None => ("smclab-presets.json".to_string(), saved.presets.clone()),
+                    Some(i) => match saved.presets.get(i) {
+                        Some(p) => (
+                            format!("{}.smclab-presets.json", export::file_stem(&p.name)),
+                            vec![p.clone()],
+                        ),
+                        None => return,
+                    },
+                };
+                let doc = storage::to_document(&Saved {
+                    last: None,
+                    presets,
+                });
+                self.export(&name, "application/json", doc.as_bytes(), now);
+            }
+        }
+    }
+
+    /// The running scenario's preset title and description (empty for an unknown preset).
+    pub fn preset_text(running: &Scenario) -> (String, String) {
+        presets::get(&running.preset)
+            .map(|p| (p.title.clone(), p.description.clone()))
+            .unwrap_or_default()
+    }
+}
+
+#[cfg(test)]
+mod tests;
