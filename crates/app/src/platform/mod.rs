@@ -22,8 +22,3 @@ pub type Inbox = std::sync::Arc<std::sync::Mutex<Vec<(String, Result<String, Str
 
 /// Largest file imported (bytes).
 pub const MAX_IMPORT_BYTES: usize = 2 * 1024 * 1024;
-
-/// The store for saved work on this platform.
-pub fn default_backend() -> Box<dyn crate::storage::Backend> {
-    crate::storage::default_backend()
-}

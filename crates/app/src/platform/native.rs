@@ -3,6 +3,7 @@
 
 use super::{CopyResult, Inbox};
 use crate::share::Nav;
+use crate::storage::Backend;
 
 /// Whether the app runs in a browser (an address bar to follow).
 pub const IS_WEB: bool = false;
@@ -88,4 +89,125 @@ pub fn read_file(path: &str) -> Result<String, String> {
 /// The wasm memory's size in bytes (0 natively).
 pub fn memory_bytes() -> u64 {
     0
+}
+
+/// One file per key in a directory (native).
+pub struct Files(pub std::path::PathBuf);
+
+impl Files {
+    /// `$SMCLAB_DATA_DIR`, `$XDG_DATA_HOME/smclab`, `~/.local/share/smclab`, else `./.smclab`.
+    pub fn default_dir() -> std::path::PathBuf {
+        let env = |k: &str| {
+            std::env::var_os(k)
+                .filter(|v| !v.is_empty())
+                .map(std::path::PathBuf::from)
+        };
+        env("SMCLAB_DATA_DIR")
+            .or_else(|| env("XDG_DATA_HOME").map(|d| d.join("smclab")))
+            .or_else(|| env("HOME").map(|d| d.join(".local/share/smclab")))
+            .unwrap_or_else(|| std::path::PathBuf::from(".smclab"))
+    }
+    fn path(&self, key: &str) -> std::path::PathBuf {
+        let safe: String = key
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || c == '.' || c == '-' || c == '_' {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        self.0.join(format!("{safe}.json"))
+    }
+}
+
+impl Backend for Files {
+    fn get(&self, key: &str) -> Result<Option<String>, String> {
+        use std::io::Read as _;
+        let p = self.path(key);
+        let file = match std::fs::File::open(&p) {
+            Ok(f) => f,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+            Err(e) => return Err(format!("{}: {e}", p.display())),
+        };
+        // Never more than the largest document read (a huge or endless file is refused, not
+        // read whole).
+        let cap = crate::storage::MAX_DOC_BYTES as u64;
+        let mut bytes = Vec::new();
+        file.take(cap + 1)
+            .read_to_end(&mut bytes)
+            .map_err(|e| format!("{}: {e}", p.display()))?;
+        if bytes.len() as u64 > cap {
+            return Err(format!(
+                "{} is larger than the {}-byte limit",
+                p.display(),
+                crate::storage::MAX_DOC_BYTES
+            ));
+        }
+        String::from_utf8(bytes)
+            .map(Some)
+            .map_err(|_| format!("{}: not UTF-8 text", p.display()))
+    }
+    fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
+        let p = self.path(key);
+        std::fs::create_dir_all(&self.0).map_err(|e| format!("{}: {e}", self.0.display()))?;
+        let tmp = p.with_extension("json.tmp");
+        std::fs::write(&tmp, value)
+            .and_then(|()| std::fs::rename(&tmp, &p))
+            .map_err(|e| format!("{}: {e}", p.display()))
+    }
+    fn remove(&mut self, key: &str) {
+        let _ = std::fs::remove_file(self.path(key));
+    }
+    fn describe(&self) -> String {
+        self.0.display().to_string()
+    }
+}
+
+/// The store for saved work: files under [`Files::default_dir`].
+pub fn default_backend() -> Box<dyn Backend> {
+    Box::new(Files(Files::default_dir()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::storage::{SaveError, Saved, Store, KEY, MAX_DOC_BYTES};
+    use smclab_core::Scenario;
+
+    fn gains(alpha: f64) -> Scenario {
+        let mut s = Scenario::paper();
+        s.ftsmc.alpha = [alpha; 3];
+        s
+    }
+
+    #[test]
+    fn files_backend_writes_and_reads_and_refuses_a_huge_file() {
+        let dir = std::env::temp_dir().join(format!("smclab-storage-test-{}", std::process::id()));
+        let mut f = Files(dir.clone());
+        assert_eq!(f.get(KEY), Ok(None));
+        let saved = Saved {
+            last: Some(gains(0.8)),
+            presets: vec![],
+        };
+        let (mut store, _) = Store::open(Box::new(Files(dir.clone())));
+        store.commit(saved.clone()).expect("save");
+        assert_eq!(Store::open(Box::new(Files(dir.clone()))).0.saved(), &saved);
+        // A file larger than anything read: refused, left alone, and nothing is written over it.
+        let path = dir.join(format!("{KEY}.json"));
+        let file = std::fs::File::create(&path).expect("create");
+        file.set_len(MAX_DOC_BYTES as u64 + 10)
+            .expect("sparse file");
+        let (mut store, notes) = Store::open(Box::new(Files(dir.clone())));
+        assert!(store.held().is_some(), "{notes:?}");
+        assert!(notes[0].message.contains("limit"), "{}", notes[0]);
+        assert_eq!(store.commit(saved), Err(SaveError::Held));
+        assert_eq!(
+            std::fs::metadata(&path).map(|m| m.len()).ok(),
+            Some(MAX_DOC_BYTES as u64 + 10)
+        );
+        f.remove(KEY);
+        let _ = std::fs::remove_dir_all(dir);
+    }
 }

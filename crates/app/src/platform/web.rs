@@ -3,6 +3,7 @@
 
 use super::{CopyResult, Inbox};
 use crate::share::Nav;
+use crate::storage::{Backend, Memory};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::JsValue;
 
@@ -313,4 +314,44 @@ fn make_file_input(ctx: &egui::Context, inbox: Inbox) -> Option<web_sys::HtmlInp
     input.set_onchange(Some(cb.as_ref().unchecked_ref()));
     cb.forget();
     Some(input)
+}
+
+/// The browser's `localStorage`.
+pub struct LocalStorage(web_sys::Storage);
+
+impl LocalStorage {
+    pub fn open() -> Option<LocalStorage> {
+        web_sys::window()?
+            .local_storage()
+            .ok()
+            .flatten()
+            .map(LocalStorage)
+    }
+}
+
+impl Backend for LocalStorage {
+    fn get(&self, key: &str) -> Result<Option<String>, String> {
+        self.0
+            .get_item(key)
+            .map_err(|e| format!("localStorage refused to read {key}: {e:?}"))
+    }
+    fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
+        self.0
+            .set_item(key, value)
+            .map_err(|e| format!("localStorage refused to store {key}: {e:?}"))
+    }
+    fn remove(&mut self, key: &str) {
+        let _ = self.0.remove_item(key);
+    }
+    fn describe(&self) -> String {
+        "localStorage".into()
+    }
+}
+
+/// The store for saved work: `localStorage`, else memory (when the browser refuses it).
+pub fn default_backend() -> Box<dyn Backend> {
+    match LocalStorage::open() {
+        Some(s) => Box::new(s),
+        None => Box::new(Memory::default()),
+    }
 }

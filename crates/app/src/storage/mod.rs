@@ -22,9 +22,7 @@ pub mod backend;
 pub mod document;
 pub mod names;
 
-#[cfg(not(target_arch = "wasm32"))]
-pub use backend::Files;
-pub use backend::{default_backend, Backend, Memory};
+pub use backend::{Backend, Memory};
 pub use document::{is_document, migrate_v0, parse_document, to_document, to_stored};
 pub use names::{unique_name, Namer};
 

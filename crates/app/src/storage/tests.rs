@@ -326,33 +326,3 @@ fn imported_names_are_unique_against_the_saved_ones() {
     assert_eq!(names[3999], "dup (4001)");
     assert_eq!(store.saved().presets.len(), 4001);
 }
-
-#[cfg(not(target_arch = "wasm32"))]
-#[test]
-fn files_backend_writes_and_reads_and_refuses_a_huge_file() {
-    let dir = std::env::temp_dir().join(format!("smclab-storage-test-{}", std::process::id()));
-    let mut f = Files(dir.clone());
-    assert_eq!(f.get(KEY), Ok(None));
-    let saved = Saved {
-        last: Some(gains(0.8)),
-        presets: vec![],
-    };
-    let (mut store, _) = Store::open(Box::new(Files(dir.clone())));
-    store.commit(saved.clone()).expect("save");
-    assert_eq!(Store::open(Box::new(Files(dir.clone()))).0.saved(), &saved);
-    // A file larger than anything read: refused, left alone, and nothing is written over it.
-    let path = dir.join(format!("{KEY}.json"));
-    let file = std::fs::File::create(&path).expect("create");
-    file.set_len(MAX_DOC_BYTES as u64 + 10)
-        .expect("sparse file");
-    let (mut store, notes) = Store::open(Box::new(Files(dir.clone())));
-    assert!(store.held().is_some(), "{notes:?}");
-    assert!(notes[0].message.contains("limit"), "{}", notes[0]);
-    assert_eq!(store.commit(saved), Err(SaveError::Held));
-    assert_eq!(
-        std::fs::metadata(&path).map(|m| m.len()).ok(),
-        Some(MAX_DOC_BYTES as u64 + 10)
-    );
-    f.remove(KEY);
-    let _ = std::fs::remove_dir_all(dir);
-}
