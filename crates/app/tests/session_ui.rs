@@ -152,6 +152,7 @@ fn strip_window_and_banner_text_use_available_glyphs() {
         include_str!("../src/session/mod.rs"),
         include_str!("../src/session/banner.rs"),
         include_str!("../src/session/import.rs"),
+        include_str!("../src/session/exports.rs"),
         include_str!("../src/ui/strip.rs"),
         include_str!("../src/ui/banner.rs"),
         include_str!("../src/ui/presets.rs"),

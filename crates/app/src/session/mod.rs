@@ -7,14 +7,15 @@
 //! same frame). Times are the frame time the app is given (ms), never a clock read here.
 
 pub mod banner;
+mod exports;
 mod import;
 
-use crate::action::{Action, ExportFormat, Why};
+use crate::action::{Action, Why};
 use crate::platform::{self, CopyResult, FilePicker, Inbox};
 use crate::runs::Runs;
 use crate::share::{self, Change, FragmentSync, Nav};
-use crate::storage::{self, Backend, SaveError, Saved, Store, UserPreset};
-use crate::{export, png};
+use crate::storage::{Backend, SaveError, Store, UserPreset};
+use crate::png;
 use banner::{Banner, Source};
 use smclab_core::params::ParamError;
 use smclab_core::{presets, Scenario};
@@ -207,37 +208,6 @@ impl Session {
         }
     }
 
-    /// Saves a copy of the held (unreadable) saved data as a file; once that worked, the store
-    /// may be written again, and the work of this session is saved at once.
-    fn download_held(&mut self, now: f64) {
-        let Some(text) = self.store.held().and_then(|h| h.text.clone()) else {
-            return;
-        };
-        let name = "smclab-saved-unreadable.json";
-        match platform::save_file(name, "application/json", text.as_bytes()) {
-            Ok(msg) => {
-                self.exports += 1;
-                self.last_export = Some(name.to_string());
-                self.store.release();
-                self.banner.remove(Source::SavedWork);
-                self.save_due = Some(0.0);
-                self.set_status(format!("{msg}; saving resumes"), false, now);
-            }
-            Err(e) => self.set_status(format!("the download of {name} failed: {e}"), true, now),
-        }
-    }
-
-    fn export(&mut self, name: &str, mime: &str, bytes: &[u8], now: f64) {
-        match platform::save_file(name, mime, bytes) {
-            Ok(msg) => {
-                self.exports += 1;
-                self.last_export = Some(name.to_string());
-                self.set_status(msg, false, now);
-            }
-            Err(e) => self.set_status(format!("export of {name} failed: {e}"), true, now),
-        }
-    }
-
     fn write(&mut self, navs: Vec<Nav>) {
         for nav in navs {
             if self.browser {
@@ -427,63 +397,6 @@ impl Session {
             _ => {}
         }
         out
-    }
-
-    fn export_as(&mut self, format: ExportFormat, runs: &Runs, ctx: &egui::Context, now: f64) {
-        match format {
-            ExportFormat::Csv => match export::csv(runs) {
-                Some(text) => self.export("smclab-trace.csv", "text/csv", text.as_bytes(), now),
-                None => self.set_status(
-                    "the runs are not complete yet: try again in a moment",
-                    true,
-                    now,
-                ),
-            },
-            ExportFormat::Json => {
-                let name = format!("smclab-{}.json", export::file_stem(&runs.scenario.preset));
-                let text = runs.scenario.to_json_pretty();
-                self.export(&name, "application/json", text.as_bytes(), now);
-            }
-            ExportFormat::Png => {
-                if self.shot_pending.is_some() {
-                    return;
-                }
-                self.shot_pending = Some(now);
-                let slot = self.shot.clone();
-                let repaint = ctx.clone();
-                ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(
-                    egui::ScreenshotCallback::new(move |img| {
-                        if let Ok(mut s) = slot.lock() {
-                            *s = Some(img);
-                        }
-                        repaint.request_repaint();
-                    }),
-                ));
-            }
-            ExportFormat::Rejections => {
-                let text = self.banner.full_text();
-                self.export("smclab-rejections.txt", "text/plain", text.as_bytes(), now);
-            }
-            ExportFormat::HeldSavedData => self.download_held(now),
-            ExportFormat::Presets(which) => {
-                let saved = self.store.saved();
-                let (name, presets) = match which {
-                    None => ("smclab-presets.json".to_string(), saved.presets.clone()),
-                    Some(i) => match saved.presets.get(i) {
-                        Some(p) => (
-                            format!("{}.smclab-presets.json", export::file_stem(&p.name)),
-                            vec![p.clone()],
-                        ),
-                        None => return,
-                    },
-                };
-                let doc = storage::to_document(&Saved {
-                    last: None,
-                    presets,
-                });
-                self.export(&name, "application/json", doc.as_bytes(), now);
-            }
-        }
     }
 
     /// The running scenario's preset title and description (empty for an unknown preset).

@@ -1,6 +1,6 @@
 //! Tests of the session without UI.
 use super::*;
-use crate::storage::Memory;
+use crate::storage::{self, Memory, Saved};
 
 fn mem_with(key: &str, text: &str) -> Box<dyn Backend> {
     let mut m = Memory::default();
