@@ -4,8 +4,9 @@
 //! [`style`]; the compiler points here.
 
 use egui::Color32;
-use smclab_core::params::Group;
-use smclab_core::ControllerId;
+use smclab_core::params::{Group, PARAMS};
+use smclab_core::scenario::FieldMut;
+use smclab_core::{ControllerId, Scenario};
 
 /// What the app shows of one controller.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,6 +54,25 @@ pub fn of_group(group: Group) -> Option<ControllerId> {
         .find(|&c| style(c).group == group)
 }
 
+/// `scn` with controller `id`'s gains (the keys of its group) taken from `base`: a reset of
+/// one controller, and how the runs tell that only that controller's gains changed.
+pub fn with_gains_of(mut scn: Scenario, base: &Scenario, id: ControllerId) -> Scenario {
+    let mut base = base.clone();
+    let group = style(id).group;
+    for p in PARAMS.iter().filter(|p| p.group == group) {
+        match (scn.field_mut(p.key), base.field_mut(p.key)) {
+            (Some(FieldMut::Number(a)), Some(FieldMut::Number(b))) => *a = *b,
+            (Some(FieldMut::Joint(a)), Some(FieldMut::Joint(b))) => *a = *b,
+            _ => {
+                if let Some(v) = base.get(p.key) {
+                    let _ = scn.set(p.key, &v);
+                }
+            }
+        }
+    }
+    scn
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -72,5 +92,20 @@ mod tests {
                 .all(|p| p.key.starts_with(&format!("{}.", a.as_str()))));
         }
         assert_eq!(of_group(Group::Plant), None);
+    }
+
+    #[test]
+    fn a_controller_reset_takes_only_its_gains_from_the_base() {
+        let base = Scenario::paper();
+        let mut scn = base.clone();
+        scn.smc.c = [9.0; 3];
+        scn.ftsmc.alpha = [0.7, 0.8, 0.9];
+        scn.ftsmc.sigma1 = [1.0; 3];
+        let r = with_gains_of(scn.clone(), &base, ControllerId::Ftsmc);
+        assert_eq!(r.ftsmc, base.ftsmc);
+        assert_eq!(r.smc.c, [9.0; 3], "the other controllers keep their gains");
+        let r = with_gains_of(scn, &base, ControllerId::Smc);
+        assert_eq!(r.smc, base.smc);
+        assert_eq!(r.ftsmc.alpha, [0.7, 0.8, 0.9]);
     }
 }

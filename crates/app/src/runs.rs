@@ -177,15 +177,8 @@ pub fn affects(old: &Scenario, new: &Scenario, id: ControllerId) -> bool {
     let mut a = old.clone();
     a.controllers = new.controllers.clone();
     a.preset = new.preset.clone();
-    for other in ControllerId::ALL {
-        if other == id {
-            continue;
-        }
-        match other {
-            ControllerId::Smc => a.smc = new.smc,
-            ControllerId::Nftsmc => a.nftsmc = new.nftsmc,
-            ControllerId::Ftsmc => a.ftsmc = new.ftsmc,
-        }
+    for other in ControllerId::ALL.into_iter().filter(|&c| c != id) {
+        a = crate::controllers::with_gains_of(a, new, other);
     }
     a != *new
 }

@@ -12,10 +12,10 @@ mod import;
 
 use crate::action::{Action, Why};
 use crate::platform::{self, CopyResult, FilePicker, Inbox};
+use crate::png;
 use crate::runs::Runs;
 use crate::share::{self, Change, FragmentSync, Nav};
 use crate::storage::{Backend, SaveError, Store, UserPreset};
-use crate::png;
 use banner::{Banner, Source};
 use smclab_core::params::ParamError;
 use smclab_core::{presets, Scenario};

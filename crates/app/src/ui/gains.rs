@@ -48,23 +48,6 @@ fn groups() -> impl Iterator<Item = (Group, &'static str)> {
         }))
 }
 
-/// `scn` with `group`'s keys taken from `base`.
-fn with_group_of(mut scn: Scenario, base: &Scenario, group: Group) -> Scenario {
-    let mut base = base.clone();
-    for p in PARAMS.iter().filter(|p| p.group == group) {
-        match (scn.field_mut(p.key), base.field_mut(p.key)) {
-            (Some(FieldMut::Number(a)), Some(FieldMut::Number(b))) => *a = *b,
-            (Some(FieldMut::Joint(a)), Some(FieldMut::Joint(b))) => *a = *b,
-            _ => {
-                if let Some(v) = base.get(p.key) {
-                    let _ = scn.set(p.key, &v);
-                }
-            }
-        }
-    }
-    scn
-}
-
 /// The preset the scenario derives from (the base of the reset buttons).
 pub fn base_of(scn: &Scenario) -> Scenario {
     presets::get(&scn.preset)
@@ -193,7 +176,7 @@ impl GainPanel {
                         widgets.add(ui, &format!("reset:{}", c.as_str()), r.rect);
                         if r.clicked() {
                             actions.push(Action::Load {
-                                scenario: with_group_of(edit.clone(), &base_of(edit), group),
+                                scenario: controllers::with_gains_of(edit.clone(), &base_of(edit), c),
                                 why: Why::Reset(Some(c)),
                             });
                         }
@@ -419,24 +402,4 @@ fn make_slider<'a>(v: &'a mut f64, spec: &ParamSpec, label: &str, integer: bool)
         s = s.max_decimals(4);
     }
     s
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_controller_reset_takes_only_its_gains_from_the_base() {
-        let base = Scenario::paper();
-        let mut scn = base.clone();
-        scn.smc.c = [9.0; 3];
-        scn.ftsmc.alpha = [0.7, 0.8, 0.9];
-        scn.ftsmc.sigma1 = [1.0; 3];
-        let r = with_group_of(scn.clone(), &base, Group::Ftsmc);
-        assert_eq!(r.ftsmc, base.ftsmc);
-        assert_eq!(r.smc.c, [9.0; 3], "the other controllers keep their gains");
-        let r = with_group_of(scn, &base, Group::Smc);
-        assert_eq!(r.smc, base.smc);
-        assert_eq!(r.ftsmc.alpha, [0.7, 0.8, 0.9]);
-    }
 }
