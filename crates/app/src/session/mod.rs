@@ -297,6 +297,9 @@ impl Session {
                 .as_ref()
                 .is_some_and(|s| s.preset != running.preset);
             let kind = match why {
+                // The first scenario (a link, the saved one): the address bar shows its
+                // canonical form at once.
+                _ if self.seen.is_none() => Change::Immediate,
                 Why::Edit if preset_changed => Change::Deliberate,
                 Why::Edit => Change::Edit,
                 Why::Link => Change::Immediate,
