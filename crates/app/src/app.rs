@@ -57,8 +57,6 @@ pub struct TunerApp {
     frame: u64,
     layout_init: bool,
     was_narrow: bool,
-    /// Why the edited scenario changed in this frame (the strongest reason), for the history.
-    why: Why,
     /// Share link, saved work, banner, import/export (`session/`).
     pub session: Session,
 }
@@ -93,7 +91,6 @@ impl TunerApp {
             frame: 0,
             layout_init: false,
             was_narrow: false,
-            why: Why::Edit,
             session,
         }
     }
@@ -123,11 +120,19 @@ impl TunerApp {
         &self.hook
     }
 
-    /// Applies the frame's actions, in order (`now`: the frame time, ms).
-    fn apply(&mut self, actions: Vec<Action>, ctx: &egui::Context, now: f64) {
+    /// Applies the frame's actions, in order (`now`: the frame time, ms). Returns why the
+    /// edited scenario changed: the last reason other than an edit, if any.
+    fn apply(&mut self, actions: Vec<Action>, ctx: &egui::Context, now: f64) -> Why {
+        let mut why = Why::Edit;
+        let mut load = |app: &mut TunerApp, scenario: Scenario, w: Why| {
+            app.load(scenario, w);
+            if w != Why::Edit {
+                why = w;
+            }
+        };
         for a in actions {
             match a {
-                Action::Load { scenario, why } => self.load(scenario, why),
+                Action::Load { scenario, why } => load(self, scenario, why),
                 Action::Seek(t) => self.playback.seek(t, self.runs.scenario.t_end),
                 Action::SetDark(dark) => {
                     self.view.dark = dark;
@@ -140,7 +145,7 @@ impl TunerApp {
                 other => {
                     let out = self.session.apply(other, &self.runs, ctx, now);
                     if let Some((scenario, why)) = out.load {
-                        self.load(scenario, why);
+                        load(self, scenario, why);
                     }
                     if out.open_presets {
                         self.presets.open = true;
@@ -151,6 +156,7 @@ impl TunerApp {
                 }
             }
         }
+        why
     }
 
     /// Replaces the edited scenario; the gain panel forgets the text it showed for what was
@@ -161,9 +167,6 @@ impl TunerApp {
             Why::Edit => {}
             Why::Reset(Some(c)) => self.gains.resync_controller(c),
             _ => self.gains.resync(),
-        }
-        if why != Why::Edit {
-            self.why = why;
         }
     }
 
@@ -329,9 +332,8 @@ impl TunerApp {
         actions.extend(input);
 
         // (3) Actions, (4) runs, and the address bar and saved work follow them.
-        self.apply(actions, ui.ctx(), now);
+        let why = self.apply(actions, ui.ctx(), now);
         let sim_ms = self.recompute();
-        let why = std::mem::replace(&mut self.why, Why::Edit);
         self.session.follow(ui.ctx(), &self.runs.scenario, why, now);
         if sim_ms.is_some() {
             ui.ctx().request_repaint();
