@@ -128,7 +128,9 @@ for (const mode of modes) {
         localStorage.clear();
         localStorage.setItem("smclab.saved", junk);
       }, junk);
+      // A new page load (a fragment change alone would not reload the app).
       await page.goto(`${baseUrl}#v=1&preset=paper&t_end=2`, { waitUntil: "load" });
+      await page.reload({ waitUntil: "load" });
       let h = await settled(page, (h) => h.saved_held, "the held data");
       assert.ok(h.banner.some((l) => l.includes("could not be read") && l.includes("download")), h.banner.join("\n"));
       assert.ok(h.widgets.banner_download_saved, "a Download button in the banner");

@@ -715,22 +715,23 @@ impl Work {
                             };
                             ui.label(RichText::new(drawable(&text)).color(fg));
                         }
-                        if total > BANNER_LINES {
-                            ui.horizontal(|ui| {
-                                let more = total - BANNER_LINES;
-                                ui.label(
-                                    RichText::new(format!("… and {more} more"))
-                                        .color(fg)
-                                        .strong(),
-                                );
-                                let b = ui.small_button("Download the full list");
-                                hook.widget("banner_download_list", b.rect, zoom);
-                                if b.clicked() {
-                                    download = Some(BannerDownload::List);
-                                }
-                            });
+                    });
+                // Below the scrolled lines, so that it is always in view.
+                if total > BANNER_LINES {
+                    ui.horizontal(|ui| {
+                        let more = total - BANNER_LINES;
+                        ui.label(
+                            RichText::new(format!("… and {more} more"))
+                                .color(fg)
+                                .strong(),
+                        );
+                        let b = ui.small_button("Download the full list");
+                        hook.widget("banner_download_list", b.rect, zoom);
+                        if b.clicked() {
+                            download = Some(BannerDownload::List);
                         }
                     });
+                }
                 (close, download)
             });
         hook.widget("banner", r.response.rect, zoom);
