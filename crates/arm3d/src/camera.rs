@@ -1,12 +1,11 @@
 //! Orbit camera: yaw/pitch about a target point, distance fitted to the viewport, z up.
 
-/// Column-major 4×4 matrix (`m[col][row]`), the layout WGSL's `mat4x4<f32>` expects.
-pub type Mat4 = [[f32; 4]; 4];
+use nalgebra::{Matrix4, Point3, Vector3};
 
 /// Default point the camera looks at (m, world frame: z up, origin on the floor below the
 /// shoulder): the middle of the space the arm can reach above the floor (shoulder 0.67 m,
 /// reach 0.86 m).
-pub const DEFAULT_TARGET: [f32; 3] = [0.0, 0.05, 0.72];
+pub const DEFAULT_TARGET: Point3<f32> = Point3::new(0.0, 0.05, 0.72);
 /// Default azimuth (rad): the camera sits on the −y side, slightly towards +x, so that the upper
 /// arm (along +x at q = 0) points to the right of the screen.
 pub const DEFAULT_YAW: f32 = -1.25;
@@ -22,7 +21,7 @@ pub const FRAME_RADIUS: f32 = 0.92;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
     /// Point orbited around (m, world).
-    pub target: [f32; 3],
+    pub target: Point3<f32>,
     /// Azimuth (rad) of the eye about the world z axis, measured from +x.
     pub yaw: f32,
     /// Elevation (rad) of the eye above the target's horizontal plane.
@@ -58,39 +57,34 @@ impl Camera {
 
     /// Distance from target to eye for a viewport of this aspect ratio (width / height).
     pub fn distance(&self, aspect: f32) -> f32 {
-        let aspect = if aspect.is_finite() && aspect > 1e-3 {
-            aspect
-        } else {
-            1.0
-        };
+        let aspect = sane_aspect(aspect);
         let half_y = 0.5 * self.fov_y;
         let half_x = (aspect * half_y.tan()).atan();
         FRAME_RADIUS / half_y.min(half_x).sin() * self.zoom
     }
 
     /// Unit vector from the target towards the eye.
-    pub fn back(&self) -> [f32; 3] {
+    pub fn back(&self) -> Vector3<f32> {
         let (sp, cp) = self.pitch.sin_cos();
         let (sy, cy) = self.yaw.sin_cos();
-        [cp * cy, cp * sy, sp]
+        Vector3::new(cp * cy, cp * sy, sp)
     }
 
     /// Eye position (m, world).
-    pub fn eye(&self, aspect: f32) -> [f32; 3] {
-        let d = self.distance(aspect);
-        let b = self.back();
-        [
-            self.target[0] + d * b[0],
-            self.target[1] + d * b[1],
-            self.target[2] + d * b[2],
-        ]
+    pub fn eye(&self, aspect: f32) -> Point3<f32> {
+        self.target + self.back() * self.distance(aspect)
     }
 
     /// Camera right and up unit vectors in world coordinates.
-    pub fn right_up(&self) -> ([f32; 3], [f32; 3]) {
-        let f = neg(self.back());
-        let right = normalize(cross(f, [0.0, 0.0, 1.0]));
-        let up = cross(right, f);
+    pub fn right_up(&self) -> (Vector3<f32>, Vector3<f32>) {
+        let f = -self.back();
+        // Looking straight up or down (only if `pitch` is set to ±π/2 by hand) leaves f × z
+        // undefined: take the right vector the yaw gives at any other pitch.
+        let right = f
+            .cross(&Vector3::z())
+            .try_normalize(f32::EPSILON)
+            .unwrap_or_else(|| Vector3::new(-self.yaw.sin(), self.yaw.cos(), 0.0));
+        let up = right.cross(&f);
         (right, up)
     }
 
@@ -101,38 +95,59 @@ impl Camera {
     }
 
     /// View matrix (world → eye), right-handed, looking down −z of the eye frame.
-    pub fn view(&self, aspect: f32) -> Mat4 {
-        let eye = self.eye(aspect);
-        let f = neg(self.back());
+    pub fn view(&self, aspect: f32) -> Matrix4<f32> {
+        let eye = self.eye(aspect).coords;
+        let b = self.back();
         let (r, u) = self.right_up();
-        [
-            [r[0], u[0], -f[0], 0.0],
-            [r[1], u[1], -f[1], 0.0],
-            [r[2], u[2], -f[2], 0.0],
-            [-dot(r, eye), -dot(u, eye), dot(f, eye), 1.0],
-        ]
+        Matrix4::from_row_slice(&[
+            r.x,
+            r.y,
+            r.z,
+            -r.dot(&eye), //
+            u.x,
+            u.y,
+            u.z,
+            -u.dot(&eye), //
+            b.x,
+            b.y,
+            b.z,
+            -b.dot(&eye), //
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+        ])
     }
 
-    /// Perspective projection with wgpu's clip depth range 0..1 (near → 0, far → 1).
-    pub fn projection(&self, aspect: f32) -> Mat4 {
-        let aspect = if aspect.is_finite() && aspect > 1e-3 {
-            aspect
-        } else {
-            1.0
-        };
+    /// Perspective projection with wgpu's clip depth range 0..1 (near → 0, far → 1), unlike
+    /// nalgebra's `Perspective3` (OpenGL's −1..1).
+    pub fn projection(&self, aspect: f32) -> Matrix4<f32> {
+        let aspect = sane_aspect(aspect);
         let (n, far) = self.near_far(aspect);
         let f = 1.0 / (0.5 * self.fov_y).tan();
-        [
-            [f / aspect, 0.0, 0.0, 0.0],
-            [0.0, f, 0.0, 0.0],
-            [0.0, 0.0, far / (n - far), -1.0],
-            [0.0, 0.0, n * far / (n - far), 0.0],
-        ]
+        Matrix4::from_row_slice(&[
+            f / aspect,
+            0.0,
+            0.0,
+            0.0, //
+            0.0,
+            f,
+            0.0,
+            0.0, //
+            0.0,
+            0.0,
+            far / (n - far),
+            n * far / (n - far), //
+            0.0,
+            0.0,
+            -1.0,
+            0.0,
+        ])
     }
 
     /// projection · view.
-    pub fn view_proj(&self, aspect: f32) -> Mat4 {
-        mul(&self.projection(aspect), &self.view(aspect))
+    pub fn view_proj(&self, aspect: f32) -> Matrix4<f32> {
+        self.projection(aspect) * self.view(aspect)
     }
 
     /// Orbit by a drag of (dx, dy) points.
@@ -147,9 +162,7 @@ impl Camera {
         let height = height.max(1.0);
         let scale = 2.0 * self.distance(aspect) * (0.5 * self.fov_y).tan() / height;
         let (r, u) = self.right_up();
-        for k in 0..3 {
-            self.target[k] += (-dx * r[k] + dy * u[k]) * scale;
-        }
+        self.target += (-dx * r + dy * u) * scale;
     }
 
     /// Multiply the distance by `1 / factor` (factor > 1 zooms in).
@@ -160,54 +173,21 @@ impl Camera {
     }
 }
 
-pub(crate) fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-pub(crate) fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-pub(crate) fn neg(a: [f32; 3]) -> [f32; 3] {
-    [-a[0], -a[1], -a[2]]
-}
-pub(crate) fn normalize(a: [f32; 3]) -> [f32; 3] {
-    let n = dot(a, a).sqrt();
-    if n > 0.0 {
-        [a[0] / n, a[1] / n, a[2] / n]
+/// A usable aspect ratio: 1 for a non-finite or (near) zero one.
+fn sane_aspect(aspect: f32) -> f32 {
+    if aspect.is_finite() && aspect > 1e-3 {
+        aspect
     } else {
-        [0.0, 0.0, 1.0]
+        1.0
     }
-}
-
-/// a · b for column-major matrices.
-pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
-    let mut out = [[0.0; 4]; 4];
-    for c in 0..4 {
-        for r in 0..4 {
-            out[c][r] = (0..4).map(|k| a[k][r] * b[c][k]).sum();
-        }
-    }
-    out
-}
-
-/// m · (x, y, z, 1): clip coordinates of a point.
-pub fn transform_point(m: &Mat4, p: [f32; 3]) -> [f32; 4] {
-    let mut out = [0.0; 4];
-    for r in 0..4 {
-        out[r] = m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r];
-    }
-    out
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn ndc(m: &Mat4, p: [f32; 3]) -> [f32; 3] {
-        let c = transform_point(m, p);
+    fn ndc(m: &Matrix4<f32>, p: impl Into<Point3<f32>>) -> [f32; 3] {
+        let c = m * p.into().to_homogeneous();
         [c[0] / c[3], c[1] / c[3], c[2] / c[3]]
     }
 
@@ -276,5 +256,125 @@ mod tests {
         cam.pan(10.0, 5.0, 300.0, 1.0);
         cam.reset();
         assert_eq!(cam, Camera::default());
+    }
+
+    fn assert_close(got: &Matrix4<f32>, want: &Matrix4<f32>, what: &str) {
+        let err = (got - want).abs().max();
+        assert!(err < 1e-5, "{what}: max error {err}\ngot {got}want {want}");
+    }
+
+    /// Rows of the wgpu (depth 0..1) perspective matrix, written out from its definition:
+    /// x' = f/a·x, y' = f·y, z' = (far·z + n·far)/(n − far), w' = −z.
+    fn perspective(fov_y: f32, aspect: f32, n: f32, far: f32) -> Matrix4<f32> {
+        let f = 1.0 / (0.5 * fov_y).tan();
+        let (a, b) = (far / (n - far), n * far / (n - far));
+        Matrix4::from_row_slice(&[
+            f / aspect,
+            0.0,
+            0.0,
+            0.0, //
+            0.0,
+            f,
+            0.0,
+            0.0, //
+            0.0,
+            0.0,
+            a,
+            b, //
+            0.0,
+            0.0,
+            -1.0,
+            0.0,
+        ])
+    }
+
+    #[test]
+    fn view_projection_of_known_cameras() {
+        // 1. Eye on the −y axis looking along +y at the origin, 90° field of view, aspect 2:
+        //    the frame radius fits the (narrower) vertical half-angle of 45°, so
+        //    d = 0.92 / sin 45° and, in eye space, x = x, y = z, z = −y − d.
+        let cam = Camera {
+            target: Point3::origin(),
+            yaw: -std::f32::consts::FRAC_PI_2,
+            pitch: 0.0,
+            zoom: 1.0,
+            fov_y: std::f32::consts::FRAC_PI_2,
+        };
+        let d = 0.92 * std::f32::consts::SQRT_2;
+        assert!((cam.distance(2.0) - d).abs() < 1e-5);
+        let (n, far) = (0.02 * d, 20.0 * d + 10.0);
+        let (a, b) = (far / (n - far), n * far / (n - far));
+        let want = Matrix4::from_row_slice(&[
+            0.5,
+            0.0,
+            0.0,
+            0.0, //
+            0.0,
+            0.0,
+            1.0,
+            0.0, //
+            0.0,
+            -a,
+            0.0,
+            b - a * d, //
+            0.0,
+            1.0,
+            0.0,
+            d,
+        ]);
+        assert_close(&cam.view_proj(2.0), &want, "camera on −y");
+
+        // 2. Eye on +x of a target at (1, 2, 3), half the distance, 60° field of view, portrait
+        //    (aspect 0.5: the horizontal half-angle atan(0.5 tan 30°) is the narrower one).
+        //    Eye space: x = y − 2, y = z − 3, z = x − 1 − d.
+        let cam = Camera {
+            target: Point3::new(1.0, 2.0, 3.0),
+            yaw: 0.0,
+            pitch: 0.0,
+            zoom: 0.5,
+            fov_y: std::f32::consts::FRAC_PI_3,
+        };
+        let half_x = (0.5 * (std::f32::consts::FRAC_PI_6).tan()).atan();
+        let d = 0.5 * 0.92 / half_x.sin();
+        let view = Matrix4::from_row_slice(&[
+            0.0,
+            1.0,
+            0.0,
+            -2.0, //
+            0.0,
+            0.0,
+            1.0,
+            -3.0, //
+            1.0,
+            0.0,
+            0.0,
+            -1.0 - d, //
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+        ]);
+        let want = perspective(cam.fov_y, 0.5, 0.02 * d, 20.0 * d + 10.0) * view;
+        assert_close(&cam.view_proj(0.5), &want, "camera on +x");
+
+        // 3. The default camera against nalgebra's own look-at (a different construction):
+        //    eye = target + d (cos p cos y, cos p sin y, sin p), z up.
+        let cam = Camera::default();
+        let aspect = 16.0 / 9.0;
+        let d = cam.distance(aspect);
+        let (p, y) = (DEFAULT_PITCH, DEFAULT_YAW);
+        let eye = DEFAULT_TARGET + d * Vector3::new(p.cos() * y.cos(), p.cos() * y.sin(), p.sin());
+        let view = Matrix4::look_at_rh(&eye, &DEFAULT_TARGET, &Vector3::z());
+        let want = perspective(DEFAULT_FOV_Y, aspect, 0.02 * d, 20.0 * d + 10.0) * view;
+        assert_close(&cam.view_proj(aspect), &want, "default camera");
+    }
+
+    #[test]
+    fn straight_down_view_is_finite() {
+        let cam = Camera {
+            pitch: std::f32::consts::FRAC_PI_2,
+            ..Camera::default()
+        };
+        assert!(cam.view_proj(1.0).iter().all(|x| x.is_finite()));
     }
 }

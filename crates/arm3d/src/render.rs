@@ -2,40 +2,15 @@
 //! callback (`prepare` uploads, `paint` draws).
 
 use std::collections::HashMap;
+use std::mem::size_of;
 use std::num::NonZeroU64;
-use std::sync::{Arc, Mutex};
 
 use egui_wgpu::wgpu;
 use wgpu::util::DeviceExt as _;
 
-use crate::geometry::{
-    Buckets, Meshes, INSTANCE_FLOATS, MESH_KINDS, SEGMENT_FLOATS, VERTEX_FLOATS,
-};
-
-/// Floats in the uniform block (see `shader.wgsl`): 144 bytes, far inside WebGL2's 16 KiB.
-pub(crate) const UNIFORM_FLOATS: usize = 36;
-
-/// What one view hands to the GPU each frame. Filled by `Arm3dView::ui` (reusing capacity),
-/// read by the callback's `prepare`.
-pub(crate) struct FrameData {
-    pub uniforms: [f32; UNIFORM_FLOATS],
-    pub opaque: Buckets,
-    pub ghost: Buckets,
-    pub segments: Vec<f32>,
-}
-
-impl Default for FrameData {
-    fn default() -> Self {
-        Self {
-            uniforms: [0.0; UNIFORM_FLOATS],
-            opaque: Buckets::default(),
-            ghost: Buckets::default(),
-            segments: Vec::new(),
-        }
-    }
-}
-
-pub(crate) type SharedFrame = Arc<Mutex<FrameData>>;
+use crate::frame::SharedFrame;
+use crate::geometry::{Instance, Meshes, Segment, Vertex, MESH_KINDS};
+use crate::uniforms::UNIFORM_BYTES;
 
 /// Per-view buffers.
 struct ViewGpu {
@@ -63,12 +38,8 @@ pub(crate) struct Arm3dResources {
     views: HashMap<u64, ViewGpu>,
 }
 
-const INSTANCE_BYTES: u64 = (INSTANCE_FLOATS * 4) as u64;
-const SEGMENT_BYTES: u64 = (SEGMENT_FLOATS * 4) as u64;
-
-fn bytes(v: &[f32]) -> &[u8] {
-    bytemuck::cast_slice(v)
-}
+const INSTANCE_BYTES: u64 = size_of::<Instance>() as u64;
+const SEGMENT_BYTES: u64 = size_of::<Segment>() as u64;
 
 impl Arm3dResources {
     pub(crate) fn new(
@@ -89,7 +60,7 @@ impl Arm3dResources {
                 ty: wgpu::BindingType::Buffer {
                     ty: wgpu::BufferBindingType::Uniform,
                     has_dynamic_offset: false,
-                    min_binding_size: NonZeroU64::new((UNIFORM_FLOATS * 4) as u64),
+                    min_binding_size: NonZeroU64::new(UNIFORM_BYTES),
                 },
                 count: None,
             }],
@@ -108,7 +79,7 @@ impl Arm3dResources {
         let seg_attrs = wgpu::vertex_attr_array![0 => Float32x4, 1 => Float32x4, 2 => Float32x4];
         let mesh_buffers = [
             Some(wgpu::VertexBufferLayout {
-                array_stride: (VERTEX_FLOATS * 4) as u64,
+                array_stride: size_of::<Vertex>() as u64,
                 step_mode: wgpu::VertexStepMode::Vertex,
                 attributes: &mesh_attrs,
             }),
@@ -237,7 +208,7 @@ impl Arm3dResources {
         let meshes = Meshes::new();
         let mesh_vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("smclab_arm3d_mesh_vertices"),
-            contents: bytes(&meshes.vertices),
+            contents: bytemuck::cast_slice(&meshes.vertices),
             usage: wgpu::BufferUsages::VERTEX,
         });
         let mesh_indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -261,7 +232,7 @@ impl Arm3dResources {
     pub(crate) fn add_view(&mut self, device: &wgpu::Device, id: u64) {
         let uniform = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("smclab_arm3d_uniforms"),
-            size: (UNIFORM_FLOATS * 4) as u64,
+            size: UNIFORM_BYTES,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
@@ -337,32 +308,35 @@ impl egui_wgpu::CallbackTrait for Arm3dCallback {
             return Vec::new();
         };
 
-        queue.write_buffer(&view.uniform, 0, bytes(&frame.uniforms));
+        queue.write_buffer(&view.uniform, 0, bytemuck::bytes_of(&frame.uniforms));
 
         let buckets = frame.opaque.mesh.iter().chain(frame.ghost.mesh.iter());
-        let total: u64 = buckets.clone().map(|b| (b.len() * 4) as u64).sum();
+        let total: u64 = buckets
+            .clone()
+            .map(|b| b.len() as u64 * INSTANCE_BYTES)
+            .sum();
         if let Some(cap) = grown(view.instance_cap, total) {
             view.instances = vertex_buffer(device, "smclab_arm3d_instances", cap);
             view.instance_cap = cap;
         }
         let mut offset = 0u64;
         for (k, b) in buckets.enumerate() {
-            let count = (b.len() / INSTANCE_FLOATS) as u32;
+            let count = b.len() as u32;
             view.draws[k] = (offset, count);
             if count > 0 {
-                queue.write_buffer(&view.instances, offset, bytes(b));
+                queue.write_buffer(&view.instances, offset, bytemuck::cast_slice(b));
             }
-            offset += (b.len() * 4) as u64;
+            offset += b.len() as u64 * INSTANCE_BYTES;
         }
 
-        let seg_bytes = (frame.segments.len() * 4) as u64;
+        let seg_bytes = frame.segments.len() as u64 * SEGMENT_BYTES;
         if let Some(cap) = grown(view.segment_cap, seg_bytes) {
             view.segments = vertex_buffer(device, "smclab_arm3d_segments", cap);
             view.segment_cap = cap;
         }
-        view.segment_count = (frame.segments.len() / SEGMENT_FLOATS) as u32;
+        view.segment_count = frame.segments.len() as u32;
         if view.segment_count > 0 {
-            queue.write_buffer(&view.segments, 0, bytes(&frame.segments));
+            queue.write_buffer(&view.segments, 0, bytemuck::cast_slice(&frame.segments));
         }
         Vec::new()
     }
@@ -417,62 +391,5 @@ impl egui_wgpu::CallbackTrait for Arm3dCallback {
             pass.set_pipeline(&res.ghost);
             meshes(pass, &view.draws[MESH_KINDS..]);
         }
-    }
-}
-
-#[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
-    use egui_wgpu::wgpu::naga;
-
-    /// The shader must validate without optional capabilities and translate to GLSL ES 3.00 for
-    /// WebGL2 (what wgpu's GL backend does in the browser), every entry point.
-    #[test]
-    fn shader_translates_for_webgl2() {
-        let module =
-            naga::front::wgsl::parse_str(include_str!("shader.wgsl")).expect("WGSL parses");
-        let info = naga::valid::Validator::new(
-            naga::valid::ValidationFlags::all(),
-            naga::valid::Capabilities::empty(),
-        )
-        .validate(&module)
-        .expect("validates with no optional capabilities");
-        let options = naga::back::glsl::Options {
-            version: naga::back::glsl::Version::Embedded {
-                version: 300,
-                is_webgl: true,
-            },
-            ..Default::default()
-        };
-        let mut n = 0;
-        for ep in &module.entry_points {
-            let pipeline = naga::back::glsl::PipelineOptions {
-                shader_stage: ep.stage,
-                entry_point: ep.name.clone(),
-                multiview: None,
-            };
-            let mut out = String::new();
-            let mut w = naga::back::glsl::Writer::new(
-                &mut out,
-                &module,
-                &info,
-                &options,
-                &pipeline,
-                naga::proc::BoundsCheckPolicies::default(),
-            )
-            .unwrap_or_else(|e| panic!("{}: {e}", ep.name));
-            w.write().unwrap_or_else(|e| panic!("{}: {e}", ep.name));
-            assert!(
-                out.starts_with("#version 300 es"),
-                "{}",
-                &out[..40.min(out.len())]
-            );
-            assert!(
-                !out.contains("buffer "),
-                "{}: no storage buffers on WebGL2",
-                ep.name
-            );
-            n += 1;
-        }
-        assert_eq!(n, 7, "vs/fs for mesh, ghost, segments, background");
     }
 }

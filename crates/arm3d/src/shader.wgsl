@@ -1,13 +1,17 @@
 // SMC Lab 3D view. One uniform block (WebGL2-safe: no storage buffers, 144 bytes), instanced
 // meshes, screen-space-width line segments and a background gradient.
 
+// Mirrored field for field by `Uniforms` in uniforms.rs (a test compares the two layouts).
 struct Uniforms {
     view_proj: mat4x4<f32>,
-    eye: vec4<f32>,
-    // xyz: unit vector towards the key light; w: ambient.
-    light: vec4<f32>,
-    // x, y: viewport size in physical pixels; z: 1 if the target is an sRGB format; w: unused.
-    viewport: vec4<f32>,
+    eye: vec3<f32>,
+    // Unit vector towards the key light.
+    light_dir: vec3<f32>,
+    ambient: f32,
+    // Viewport size in physical pixels.
+    viewport_px: vec2<f32>,
+    // 1 if the target is an sRGB format (the hardware encodes), 0 if the shader must.
+    srgb_target: u32,
     bg_top: vec4<f32>,
     bg_bottom: vec4<f32>,
 };
@@ -30,7 +34,7 @@ fn linear_to_srgb(c: vec3<f32>) -> vec3<f32> {
 // Linear colour → what the target expects, premultiplied by alpha (egui's blending convention).
 fn encode(lin: vec3<f32>, a: f32) -> vec4<f32> {
     var c = lin;
-    if (u.viewport.z < 0.5) {
+    if (u.srgb_target == 0u) {
         c = linear_to_srgb(lin);
     }
     return vec4<f32>(c * a, a);
@@ -74,10 +78,10 @@ fn vs_mesh(v: MeshIn) -> MeshOut {
 
 fn shade(f: MeshOut) -> vec3<f32> {
     let n = normalize(f.normal);
-    let to_eye = normalize(u.eye.xyz - f.world);
-    let key = max(dot(n, u.light.xyz), 0.0);
+    let to_eye = normalize(u.eye - f.world);
+    let key = max(dot(n, u.light_dir), 0.0);
     let head = max(dot(n, to_eye), 0.0);
-    let k = u.light.w + 0.62 * key + 0.28 * head;
+    let k = u.ambient + 0.62 * key + 0.28 * head;
     return srgb_to_linear(f.color.rgb) * k;
 }
 
@@ -118,7 +122,7 @@ fn vs_seg(v: SegIn) -> SegOut {
         out.clip = vec4<f32>(2.0, 2.0, 2.0, 1.0);
         return out;
     }
-    let half_vp = 0.5 * max(u.viewport.xy, vec2<f32>(1.0));
+    let half_vp = 0.5 * max(u.viewport_px, vec2<f32>(1.0));
     let s0 = c0.xy / c0.w * half_vp;
     let s1 = c1.xy / c1.w * half_vp;
     var d = s1 - s0;
