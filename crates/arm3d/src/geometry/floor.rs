@@ -52,3 +52,47 @@ pub fn push_grid(out: &mut Vec<Segment>, minor: [f32; 4], major: [f32; 4], px: f
         [0.2, 0.7, 0.25, 1.0],
     );
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn floor_top_is_at_zero_and_spans_the_grid() {
+        let mut b = Buckets::default();
+        push_floor(&mut b, [0.5; 4]);
+        assert_eq!(b.count(MeshKind::Cube), 1);
+        let m = b.mesh[MeshKind::Cube as usize][0].model;
+        // Unit cube −0.5..0.5 → top face at z = centre + half the z scale.
+        let top = m[3][2] + 0.5 * m[2][2];
+        assert!(top.abs() < 1e-6, "floor top at {top}");
+        assert!((0.5 * m[0][0] - FLOOR_HALF).abs() < 1e-6);
+        assert!((0.5 * m[1][1] - FLOOR_HALF).abs() < 1e-6);
+    }
+
+    #[test]
+    fn grid_lines_every_decimetre_stronger_every_half_metre() {
+        let (minor, major) = ([0.1; 4], [0.9; 4]);
+        let mut out = Vec::new();
+        push_grid(&mut out, minor, major, 2.0);
+        // 25 lines each way from −1.2 to 1.2 m, plus the two axes.
+        assert_eq!(out.len(), 2 * 25 + 2);
+        let majors: Vec<f32> = out
+            .iter()
+            .filter(|s| s.color == major)
+            .filter(|s| s.p0[1] == -FLOOR_HALF)
+            .map(|s| s.p0[0])
+            .collect();
+        assert_eq!(majors.len(), 5, "{majors:?}");
+        for (x, want) in majors.iter().zip([-1.0, -0.5, 0.0, 0.5, 1.0]) {
+            assert!((x - want).abs() < 1e-6, "{majors:?}");
+        }
+        assert!(out
+            .iter()
+            .all(|s| s.p0[2] > 0.0 && s.p1[2] > 0.0 && s.width_px >= 2.0));
+        assert!(out
+            .iter()
+            .filter(|s| s.color == major)
+            .all(|s| s.width_px > 2.0));
+    }
+}
