@@ -11,6 +11,14 @@ WASM_BINDGEN_VERSION=0.2.130
 
 log() { printf '\033[1;34m[setup]\033[0m %s\n' "$*" >&2; }
 
+# apt-get install (as root, or through sudo), after one `apt-get update` per set-up run.
+APT_UPDATED=0
+apt_install() {
+  local sudo=""; [ "$(id -u)" -ne 0 ] && sudo=sudo
+  if [ "$APT_UPDATED" = 0 ]; then $sudo apt-get update -q; APT_UPDATED=1; fi
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q "$@"
+}
+
 # 1. Rust target for the browser build and the core's wasm tests.
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   log "adding rustup target wasm32-unknown-unknown"
@@ -22,9 +30,14 @@ fi
 if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null \
    || ! dpkg -s mesa-vulkan-drivers >/dev/null 2>&1; then
   log "installing chromium, chromium-driver and mesa-vulkan-drivers from apt"
-  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO=sudo
-  $SUDO apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q chromium chromium-driver mesa-vulkan-drivers
+  apt_install chromium chromium-driver mesa-vulkan-drivers
+fi
+
+# 2b. Firefox ESR, WebKitGTK's WebDriver (with its MiniBrowser) and Xvfb for the smoke suite
+#     in the other engines (tests/e2e/engines.smoke.mjs): about 140 MB, half a minute.
+if ! command -v firefox-esr >/dev/null || ! command -v WebKitWebDriver >/dev/null || ! command -v Xvfb >/dev/null; then
+  log "installing firefox-esr, webkit2gtk-driver and xvfb from apt"
+  apt_install --no-install-recommends firefox-esr webkit2gtk-driver xvfb
 fi
 
 # 3. wasm-bindgen-cli (wasm-bindgen, wasm-bindgen-test-runner) at the Cargo.lock version.

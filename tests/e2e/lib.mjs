@@ -2,12 +2,26 @@
 // clicks by the hook's rectangles, and PNG decoding for pixel checks (no npm deps but
 // playwright-core).
 import { chromium } from "playwright-core";
+import { execFileSync } from "node:child_process";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import zlib from "node:zlib";
+import { fileURLToPath } from "node:url";
 
 export const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
+
+/** The release CLI the browser's numbers are compared with: $SMCLAB_CLI, else
+ *  ${CARGO_TARGET_DIR:-target}/release/smclab (scripts/test-web.sh builds it). */
+export const CLI = process.env.SMCLAB_CLI ?? path.resolve(ROOT, process.env.CARGO_TARGET_DIR ?? "target", "release", "smclab");
+
+/** `smclab run --url <fragment> --json`, parsed. */
+export function cliRun(fragment, extra = []) {
+  const out = execFileSync(CLI, ["run", "--url", fragment, "--json", ...extra], { encoding: "utf8", maxBuffer: 64 << 20 });
+  return JSON.parse(out);
+}
 
 const COMMON = [
   "--no-sandbox",

@@ -8,17 +8,15 @@ import assert from "node:assert/strict";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
-import { execFileSync } from "node:child_process";
 import { fileURLToPath } from "node:url";
 import { serve } from "./serve.mjs";
-import { launch, hook, waitHook, centre, decodePng, distinctColours } from "./lib.mjs";
+import { launch, hook, waitHook, centre, decodePng, distinctColours, CLI, cliRun } from "./lib.mjs";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, "../..");
 const OUT = path.join(HERE, "out");
 fs.mkdirSync(OUT, { recursive: true });
 
-const CLI = process.env.SMCLAB_CLI ?? path.resolve(ROOT, process.env.CARGO_TARGET_DIR ?? "target", "release", "smclab");
 const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
 
 let server = null;
@@ -36,12 +34,6 @@ before(async () => {
 });
 
 after(() => server?.close());
-
-/** `smclab run --url <fragment> --json`, parsed. */
-function cliRun(fragment, extra = []) {
-  const out = execFileSync(CLI, ["run", "--url", fragment, "--json", ...extra], { encoding: "utf8", maxBuffer: 64 << 20 });
-  return JSON.parse(out);
-}
 
 async function shot(page, name) {
   const buf = await page.screenshot({ path: path.join(OUT, `${name}.png`) });
