@@ -118,11 +118,18 @@ class Engine {
     return this.perform([{ type: "pointer", id: "mouse", parameters: { pointerType: "mouse" }, actions: [{ type: "pointerMove", duration: 0, origin: "viewport", x: Math.round(x), y: Math.round(y) }] }]);
   }
 
-  /** Hovers first (an idle egui app lays out on the move), then presses and releases. */
-  async click(x, y) {
-    await this.move(x, y);
-    await sleep(120);
-    await this.perform([{ type: "pointer", id: "mouse", parameters: { pointerType: "mouse" }, actions: [{ type: "pointerDown", button: 0 }, { type: "pause", duration: 30 }, { type: "pointerUp", button: 0 }] }]);
+  /** Hovers first (an idle egui app lays out on the move), then presses and releases; one
+   *  action chain, because releasing the actions puts the pointer back at (0, 0). */
+  click(x, y) {
+    const at = { type: "pointerMove", duration: 0, origin: "viewport", x: Math.round(x), y: Math.round(y) };
+    return this.perform([
+      {
+        type: "pointer",
+        id: "mouse",
+        parameters: { pointerType: "mouse" },
+        actions: [at, { type: "pause", duration: 120 }, { type: "pointerDown", button: 0 }, { type: "pause", duration: 30 }, { type: "pointerUp", button: 0 }],
+      },
+    ]);
   }
 
   /** The app's `window.__smclab` (crates/app/README.md), or null before the first frame. */
