@@ -46,6 +46,7 @@ export async function startXvfb() {
       if (out.includes("\n")) resolve(`:${out.trim()}`);
     });
     p.once("exit", (code) => reject(new Error(`Xvfb exited (${code}): ${err.slice(-500)}`)));
+    p.once("error", (e) => reject(new Error(`cannot start Xvfb (scripts/setup.sh installs xvfb): ${e.message}`)));
   });
   return { display, close: () => p.kill() };
 }
@@ -114,22 +115,16 @@ class Engine {
     return this.perform([{ type: "key", id: "kbd", actions: [...text].flatMap((c) => keyActions([c])) }]);
   }
 
+  /** Moves the mouse; the pointer stays there for the next actions (they are never released:
+   *  releasing puts the pointer back at (0, 0), and every key action ends with its key up). */
   move(x, y) {
     return this.perform([{ type: "pointer", id: "mouse", parameters: { pointerType: "mouse" }, actions: [{ type: "pointerMove", duration: 0, origin: "viewport", x: Math.round(x), y: Math.round(y) }] }]);
   }
 
-  /** Hovers first (an idle egui app lays out on the move), then presses and releases; one
-   *  action chain, because releasing the actions puts the pointer back at (0, 0). */
-  click(x, y) {
-    const at = { type: "pointerMove", duration: 0, origin: "viewport", x: Math.round(x), y: Math.round(y) };
-    return this.perform([
-      {
-        type: "pointer",
-        id: "mouse",
-        parameters: { pointerType: "mouse" },
-        actions: [at, { type: "pause", duration: 120 }, { type: "pointerDown", button: 0 }, { type: "pause", duration: 30 }, { type: "pointerUp", button: 0 }],
-      },
-    ]);
+  /** Presses and releases the left button where the mouse is (a click, even for an app that
+   *  draws one frame a second: egui sees the press and release within its click time). */
+  mouseClick() {
+    return this.perform([{ type: "pointer", id: "mouse", parameters: { pointerType: "mouse" }, actions: [{ type: "pointerDown", button: 0 }, { type: "pause", duration: 30 }, { type: "pointerUp", button: 0 }] }]);
   }
 
   /** The app's `window.__smclab` (crates/app/README.md), or null before the first frame. */
@@ -227,8 +222,8 @@ class Firefox extends Engine {
     return ff;
   }
 
-  perform(actions) {
-    return this.m.send("WebDriver:PerformActions", { actions }).then(() => this.m.send("WebDriver:ReleaseActions", {}));
+  async perform(actions) {
+    await this.m.send("WebDriver:PerformActions", { actions });
   }
 
   execute(script, args = []) {
@@ -293,7 +288,6 @@ class WebKit extends Engine {
 
   async perform(actions) {
     await this.wd.cmd("POST", "/actions", { actions });
-    await this.wd.cmd("DELETE", "/actions");
   }
 
   execute(script, args = []) {

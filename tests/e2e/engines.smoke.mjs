@@ -73,7 +73,9 @@ async function frames(b) {
   return waitHook(b, (h) => h.frame >= f0 + 2 || Date.now() - t0 > 1500, "two frames");
 }
 
-/** Clicks a widget of the hook once its rectangle has stayed put over two frames. */
+/** Clicks a widget of the hook once its rectangle has stayed put over two frames. Hovers
+ *  first and lets two frames pass (or 1.5 s of an idle app): egui lays out on the move, then
+ *  sees the press on that layout, even when a loaded machine draws one frame a second. */
 async function clickWidget(b, name) {
   let h = await waitHook(b, (h) => h.widgets[name], `widget ${name}`);
   for (let tries = 0; tries < 50; tries++) {
@@ -81,8 +83,13 @@ async function clickWidget(b, name) {
     h = await frames(b);
     if (JSON.stringify(h.widgets[name]) === r0) break;
   }
-  const c = centre(h, name);
-  await b.click(c.x, c.y);
+  for (let tries = 0; tries < 5; tries++) {
+    const c = centre(h, name);
+    await b.move(c.x, c.y);
+    h = await frames(b);
+    if (JSON.stringify(h.widgets[name]) === JSON.stringify(c.rect)) break;
+  }
+  await b.mouseClick();
 }
 
 async function shot(b, name) {
