@@ -254,7 +254,27 @@ for (const name of engines) {
     });
 
     test("importing a file through the file picker", (t) => {
-      t.skip(`WebDriver cannot answer the file chooser that the app's Import button opens (no file-chooser hook as playwright has); import is tested in Chromium (share.test.mjs)`);
+      t.skip(`WebDriver cannot answer the file chooser that the app's Import button opens (no file-chooser hook as playwright has); the picker is tested in Chromium (share.test.mjs), the import itself by a drop below`);
+    });
+
+    test("a file dropped on the window is imported; its bad value is reported in the banner", async () => {
+      // The import path behind the picker, fed by a drop event carrying a File (the engine's own
+      // DataTransfer, File and FileReader).
+      const drop = (text, file) =>
+        b.execute(
+          "var d = new DataTransfer(); d.items.add(new File([arguments[0]], arguments[1], { type: 'application/json' }));" +
+            " var c = document.getElementById('the_canvas_id');" +
+            " ['dragenter', 'dragover', 'drop'].forEach(function (t) { c.dispatchEvent(new DragEvent(t, { dataTransfer: d, bubbles: true, cancelable: true })); });",
+          [text, file],
+        );
+      await drop(JSON.stringify({ t_end: 1.5, smc: { xi: 0.02 }, ftsmc: { sigma2: "banana" } }), "scenario.json");
+      const h = await settled(b, (h) => h.banner_sources.includes("import") && h.fragment.includes("smc.xi=0.02"), "the dropped scenario");
+      assert.ok(h.banner.some((l) => l.startsWith("ftsmc.sigma2: ")), h.banner.join("\n"));
+      assert.ok(h.fragment.includes("t_end=1.5"), `the rest of the file applies: ${h.fragment}`);
+      assert.deepEqual(h.controllers.smc.e, cliRun(h.fragment).results.smc.mean_abs_error, "SMC E_j = the CLI's for the imported scenario");
+      await drop(JSON.stringify({ schema: 1, presets: [{ name: "dropped", scenario: { preset: "paper", smc: { c: 5 } } }] }), "presets.json");
+      await waitHook(b, (h) => h.saved_presets.includes("dropped"), "the dropped presets file");
+      assert.deepEqual(await b.problems(), [], "console errors");
     });
 
     test("without WebGL the page shows a message, never a blank page", async (t) => {
