@@ -68,22 +68,23 @@ pub fn ui(ui: &mut Ui, session: &Session, widgets: &mut Widgets) -> Vec<Action> 
                         };
                         ui.label(RichText::new(drawable(&text)).color(fg));
                     }
-                    if total > BANNER_LINES {
-                        ui.horizontal(|ui| {
-                            let more = total - BANNER_LINES;
-                            ui.label(
-                                RichText::new(format!("… and {more} more"))
-                                    .color(fg)
-                                    .strong(),
-                            );
-                            let b = ui.small_button("Download the full list");
-                            widgets.add(ui, "banner_download_list", b.rect);
-                            if b.clicked() {
-                                actions.push(Action::Export(ExportFormat::Rejections));
-                            }
-                        });
+                });
+            // Below the scrolled lines, so that it is always in view.
+            if total > BANNER_LINES {
+                ui.horizontal(|ui| {
+                    let more = total - BANNER_LINES;
+                    ui.label(
+                        RichText::new(format!("… and {more} more"))
+                            .color(fg)
+                            .strong(),
+                    );
+                    let b = ui.small_button("Download the full list");
+                    widgets.add(ui, "banner_download_list", b.rect);
+                    if b.clicked() {
+                        actions.push(Action::Export(ExportFormat::Rejections));
                     }
                 });
+            }
             close
         });
     widgets.add(ui, "banner", r.response.rect);
