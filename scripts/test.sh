@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every test of the project: formatting, clippy (warnings denied), native tests (core, CLI, app),
+# Every test of the project: the module graph (scripts/module-graph.mjs), formatting, clippy (warnings denied), native tests (core, CLI, app),
 # the core's tests in headless Chromium (wasm-bindgen-test), then the web app's release build
 # and its browser end-to-end tests in WebGPU and WebGL2 modes.
 # Runs scripts/setup.sh first (idempotent). Build outputs go to $CARGO_TARGET_DIR, by default a
@@ -11,6 +11,10 @@ export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/smclab/target}"
 export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
 
 step() { printf '\n\033[1;34m[test]\033[0m %s\n' "$*" >&2; }
+
+step "module graph: no module cycle in any crate, no app file over 450 lines"
+node scripts/module-graph.mjs --self-test
+node scripts/module-graph.mjs
 
 step "rustfmt"
 cargo fmt --all --check
