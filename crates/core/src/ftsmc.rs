@@ -1,5 +1,6 @@
 //! The paper's proposed fast terminal sliding manifold with a super-twisting reaching law
-//! (eqs. 8, 17, 20–23). Table 1: γ1 = γ2 = 1, μ1 = 1.2, μ2 = 1.4, α = 0.6, Σ1 = 40, Σ2 = 50.
+//! (eqs. 8, 17, 20–23). Table 1: γ1 = γ2 = 1, μ1 = 1.2, μ2 = 1.4, α = 0.6, Σ1 = 40, Σ2 = 50 (the
+//! values are in `assets/presets/paper.json`).
 //!
 //! ## The singular term
 //! N (eq. 17) contains α B |e|^{α−1} ė, unbounded as e → 0 for α < 1. This implementation
@@ -21,7 +22,7 @@
 //! The exponentials are evaluated in overflow-free form
 //! (see [`crate::math`]) so that a large |e| gives B → 0 rather than ∞/∞.
 
-use crate::controller::{Command, Controller, ControllerId};
+use crate::controller::{Command, Controller};
 use crate::math::{exp, ln, logistic_pair, pow, sgn};
 use crate::params::{check, ParamError};
 use crate::NJ;
@@ -35,41 +36,29 @@ pub const E_FLOOR: f64 = 1e-12;
 #[serde(deny_unknown_fields)]
 pub struct FtsmcGains {
     /// γ1 > 0: linear-part gain far from the origin.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub gamma1: [f64; NJ],
     /// γ2 > 0: terminal-part gain near the origin.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub gamma2: [f64; NJ],
     /// μ1 > 0: steepness of the switch to the linear part.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub mu1: [f64; NJ],
     /// μ2 > 0: steepness of the switch to the terminal part.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub mu2: [f64; NJ],
     /// 0 < α < 1: terminal exponent.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub alpha: [f64; NJ],
     /// Σ1 ≥ 0: super-twisting proportional gain.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub sigma1: [f64; NJ],
     /// Σ2 ≥ 0: super-twisting integral gain.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub sigma2: [f64; NJ],
 }
 
 impl FtsmcGains {
-    pub fn paper() -> Self {
-        FtsmcGains {
-            gamma1: [1.0; NJ],
-            gamma2: [1.0; NJ],
-            mu1: [1.2; NJ],
-            mu2: [1.4; NJ],
-            alpha: [0.6; NJ],
-            sigma1: [40.0; NJ],
-            sigma2: [50.0; NJ],
-        }
-    }
-
     pub fn validate(&self, errs: &mut Vec<ParamError>) {
         check(
             errs,
@@ -179,10 +168,6 @@ impl Ftsmc {
 }
 
 impl Controller for Ftsmc {
-    fn id(&self) -> ControllerId {
-        ControllerId::Ftsmc
-    }
-
     #[inline]
     fn command(&self, e: &[f64; NJ], de: &[f64; NJ], ddqd: &[f64; NJ], z: &[f64; NJ]) -> Command {
         let g = &self.gains;

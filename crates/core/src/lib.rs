@@ -11,7 +11,10 @@
 pub mod controller;
 pub mod ftsmc;
 pub mod integrator;
+pub mod joint;
+pub mod json;
 pub mod kinematics;
+mod load;
 pub mod math;
 pub mod metrics;
 pub mod model;
@@ -19,7 +22,9 @@ pub mod nftsmc;
 pub mod paper;
 pub mod params;
 pub mod plant;
+pub mod preset_files;
 pub mod presets;
+pub mod registry;
 pub mod run;
 pub mod scenario;
 pub mod share;
@@ -27,12 +32,14 @@ pub mod sim;
 pub mod smc;
 pub mod trajectory;
 
-pub use controller::{AnyController, Command, Controller, ControllerId};
+pub use controller::{Command, Controller};
 pub use integrator::Integrator;
+pub use joint::J3;
 pub use metrics::{JointStats, Summary};
 pub use model::{Dynamics, Puma560};
+pub use registry::{AnyController, ControllerId, ControllerInfo};
 pub use run::{Run, RunStatus};
-pub use scenario::{Scenario, J3};
+pub use scenario::Scenario;
 pub use sim::{simulate, Simulator};
 
 /// Number of actuated joints of the model (PUMA560 joints 1–3; the wrist is locked at 0).

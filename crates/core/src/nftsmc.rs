@@ -1,7 +1,7 @@
 //! Nonsingular fast terminal sliding mode control, the paper's comparison law from ref. [40].
-//! Table 1: l = 5, q = 3, ϖ = 2, ξ = 0.01, Σ = 20.
+//! Table 1: l = 5, q = 3, ϖ = 2, ξ = 0.01, Σ = 20 (the values are in `assets/presets/paper.json`).
 
-use crate::controller::{Command, Controller, ControllerId};
+use crate::controller::{Command, Controller};
 use crate::math::{cbrt, pow, powi, sgn};
 use crate::params::{check, ParamError};
 use crate::NJ;
@@ -12,19 +12,19 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct NftsmcGains {
     /// l: odd positive integer with 1 < l/q < 2.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub l: [f64; NJ],
     /// q: odd positive integer.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub q: [f64; NJ],
     /// ϖ: weight of the ė term, > 0.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub varpi: [f64; NJ],
     /// Switching gain Σ, ≥ 0.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub sigma: [f64; NJ],
     /// Switching margin ξ, ≥ 0.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub xi: [f64; NJ],
 }
 
@@ -33,16 +33,6 @@ fn is_odd_positive_integer(x: f64) -> bool {
 }
 
 impl NftsmcGains {
-    pub fn paper() -> Self {
-        NftsmcGains {
-            l: [5.0; NJ],
-            q: [3.0; NJ],
-            varpi: [2.0; NJ],
-            sigma: [20.0; NJ],
-            xi: [0.01; NJ],
-        }
-    }
-
     pub fn validate(&self, errs: &mut Vec<ParamError>) {
         check(
             errs,
@@ -117,10 +107,6 @@ impl Nftsmc {
 }
 
 impl Controller for Nftsmc {
-    fn id(&self) -> ControllerId {
-        ControllerId::Nftsmc
-    }
-
     #[inline]
     fn command(&self, e: &[f64; NJ], de: &[f64; NJ], ddqd: &[f64; NJ], _z: &[f64; NJ]) -> Command {
         let g = &self.gains;

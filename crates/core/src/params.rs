@@ -29,6 +29,15 @@ impl fmt::Display for ParamError {
 
 impl std::error::Error for ParamError {}
 
+/// At most 40 characters of user text for a message (`…` when cut).
+pub fn clip(s: &str) -> String {
+    let mut out: String = s.chars().take(40).collect();
+    if s.chars().nth(40).is_some() {
+        out.push('…');
+    }
+    out
+}
+
 /// Formats a list of errors one per line.
 pub fn join_errors(errs: &[ParamError]) -> String {
     errs.iter()

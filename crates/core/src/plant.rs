@@ -15,10 +15,10 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct Friction {
     /// a (N·m·s/rad)
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub viscous: [f64; NJ],
     /// b (N·m)
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub coulomb: [f64; NJ],
 }
 
@@ -27,7 +27,7 @@ pub struct Friction {
 #[serde(deny_unknown_fields)]
 pub struct Disturbance {
     /// d (N·m)
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub amplitude: [f64; NJ],
 }
 
@@ -42,12 +42,6 @@ pub struct PlantError {
 }
 
 impl Friction {
-    pub fn paper() -> Self {
-        Friction {
-            viscous: [2.3, 4.5, 1.7],
-            coulomb: [2.14, 2.35, 1.24],
-        }
-    }
     pub fn none() -> Self {
         Friction {
             viscous: [0.0; NJ],
@@ -57,11 +51,6 @@ impl Friction {
 }
 
 impl Disturbance {
-    pub fn paper() -> Self {
-        Disturbance {
-            amplitude: [7.6, 6.6, 4.23],
-        }
-    }
     pub fn none() -> Self {
         Disturbance {
             amplitude: [0.0; NJ],

@@ -1,6 +1,6 @@
 //! A run: the logged traces of one controller on one scenario, and how it ended.
 
-use crate::controller::ControllerId;
+use crate::registry::ControllerId;
 use crate::NJ;
 use serde::{Deserialize, Serialize};
 
@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "state", rename_all = "lowercase")]
 pub enum RunStatus {
-    /// Being computed (see [`crate::Simulator::advance`]).
+    /// Being computed (`Simulator::advance` resumes it).
     Running,
     /// Reached t_end.
     Finished,

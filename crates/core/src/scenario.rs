@@ -1,19 +1,20 @@
 //! The scenario: every key of PARAMETERS.md as plain data (serde JSON), its validation, and
-//! setting a value by key.
+//! setting a value by key. Pure data: the built-in presets are one layer up (`presets`), and
+//! reading a JSON text on top of a preset is in `load`.
 
-use crate::controller::ControllerId;
-use crate::ftsmc::FtsmcGains;
+use crate::ftsmc::{Ftsmc, FtsmcGains};
 use crate::integrator::Integrator;
-use crate::nftsmc::NftsmcGains;
-use crate::params::{check, fmt_joint, fmt_num, parse_joint, parse_number, ParamError};
+use crate::nftsmc::{Nftsmc, NftsmcGains};
+use crate::params::{check, clip, fmt_joint, fmt_num, parse_joint, parse_number, ParamError};
 use crate::plant::{Disturbance, Friction, PlantError};
-use crate::smc::SmcGains;
+use crate::registry::{AnyController, ControllerId};
+use crate::smc::{Smc, SmcGains};
 use crate::trajectory::Trajectory;
-use crate::NJ;
 use serde::{Deserialize, Serialize};
 
-/// A per-joint value.
-pub type J3 = [f64; NJ];
+/// The per-joint serde helper, under its old path.
+pub use crate::joint as j3;
+pub use crate::joint::J3;
 
 /// Longest horizon accepted, in steps (memory: a run logs ~220 bytes per step).
 pub const MAX_STEPS: usize = 600_000;
@@ -31,9 +32,9 @@ pub struct Scenario {
     pub t_end: f64,
     pub dt: f64,
     pub integrator: Integrator,
-    #[serde(with = "j3")]
+    #[serde(with = "crate::joint")]
     pub q0: J3,
-    #[serde(with = "j3")]
+    #[serde(with = "crate::joint")]
     pub dq0: J3,
     pub traj: Trajectory,
     pub friction: Friction,
@@ -54,11 +55,6 @@ pub enum FieldMut<'a> {
 }
 
 impl Scenario {
-    /// The paper's scenario (Table 1, θ(0) = 0), from `assets/presets/paper.json`.
-    pub fn paper() -> Scenario {
-        crate::presets::paper()
-    }
-
     /// Number of integration steps: round(T/h).
     pub fn steps(&self) -> usize {
         let n = (self.t_end / self.dt).round();
@@ -66,6 +62,15 @@ impl Scenario {
             n as usize
         } else {
             0
+        }
+    }
+
+    /// The law of a controller with this scenario's gains (validate the scenario first).
+    pub fn controller(&self, id: ControllerId) -> AnyController {
+        match id {
+            ControllerId::Smc => AnyController::Smc(Smc { gains: self.smc }),
+            ControllerId::Nftsmc => AnyController::Nftsmc(Nftsmc::new(self.nftsmc)),
+            ControllerId::Ftsmc => AnyController::Ftsmc(Ftsmc::new(self.ftsmc)),
         }
     }
 
@@ -123,7 +128,7 @@ impl Scenario {
 
     /// Sets one key from text. Only the syntax is checked here (and the field is left unchanged
     /// on error); call [`Scenario::validate`] for ranges and combinations. Setting `preset`
-    /// only renames the base; use [`crate::presets::get`] to load one.
+    /// only renames the base (to a built-in preset's name); `presets::get` loads one.
     pub fn set(&mut self, key: &str, value: &str) -> Result<(), ParamError> {
         let err = |m: String| ParamError::new(key, m);
         let Some(field) = self.field_mut(key) else {
@@ -142,11 +147,11 @@ impl Scenario {
             }
             FieldMut::Controllers(c) => *c = parse_controllers(value).map_err(err)?,
             FieldMut::Text(s) => {
-                if crate::presets::get(value.trim()).is_none() {
+                if !crate::preset_files::exists(value.trim()) {
                     return Err(err(format!(
                         "unknown preset '{}' (one of: {})",
                         clip(value),
-                        crate::presets::names().join(", ")
+                        crate::preset_files::names_text()
                     )));
                 }
                 *s = value.trim().to_string()
@@ -162,7 +167,7 @@ impl Scenario {
         if self.controllers.is_empty() {
             e.push(ParamError::new(
                 "controllers",
-                "choose at least one of smc, nftsmc, ftsmc",
+                format!("choose at least one of {}", ControllerId::list_text("or")),
             ));
         }
         check(
@@ -279,12 +284,11 @@ impl Scenario {
         // above is written so that NaN fails it.)
         let mut copy = self.clone();
         for spec in crate::params::PARAMS.iter().filter(|p| {
-            matches!(
-                p.group,
-                crate::params::Group::Smc
-                    | crate::params::Group::Nftsmc
-                    | crate::params::Group::Ftsmc
-            )
+            ControllerId::ALL.iter().any(|c| {
+                p.key
+                    .strip_prefix(c.as_str())
+                    .is_some_and(|rest| rest.starts_with('.'))
+            })
         }) {
             if let Some(FieldMut::Joint(v)) = copy.field_mut(spec.key) {
                 if e.iter().all(|x| x.key != spec.key) {
@@ -299,59 +303,14 @@ impl Scenario {
         }
     }
 
-    /// Applies key/value pairs from a JSON object (nested objects for dotted keys; numbers,
-    /// per-joint arrays, strings), on top of `self`. Unknown keys and bad values are collected
-    /// and skipped; the rest applies.
-    pub fn apply_json_value(&mut self, value: &serde_json::Value, errs: &mut Vec<ParamError>) {
-        let mut pairs = Vec::new();
-        flatten("", value, &mut pairs, errs);
-        // `preset` first: it picks the base the other keys override.
-        if let Some(pos) = pairs.iter().position(|(k, _)| k == "preset") {
-            let (_, name) = pairs.remove(pos);
-            match crate::presets::get(name.trim()) {
-                Some(p) => *self = p.scenario(),
-                None => errs.push(ParamError::new(
-                    "preset",
-                    format!(
-                        "unknown preset '{}' (one of: {})",
-                        clip(&name),
-                        crate::presets::names().join(", ")
-                    ),
-                )),
-            }
-        }
+    /// Applies key/value pairs in order (the keys of PARAMETERS.md, values as text). Unknown
+    /// keys and bad values are collected and skipped; the rest applies. A `preset` pair only
+    /// renames the base here: `load` (one layer up) resolves it to the preset's values first.
+    pub fn apply_pairs(&mut self, pairs: &[(String, String)], errs: &mut Vec<ParamError>) {
         for (k, v) in pairs {
-            if let Err(e) = self.set(&k, &v) {
+            if let Err(e) = self.set(k, v) {
                 errs.push(e);
             }
-        }
-    }
-
-    /// Reads a scenario file: a JSON object whose keys follow PARAMETERS.md, applied on top of
-    /// its `preset` (default `paper`). Returns the scenario and everything that was rejected
-    /// (the rest still applies; an invalid combination leaves the offending keys at the base).
-    pub fn from_json_lenient(text: &str) -> (Scenario, Vec<ParamError>) {
-        let mut errs = Vec::new();
-        let mut scn = Scenario::paper();
-        match serde_json::from_str::<serde_json::Value>(text) {
-            Ok(v @ serde_json::Value::Object(_)) => scn.apply_json_value(&v, &mut errs),
-            Ok(_) => errs.push(ParamError::new(
-                "json",
-                "expected a JSON object of keys and values",
-            )),
-            Err(e) => errs.push(ParamError::new("json", format!("malformed JSON: {e}"))),
-        }
-        let scn = scn.repaired(&mut errs);
-        (scn, errs)
-    }
-
-    /// Like [`Scenario::from_json_lenient`] but all-or-nothing.
-    pub fn from_json(text: &str) -> Result<Scenario, Vec<ParamError>> {
-        let (scn, errs) = Self::from_json_lenient(text);
-        if errs.is_empty() {
-            Ok(scn)
-        } else {
-            Err(errs)
         }
     }
 
@@ -360,36 +319,42 @@ impl Scenario {
         serde_json::to_string_pretty(self).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
     }
 
-    /// Returns a valid scenario: every key that fails validation is reset to its value in the
-    /// scenario's preset (or the paper's), and the failures are appended to `errs`.
-    pub fn repaired(mut self, errs: &mut Vec<ParamError>) -> Scenario {
-        let base = crate::presets::get(&self.preset)
-            .map(|p| p.scenario())
-            .unwrap_or_else(Scenario::paper);
+    /// Returns a valid scenario: every key that fails validation is reset to its value in
+    /// `base` (the scenario's preset), and the failures are appended to `errs`, each naming the
+    /// keys that were reset.
+    pub fn repaired_against(mut self, base: &Scenario, errs: &mut Vec<ParamError>) -> Scenario {
         for _ in 0..4 {
             let Err(bad) = self.validate() else {
                 return self;
             };
-            for e in &bad {
-                if let Some(v) = base.get(&e.key) {
-                    let _ = self.set(&e.key, &v);
-                }
+            for mut e in bad {
+                let mut keys = vec![e.key.clone()];
                 // Combinations: reset the partner keys too.
-                if e.key == "nftsmc.l" {
-                    let _ = self.set("nftsmc.q", &base.get("nftsmc.q").unwrap_or_default());
+                match e.key.as_str() {
+                    "nftsmc.l" => keys.push("nftsmc.q".into()),
+                    "ftsmc.gamma2" => keys.extend(["ftsmc.gamma1".into(), "ftsmc.alpha".into()]),
+                    "t_end" => keys.push("dt".into()),
+                    _ => {}
                 }
-                if e.key == "ftsmc.gamma2" {
-                    for k in ["ftsmc.gamma1", "ftsmc.alpha"] {
-                        let _ = self.set(k, &base.get(k).unwrap_or_default());
+                let mut reset = Vec::new();
+                for k in &keys {
+                    let (Some(was), Some(v)) = (self.get(k), base.get(k)) else {
+                        continue;
+                    };
+                    if was != v && self.set(k, &v).is_ok() {
+                        reset.push(k.as_str());
                     }
                 }
-                if e.key == "t_end" {
-                    let _ = self.set("dt", &base.get("dt").unwrap_or_default());
+                if !reset.is_empty() && reset != [e.key.as_str()] {
+                    e.message.push_str(&format!(
+                        "; reset to the preset's values: {}",
+                        reset.join(", ")
+                    ));
                 }
+                errs.push(e);
             }
-            errs.extend(bad);
         }
-        base
+        base.clone()
     }
 
     /// The keys whose values differ from `base`, with their values (share links).
@@ -403,14 +368,6 @@ impl Scenario {
             })
             .collect()
     }
-}
-
-fn clip(s: &str) -> String {
-    let mut out: String = s.chars().take(40).collect();
-    if s.chars().count() > 40 {
-        out.push('…');
-    }
-    out
 }
 
 fn unknown_key(key: &str) -> ParamError {
@@ -429,13 +386,26 @@ fn unknown_key(key: &str) -> ParamError {
 pub fn parse_controllers(text: &str) -> Result<Vec<ControllerId>, String> {
     let mut out = Vec::new();
     for part in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
-        let id = ControllerId::parse(part)
-            .ok_or_else(|| format!("unknown controller '{}' (smc, nftsmc or ftsmc)", clip(part)))?;
+        let id = ControllerId::parse(part).ok_or_else(|| {
+            format!(
+                "unknown controller '{}' ({})",
+                clip(part),
+                ControllerId::list_text("or")
+            )
+        })?;
         if !out.contains(&id) {
             out.push(id);
         }
     }
     Ok(out)
+}
+
+/// The (key, value text) pairs of a JSON object, dotted keys for nested objects, in document
+/// order; values that are neither numbers, strings nor arrays of them are reported and skipped.
+pub fn flatten_json(v: &serde_json::Value, errs: &mut Vec<ParamError>) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    flatten("", v, &mut out, errs);
+    out
 }
 
 fn flatten(
@@ -483,38 +453,8 @@ fn flatten(
     }
 }
 
-/// serde for per-joint values: one number (all joints) or an array of three.
-pub mod j3 {
-    use super::J3;
-    use serde::{de::Error, Deserialize, Deserializer, Serialize, Serializer};
-
-    #[derive(Deserialize)]
-    #[serde(untagged)]
-    enum OneOrThree {
-        One(f64),
-        Three([f64; 3]),
-    }
-
-    pub fn serialize<S: Serializer>(v: &J3, s: S) -> Result<S::Ok, S::Error> {
-        if v[0].to_bits() == v[1].to_bits() && v[1].to_bits() == v[2].to_bits() {
-            v[0].serialize(s)
-        } else {
-            v.serialize(s)
-        }
-    }
-
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<J3, D::Error> {
-        match OneOrThree::deserialize(d)
-            .map_err(|_| D::Error::custom("expected a number or an array of three numbers"))?
-        {
-            OneOrThree::One(x) => Ok([x; 3]),
-            OneOrThree::Three(v) => Ok(v),
-        }
-    }
-}
-
 mod controller_list {
-    use crate::controller::ControllerId;
+    use crate::registry::ControllerId;
     use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
     pub fn serialize<S: Serializer>(v: &[ControllerId], s: S) -> Result<S::Ok, S::Error> {

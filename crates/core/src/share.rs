@@ -8,7 +8,7 @@
 //! since the core's arithmetic is bit-identical on every platform, a link gives the same run
 //! in the browser as on the command line.
 
-use crate::params::ParamError;
+use crate::params::{clip, ParamError};
 use crate::presets;
 use crate::scenario::Scenario;
 
@@ -28,13 +28,9 @@ pub struct Decoded {
 
 /// The fragment for a scenario, without the leading `#`.
 pub fn encode(scn: &Scenario) -> String {
-    let base = presets::get(&scn.preset)
-        .map(|p| p.scenario())
-        .unwrap_or_else(Scenario::paper);
-    let preset = if presets::get(&scn.preset).is_some() {
-        scn.preset.as_str()
-    } else {
-        "paper"
+    let (preset, base) = match presets::base(&scn.preset) {
+        Some(base) => (scn.preset.as_str(), base),
+        None => ("paper", presets::paper()),
     };
     let mut out = format!("v={FORMAT_VERSION}&preset={}", percent_encode(preset));
     for (k, v) in scn.diff(&base) {
@@ -141,8 +137,8 @@ pub fn decode(input: &str) -> Decoded {
         }
     }
     if let Some((_, name)) = entries.iter().find(|(k, _)| k == "preset") {
-        match presets::get(name.trim()) {
-            Some(p) => scenario = p.scenario(),
+        match presets::base(name) {
+            Some(s) => scenario = s,
             None => rejected.push(ParamError::new(
                 "preset",
                 format!(
@@ -160,14 +156,6 @@ pub fn decode(input: &str) -> Decoded {
     }
     let scenario = scenario.repaired(&mut rejected);
     Decoded { scenario, rejected }
-}
-
-fn clip(s: &str) -> String {
-    let mut out: String = s.chars().take(40).collect();
-    if s.chars().count() > 40 {
-        out.push('…');
-    }
-    out
 }
 
 /// Percent-encodes everything outside the characters a fragment value needs.

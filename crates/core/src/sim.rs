@@ -1,16 +1,14 @@
 //! The simulation loop: one controller on the true plant, integrated at a fixed step, logged at
 //! every major step. Resumable ([`Simulator::advance`]) so a UI can spread a long run over frames.
 
-use crate::controller::{AnyController, Controller, ControllerId};
-use crate::ftsmc::Ftsmc;
+use crate::controller::Controller;
 use crate::integrator::Integrator;
 use crate::model::{solve_sym3, ModelCoeffs, Puma560, Trig};
-use crate::nftsmc::Nftsmc;
 use crate::params::ParamError;
 use crate::plant::{friction_and_disturbance, Disturbance, Friction};
+use crate::registry::{AnyController, ControllerId};
 use crate::run::{Run, RunStatus};
 use crate::scenario::Scenario;
-use crate::smc::Smc;
 use crate::trajectory::{Desired, Phase, StageRotations, Trajectory};
 use crate::NJ;
 use nalgebra::Vector3;
@@ -48,13 +46,8 @@ pub struct ClosedLoop {
 
 impl ClosedLoop {
     pub fn new(scn: &Scenario, id: ControllerId) -> ClosedLoop {
-        let controller = match id {
-            ControllerId::Smc => AnyController::Smc(Smc { gains: scn.smc }),
-            ControllerId::Nftsmc => AnyController::Nftsmc(Nftsmc::new(scn.nftsmc)),
-            ControllerId::Ftsmc => AnyController::Ftsmc(Ftsmc::new(scn.ftsmc)),
-        };
         ClosedLoop {
-            controller,
+            controller: scn.controller(id),
             model: Puma560::nominal().coeffs(),
             inertia_scale: scn.plant.inertia_scale,
             gravity_scale: scn.plant.gravity_scale,

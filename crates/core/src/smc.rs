@@ -1,7 +1,7 @@
 //! Conventional sliding mode control, the paper's comparison law from ref. [14].
-//! Table 1: c = 2, ξ = 0.01, Σ = 20.
+//! Table 1: c = 2, ξ = 0.01, Σ = 20 (the values are in `assets/presets/paper.json`).
 
-use crate::controller::{Command, Controller, ControllerId};
+use crate::controller::{Command, Controller};
 use crate::math::sgn;
 use crate::params::{check, ParamError};
 use crate::NJ;
@@ -12,25 +12,17 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct SmcGains {
     /// Surface slope c (1/s), > 0.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub c: [f64; NJ],
     /// Switching gain Σ (rad/s²), ≥ 0.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub sigma: [f64; NJ],
     /// Switching margin ξ (rad/s²), ≥ 0.
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub xi: [f64; NJ],
 }
 
 impl SmcGains {
-    pub fn paper() -> Self {
-        SmcGains {
-            c: [2.0; NJ],
-            sigma: [20.0; NJ],
-            xi: [0.01; NJ],
-        }
-    }
-
     pub fn validate(&self, errs: &mut Vec<ParamError>) {
         check(
             errs,
@@ -50,10 +42,6 @@ pub struct Smc {
 }
 
 impl Controller for Smc {
-    fn id(&self) -> ControllerId {
-        ControllerId::Smc
-    }
-
     #[inline]
     fn command(&self, e: &[f64; NJ], de: &[f64; NJ], ddqd: &[f64; NJ], _z: &[f64; NJ]) -> Command {
         let g = &self.gains;

@@ -9,16 +9,16 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct Trajectory {
     /// c (rad)
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub offset: [f64; NJ],
     /// A (rad)
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub amplitude: [f64; NJ],
     /// ω (rad/s)
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub omega: [f64; NJ],
     /// φ (rad)
-    #[serde(with = "crate::scenario::j3")]
+    #[serde(with = "crate::joint")]
     pub phase: [f64; NJ],
 }
 
@@ -31,18 +31,6 @@ pub struct Desired {
 }
 
 impl Trajectory {
-    /// The paper's trajectory: c = (−0.4, −1, −0.4), A = (1, 0.6, 1), ω = (π/6, π/6, 0.2π),
-    /// φ = π/2.
-    pub fn paper() -> Self {
-        use std::f64::consts::{FRAC_PI_2, PI};
-        Trajectory {
-            offset: [-0.4, -1.0, -0.4],
-            amplitude: [1.0, 0.6, 1.0],
-            omega: [PI / 6.0, PI / 6.0, 0.2 * PI],
-            phase: [FRAC_PI_2; NJ],
-        }
-    }
-
     /// θd, θ̇d, θ̈d at t.
     #[inline]
     pub fn at(&self, t: f64) -> Desired {
@@ -123,51 +111,5 @@ impl StageRotations {
             p.cos[i] = base.cos[i] * r.cos[i] - base.sin[i] * r.sin[i];
         }
         p
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    #[cfg(target_arch = "wasm32")]
-    use wasm_bindgen_test::wasm_bindgen_test as test;
-
-    #[test]
-    fn paper_trajectory_starts_where_the_paper_says() {
-        let d = Trajectory::paper().at(0.0);
-        let want = [0.6, -0.4, 0.6];
-        for i in 0..NJ {
-            assert!((d.q[i] - want[i]).abs() < 1e-15);
-            assert!(d.dq[i].abs() < 1e-15);
-        }
-    }
-
-    #[test]
-    fn stage_rotations_agree_with_direct_evaluation() {
-        let tr = Trajectory::paper();
-        let h = 1e-3;
-        let rot = StageRotations::new(&tr, h);
-        for k in [0usize, 1, 777, 29_999] {
-            let t0 = k as f64 * h;
-            let base = tr.phase_at(t0);
-            for c in [0.0, 0.5, 0.75, 1.0, 0.3] {
-                let a = tr.from_phase(&rot.advance(&tr, &base, t0, h, c));
-                let b = tr.at(t0 + c * h);
-                for i in 0..NJ {
-                    assert!((a.q[i] - b.q[i]).abs() < 1e-14 && (a.dq[i] - b.dq[i]).abs() < 1e-14);
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn derivatives_match_finite_differences() {
-        let tr = Trajectory::paper();
-        let (t, h) = (3.7, 1e-5);
-        let (a, b, c) = (tr.at(t - h), tr.at(t), tr.at(t + h));
-        for i in 0..NJ {
-            assert!(((c.q[i] - a.q[i]) / (2.0 * h) - b.dq[i]).abs() < 1e-8);
-            assert!(((c.dq[i] - a.dq[i]) / (2.0 * h) - b.ddq[i]).abs() < 1e-8);
-        }
     }
 }

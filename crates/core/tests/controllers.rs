@@ -6,7 +6,7 @@ use common::*;
 use smclab_core::controller::Controller;
 use smclab_core::ftsmc::{Ftsmc, FtsmcGains};
 use smclab_core::metrics::error_stats;
-use smclab_core::nftsmc::{Nftsmc, NftsmcGains};
+use smclab_core::nftsmc::Nftsmc;
 use smclab_core::plant::{Disturbance, Friction};
 use smclab_core::{simulate, ControllerId, RunStatus, Scenario};
 #[cfg(target_arch = "wasm32")]
@@ -48,7 +48,7 @@ fn every_law_drives_the_error_toward_zero_on_the_nominal_plant() {
 
 #[test]
 fn nftsmc_stays_real_for_negative_e_dot() {
-    let c = Nftsmc::new(NftsmcGains::paper());
+    let c = Nftsmc::new(Scenario::paper().nftsmc);
     for de in [-1.0, -1e-3, -1e-12, -5.0] {
         let cmd = c.command(&[0.1, -0.2, 0.0], &[de; 3], &[0.0; 3], &[0.0; 3]);
         for j in 0..3 {
@@ -67,7 +67,7 @@ fn nftsmc_stays_real_for_negative_e_dot() {
 fn ftsmc_torque_is_finite_at_zero_error_and_for_alpha_near_its_limits() {
     let mut rng = Lcg(5);
     for alpha in [1e-9, 1e-6, 0.01, 0.5, 0.6, 0.99, 1.0 - 1e-9] {
-        let mut g = FtsmcGains::paper();
+        let mut g = Scenario::paper().ftsmc;
         g.alpha = [alpha; 3];
         let c = Ftsmc::new(g);
         let mut cases = vec![
@@ -98,7 +98,7 @@ fn ftsmc_torque_is_finite_at_zero_error_and_for_alpha_near_its_limits() {
 
 #[test]
 fn ftsmc_surface_is_eq8_and_phi_is_derived() {
-    let g = FtsmcGains::paper();
+    let g = Scenario::paper().ftsmc;
     let c = Ftsmc::new(g);
     assert_eq!(c.phi(), [1.0; 3]); // (γ2/γ1)^{1/(1−α)} = 1
                                    // Direct evaluation of eq. 8 at a few points.
@@ -118,7 +118,7 @@ fn ftsmc_surface_is_eq8_and_phi_is_derived() {
 #[test]
 fn ftsmc_n_is_the_time_derivative_of_the_manifold_terms() {
     // ṡ = ë + N (eq. 17): N = d/dt (A e + B |e|^α sgn e) along e(t) = e0 + ė t.
-    let c = Ftsmc::new(FtsmcGains::paper());
+    let c = Ftsmc::new(Scenario::paper().ftsmc);
     for &(e0, de) in &[(0.4, -0.3), (-0.9, 0.25), (1.6, 0.1)] {
         let part = |e: f64| c.surface(&[e; 3], &[0.0; 3])[0];
         let h = 1e-6;
@@ -137,7 +137,7 @@ fn eq23_and_eq15_helpers() {
     let b = FtsmcGains::eq23_sigma2_bound(40.0, 1.0).unwrap();
     assert!((b - 40.0 * 204.0 / 76.0).abs() < 1e-12);
     assert!(FtsmcGains::eq23_sigma2_bound(2.0, 1.0).is_none());
-    let g = FtsmcGains::paper();
+    let g = Scenario::paper().ftsmc;
     assert!(!g.satisfies_eq23(0, 1.0));
     assert!(g.satisfies_eq23(0, 0.1));
     // T_s < ln(|e0|/ϕ)/γ1 + ϕ^{1−α}/(γ2(1−α)) = ln 2 + 2.5 for e0 = 2
