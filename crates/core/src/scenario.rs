@@ -372,11 +372,10 @@ impl Scenario {
 
 fn unknown_key(key: &str) -> ParamError {
     let mut msg = "unknown key".to_string();
-    if let Some(close) = crate::params::PARAMS
-        .iter()
-        .map(|p| p.key)
-        .find(|k| k.eq_ignore_ascii_case(key) || k.ends_with(&format!(".{key}")))
-    {
+    if let Some(close) = crate::params::PARAMS.iter().map(|p| p.key).find(|k| {
+        // `alpha` → `ftsmc.alpha` (no allocation: this runs once per unknown key)
+        k.eq_ignore_ascii_case(key) || k.strip_suffix(key).is_some_and(|head| head.ends_with('.'))
+    }) {
         msg.push_str(&format!(" (did you mean '{close}'?)"));
     }
     ParamError::new(clip(key), msg)

@@ -52,3 +52,40 @@ fn json_values_read_as_before() {
     let theirs: serde_json::Value = serde_json::from_str(text).unwrap();
     assert_eq!(mine, theirs);
 }
+
+/// A scenario file of `n` unknown keys `k0`, `k1`, … (≈ 11 bytes a key), as issue 12 imported.
+fn many_unknown_keys(n: usize) -> String {
+    let mut text = String::from("{");
+    for i in 0..n {
+        if i > 0 {
+            text.push(',');
+        }
+        text.push_str(&format!("\"k{i}\":1"));
+    }
+    text.push('}');
+    text
+}
+
+#[test]
+fn every_one_of_150_000_unknown_keys_is_rejected_by_name() {
+    // The time is measured by `cargo bench -p smclab-core --bench scenario_json` (docs/
+    // benchmarks.md); here: every rejection is reported, each naming its key, and the rest of
+    // the file still applies.
+    let n = 150_000;
+    let text = many_unknown_keys(n).replacen('{', "{\"t_end\":7,", 1);
+    assert!(text.len() > 1_600_000, "{}", text.len());
+    let (s, errs) = Scenario::from_json_lenient(&text);
+    assert_eq!(s.t_end, 7.0);
+    assert_eq!(errs.len(), n);
+    let mut named = vec![false; n];
+    for e in &errs {
+        assert_eq!(e.message, "unknown key", "{e}");
+        let i: usize = e
+            .key
+            .strip_prefix('k')
+            .and_then(|d| d.parse().ok())
+            .unwrap();
+        named[i] = true;
+    }
+    assert!(named.iter().all(|&x| x), "every key is named once");
+}
