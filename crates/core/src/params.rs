@@ -13,10 +13,12 @@ pub struct ParamError {
 }
 
 impl ParamError {
+    /// An error for `key`. Control characters (of the user's input quoted in a key or message)
+    /// are escaped as `\u{1b}`, so a message never moves a terminal's cursor or breaks a line.
     pub fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
         ParamError {
-            key: key.into(),
-            message: message.into(),
+            key: escape_controls(key.into()),
+            message: escape_controls(message.into()),
         }
     }
 }
@@ -28,6 +30,22 @@ impl fmt::Display for ParamError {
 }
 
 impl std::error::Error for ParamError {}
+
+/// `text` with every control character written as its `\u{…}` escape.
+pub fn escape_controls(text: String) -> String {
+    if !text.chars().any(char::is_control) {
+        return text;
+    }
+    let mut out = String::with_capacity(text.len() + 8);
+    for c in text.chars() {
+        if c.is_control() {
+            out.extend(c.escape_unicode());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
 
 /// At most 40 characters of user text for a message (`…` when cut).
 pub fn clip(s: &str) -> String {

@@ -79,11 +79,25 @@ pub fn decode(input: &str) -> Decoded {
 
     // Split into entries, percent-decode, keep the last value of a repeated key.
     let mut entries: Vec<(String, String)> = Vec::new();
+    // How often each key was read (at most MAX_ENTRIES keys: the searches below stay small).
+    let mut counts: Vec<(String, usize)> = Vec::new();
     let (mut seen, mut skipped) = (0usize, 0usize);
+    // The keys of the entries past the cap: the first few by name, with how often each was cut.
+    let mut cut_keys: Vec<(String, usize)> = Vec::new();
+    let mut cut_others = 0usize;
     for part in text.split('&').filter(|p| !p.trim().is_empty()) {
         seen += 1;
         if seen > MAX_ENTRIES {
             skipped += 1;
+            let k = part.split_once('=').map_or(part, |(k, _)| k);
+            let k = percent_decode(k).map_or_else(|_| clip(k), |k| clip(k.trim()));
+            if let Some((_, n)) = cut_keys.iter_mut().find(|(name, _)| *name == k) {
+                *n += 1;
+            } else if cut_keys.len() < 5 {
+                cut_keys.push((k, 1));
+            } else {
+                cut_others += 1;
+            }
             continue;
         }
         let (k, v) = match part.split_once('=') {
@@ -110,19 +124,49 @@ pub fn decode(input: &str) -> Decoded {
                 continue;
             }
         };
+        match counts.iter_mut().find(|(k, _)| *k == key) {
+            Some((_, n)) => *n += 1,
+            None => counts.push((key.clone(), 1)),
+        }
         if let Some(pos) = entries.iter().position(|(k, _)| *k == key) {
-            rejected.push(ParamError::new(
-                clip(&key),
-                "given more than once: the last value applies",
-            ));
             entries.remove(pos);
         }
         entries.push((key, value));
     }
+    // One message per repeated key, naming the value that applies.
+    for (key, n) in counts.iter().filter(|(_, n)| *n > 1) {
+        let value = entries
+            .iter()
+            .find(|(k, _)| k == key)
+            .map_or("", |(_, v)| v.as_str());
+        rejected.push(ParamError::new(
+            clip(key),
+            format!(
+                "given {n} times: the last value read, '{}', applies",
+                clip(value)
+            ),
+        ));
+    }
     if skipped > 0 {
+        let mut names: Vec<String> = cut_keys
+            .iter()
+            .map(|(k, n)| {
+                if *n > 1 {
+                    format!("{k} ×{n}")
+                } else {
+                    k.clone()
+                }
+            })
+            .collect();
+        if cut_others > 0 {
+            names.push(format!("{cut_others} more"));
+        }
         rejected.push(ParamError::new(
             "fragment",
-            format!("{skipped} entries past the first {MAX_ENTRIES} were ignored"),
+            format!(
+                "{skipped} entries past the first {MAX_ENTRIES} were ignored: {}",
+                names.join(", ")
+            ),
         ));
     }
 
