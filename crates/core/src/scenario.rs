@@ -167,7 +167,10 @@ impl Scenario {
         if self.controllers.is_empty() {
             e.push(ParamError::new(
                 "controllers",
-                format!("choose at least one of {}", ControllerId::list_text("or")),
+                format!(
+                    "choose at least one of {}",
+                    ControllerId::ALL.map(|c| c.as_str()).join(", ")
+                ),
             ));
         }
         check(
