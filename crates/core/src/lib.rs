@@ -30,6 +30,7 @@ pub mod scenario;
 pub mod share;
 pub mod sim;
 pub mod smc;
+pub mod totals;
 pub mod trajectory;
 
 pub use controller::{Command, Controller};

@@ -4,6 +4,7 @@
 //! E_j = (1/N) Σ_k √(e_j(k)²) = mean |e_j| over the logged samples of the window.
 
 use crate::run::Run;
+pub use crate::totals::SETTLE_TOL;
 use crate::NJ;
 use serde::{Deserialize, Serialize};
 
@@ -93,9 +94,6 @@ pub fn peak_torque(run: &Run, t0: f64, t1: f64) -> [f64; NJ] {
     })
 }
 
-/// The tolerance of [`Summary::settling_time`] (rad).
-pub const SETTLE_TOL: f64 = 1e-3;
-
 /// The metrics the CLI prints and the UI tabulates, over the whole logged run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
@@ -114,6 +112,7 @@ pub struct Summary {
     /// Σ |Δτ_j| over [0, T] (N·m).
     pub torque_total_variation: [f64; NJ],
     pub peak_torque: [f64; NJ],
+    /// Integration steps the whole-run metrics cover (the logged samples when `stride` is 1).
     pub samples: usize,
     pub diverged: bool,
     pub diverged_at: Option<f64>,
@@ -130,29 +129,35 @@ pub fn steady_start(t_end: f64) -> f64 {
 }
 
 impl Summary {
-    /// All metrics of a run. `None` if the run logged no sample.
+    /// All metrics of a run. `None` if the run logged no sample. The whole-run metrics are
+    /// over every integration step ([`Run::totals`]); the steady window's over the logged
+    /// samples (every step unless the run is longer than `sim::MAX_SAMPLES` steps).
     pub fn of(run: &Run) -> Option<Summary> {
         let t_end = run.t_last();
-        let all = error_stats(run, 0.0, t_end)?;
+        let all = &run.totals;
+        if run.is_empty() || all.count == 0 {
+            return None;
+        }
         let t_ss = steady_start(t_end);
         let ss = error_stats(run, t_ss, t_end)?;
         let (diverged_at, diverged_reason) = match run.diverged() {
             Some((t, r)) => (Some(t), Some(r.to_string())),
             None => (None, None),
         };
+        let mean_square = all.mean_square();
         Some(Summary {
-            mean_abs_error: all.mean_abs,
-            mean_square_error: all.mean_square,
-            rms_error: all.rms,
-            max_abs_error: all.max_abs,
+            mean_abs_error: all.mean_abs(),
+            mean_square_error: mean_square,
+            rms_error: mean_square.map(f64::sqrt),
+            max_abs_error: all.max_abs_e,
             steady_window: [t_ss, t_end],
             steady_max_abs_error: ss.max_abs,
             steady_rms_error: ss.rms,
-            settling_time: settling_time(run, SETTLE_TOL),
+            settling_time: all.settled_since,
             settle_tol: SETTLE_TOL,
-            torque_total_variation: torque_total_variation(run, 0.0, t_end),
-            peak_torque: peak_torque(run, 0.0, t_end),
-            samples: all.samples,
+            torque_total_variation: all.torque_variation,
+            peak_torque: all.peak_torque,
+            samples: all.count,
             diverged: diverged_at.is_some(),
             diverged_at,
             diverged_reason,

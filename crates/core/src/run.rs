@@ -1,6 +1,7 @@
 //! A run: the logged traces of one controller on one scenario, and how it ended.
 
 use crate::registry::ControllerId;
+use crate::totals::Totals;
 use crate::NJ;
 use serde::{Deserialize, Serialize};
 
@@ -16,12 +17,17 @@ pub enum RunStatus {
     Diverged { t: f64, reason: String },
 }
 
-/// Logged samples at every major step t = 0, h, …, T (columnar, one entry per sample).
+/// Logged samples at every `stride`-th major step t = 0, k·h, 2k·h, … (columnar, one entry per
+/// sample). `stride` is 1 (every step) unless the horizon has more than `sim::MAX_SAMPLES`
+/// steps; [`Run::totals`] covers every step either way.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Run {
     pub controller: ControllerId,
+    /// Time between logged samples (s): the integration step h × `stride`.
     pub dt: f64,
-    /// Samples the run will have when finished (T/h + 1).
+    /// Integration steps per logged sample (1 up to `sim::MAX_SAMPLES` steps).
+    pub stride: usize,
+    /// Samples the run will have when finished (⌊T/(h·stride)⌋ + 1).
     pub planned_samples: usize,
     pub t: Vec<f64>,
     /// θd, θ̇d (rad, rad/s)
@@ -39,15 +45,18 @@ pub struct Run {
     pub s: Vec<[f64; NJ]>,
     /// Controller state z (FTSMC: the super-twisting integral v; 0 otherwise)
     pub z: Vec<[f64; NJ]>,
+    /// Whole-run metrics over every integration step, logged or not (exact for any stride).
+    pub totals: Totals,
     pub status: RunStatus,
 }
 
 impl Run {
-    pub(crate) fn with_capacity(controller: ControllerId, dt: f64, n: usize) -> Run {
+    pub(crate) fn with_capacity(controller: ControllerId, dt: f64, stride: usize, n: usize) -> Run {
         let v = || Vec::with_capacity(n);
         Run {
             controller,
             dt,
+            stride,
             planned_samples: n,
             t: Vec::with_capacity(n),
             qd: v(),
@@ -59,6 +68,7 @@ impl Run {
             tau: v(),
             s: v(),
             z: v(),
+            totals: Totals::default(),
             status: RunStatus::Running,
         }
     }

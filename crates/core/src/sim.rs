@@ -18,6 +18,11 @@ pub const RATE_LIMIT: f64 = 1e3;
 /// …or a joint angle exceeds this (rad), or the state or torque is not finite.
 pub const ANGLE_LIMIT: f64 = 1e4;
 
+/// Most samples a run logs: a longer horizon logs every k-th step (k = ⌈steps/(MAX_SAMPLES−1)⌉),
+/// so a run's memory stays below ≈ 22 MB (≈ 220 bytes a sample); the paper's 30 s at 1 ms
+/// (30 001 samples) logs every step. Whole-run metrics cover every step ([`Run::totals`]).
+pub const MAX_SAMPLES: usize = 100_001;
+
 /// State y = (θ, θ̇, z).
 pub type State = [f64; 3 * NJ];
 
@@ -126,15 +131,28 @@ pub struct Simulator {
     /// sin/cos of the trajectory's arguments at the current major step.
     phase: Phase,
     rotations: StageRotations,
+    /// Steps per logged sample.
+    stride: usize,
     run: Run,
 }
 
 impl Simulator {
-    /// Validates the scenario and logs the sample at t = 0.
+    /// Validates the scenario and logs the sample at t = 0 (at most [`MAX_SAMPLES`] samples).
     pub fn new(scn: &Scenario, id: ControllerId) -> Result<Simulator, Vec<ParamError>> {
+        Self::with_sample_cap(scn, id, MAX_SAMPLES)
+    }
+
+    /// [`Simulator::new`] logging at most `cap` samples (≥ 2): every k-th step with
+    /// k = ⌈steps/(cap−1)⌉.
+    pub fn with_sample_cap(
+        scn: &Scenario,
+        id: ControllerId,
+        cap: usize,
+    ) -> Result<Simulator, Vec<ParamError>> {
         scn.validate()?;
         let closed_loop = ClosedLoop::new(scn, id);
         let steps = scn.steps();
+        let stride = steps.div_ceil(cap.max(2) - 1).max(1);
         let y = [
             scn.q0[0], scn.q0[1], scn.q0[2], scn.dq0[0], scn.dq0[1], scn.dq0[2], 0.0, 0.0, 0.0,
         ];
@@ -148,7 +166,8 @@ impl Simulator {
             k1: [0.0; 3 * NJ],
             phase: scn.traj.phase_at(0.0),
             rotations: StageRotations::new(&scn.traj, scn.dt),
-            run: Run::with_capacity(id, scn.dt, steps + 1),
+            stride,
+            run: Run::with_capacity(id, scn.dt * stride as f64, stride, steps / stride + 1),
         };
         if log_sample(
             &sim.closed_loop,
@@ -157,6 +176,7 @@ impl Simulator {
             &sim.y,
             &mut sim.k1,
             &mut sim.run,
+            true,
         ) && steps == 0
         {
             sim.run.status = RunStatus::Finished;
@@ -198,6 +218,7 @@ impl Simulator {
                 &self.y,
                 &mut self.k1,
                 &mut self.run,
+                self.k.is_multiple_of(self.stride),
             ) {
                 break;
             }
@@ -225,8 +246,9 @@ impl Simulator {
     }
 }
 
-/// Evaluates f at a major step, logs the sample and keeps k1 for the next step. Returns false
-/// (and marks the run diverged) when the torque is not finite.
+/// Evaluates f at a major step, adds it to the run's totals, logs the sample when `keep` and
+/// keeps k1 for the next step. Returns false (and marks the run diverged) when the torque is
+/// not finite.
 fn log_sample(
     cl: &ClosedLoop,
     t: f64,
@@ -234,6 +256,7 @@ fn log_sample(
     y: &State,
     k1: &mut State,
     r: &mut Run,
+    keep: bool,
 ) -> bool {
     let (dy, aux) = cl.eval(&cl.traj.from_phase(phase), y, true);
     if !aux.tau.iter().chain(&dy).all(|x| x.is_finite()) {
@@ -246,12 +269,17 @@ fn log_sample(
     *k1 = dy;
     let q = [y[0], y[1], y[2]];
     let dq = [y[3], y[4], y[5]];
+    let e = std::array::from_fn(|i| q[i] - aux.qd[i]);
+    r.totals.add(t, &e, &aux.tau);
+    if !keep {
+        return true;
+    }
     r.t.push(t);
     r.qd.push(aux.qd);
     r.dqd.push(aux.dqd);
     r.q.push(q);
     r.dq.push(dq);
-    r.e.push(std::array::from_fn(|i| q[i] - aux.qd[i]));
+    r.e.push(e);
     r.de.push(std::array::from_fn(|i| dq[i] - aux.dqd[i]));
     r.tau.push(aux.tau);
     r.s.push(aux.s);
