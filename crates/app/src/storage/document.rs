@@ -18,9 +18,7 @@ fn note(msg: impl Into<String>) -> ParamError {
 
 /// A scenario as the keys that differ from its preset (plus the preset's name).
 pub fn compact_scenario(s: &Scenario) -> Value {
-    let base = presets::get(&s.preset)
-        .map(|p| p.scenario())
-        .unwrap_or_else(Scenario::paper);
+    let base = presets::base(&s.preset).unwrap_or_else(Scenario::paper);
     let mut m = Map::new();
     m.insert("preset".into(), Value::String(s.preset.clone()));
     for (k, v) in s.diff(&base) {

@@ -48,11 +48,10 @@ fn groups() -> impl Iterator<Item = (Group, &'static str)> {
         }))
 }
 
-/// The preset the scenario derives from (the base of the reset buttons).
+/// The preset the scenario derives from (the base of the reset buttons; the paper's for an
+/// unknown preset).
 pub fn base_of(scn: &Scenario) -> Scenario {
-    presets::get(&scn.preset)
-        .map(|p| p.scenario())
-        .unwrap_or_else(Scenario::paper)
+    presets::base(&scn.preset).unwrap_or_else(Scenario::paper)
 }
 
 impl GainPanel {
