@@ -99,11 +99,16 @@ fn edits_replace_after_the_debounce_and_a_preset_pushes() {
     h.step();
     h.step();
     h.get_by_label_contains("Chattering").click();
+    // The frame that takes the click runs the new scenario and pushes its entry: the address
+    // bar does not catch up a frame later.
+    h.step();
+    assert_eq!(h.state().runs.scenario.preset, "chattering");
+    assert_eq!(h.state().session.fragment(), "v=1&preset=chattering");
+    assert_eq!(h.state().session.history_counts(), (p0 + 1, r0 + 1));
+    assert!(!h.state().hook().work.fragment_pending);
     for _ in 0..3 {
         h.step();
     }
-    assert_eq!(h.state().runs.scenario.preset, "chattering");
-    assert_eq!(h.state().session.fragment(), "v=1&preset=chattering");
     assert_eq!(h.state().session.history_counts(), (p0 + 1, r0 + 1));
 }
 
