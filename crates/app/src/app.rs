@@ -195,7 +195,8 @@ impl TunerApp {
 
     /// The panels of the wide layout (gains | arm and metrics | plots) or of the narrow one
     /// (one scrolling column).
-    fn panels(&mut self, ui: &mut Ui, narrow: bool) -> Vec<Action> {
+    /// Returns the actions and which arm view drew.
+    fn panels(&mut self, ui: &mut Ui, narrow: bool) -> (Vec<Action>, &'static str) {
         let mut actions = Vec::new();
         let t = self.playback.t;
         let mut arm_view = "painter";
@@ -274,8 +275,7 @@ impl TunerApp {
                 }
             });
         }
-        self.hook.arm_view = arm_view.into();
-        actions
+        (actions, arm_view)
     }
 
     /// One frame of the whole UI (eframe calls this through [`eframe::App::ui`]).
@@ -327,7 +327,8 @@ impl TunerApp {
             self.presets
                 .ui(ui.ctx(), &self.session, &self.runs, &mut self.widgets),
         );
-        actions.extend(self.panels(ui, narrow));
+        let (panel_actions, arm_view) = self.panels(ui, narrow);
+        actions.extend(panel_actions);
         // Input last: a link or a file wins over an edit drawn from the old scenario.
         actions.extend(input);
 
@@ -345,7 +346,6 @@ impl TunerApp {
         }
 
         // (5) The test hook.
-        let arm_view = self.hook.arm_view.clone();
         self.hook.fill(&Sources {
             frame: self.frame,
             now_ms: now_ms(),
@@ -358,7 +358,7 @@ impl TunerApp {
             widgets: &self.widgets,
             session: &self.session,
             presets_open: self.presets.open,
-            arm_view: &arm_view,
+            arm_view,
             ui_ms: now_ms() - t0,
             sim_ms: sim_ms.unwrap_or(0.0),
         });
