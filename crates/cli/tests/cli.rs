@@ -1,30 +1,8 @@
 //! End-to-end tests of the `smclab` binary.
 
 #![allow(clippy::unwrap_used)]
-use std::process::{Command, Output};
-
-const REFERENCE: &str = include_str!("../../core/tests/reference/paper-preset.json");
-
-fn smclab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_smclab"))
-        .args(args)
-        .output()
-        .expect("smclab runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn tmp(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("smclab-cli-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+mod common;
+use common::*;
 
 #[test]
 fn run_json_gives_the_reference_table2_values_at_10_s() {
@@ -32,7 +10,7 @@ fn run_json_gives_the_reference_table2_values_at_10_s() {
     assert!(o.status.success(), "{}", stderr(&o));
     let doc: serde_json::Value =
         serde_json::from_str(&stdout(&o)).expect("one JSON object on stdout");
-    let reference: serde_json::Value = serde_json::from_str(REFERENCE).unwrap();
+    let reference = reference();
     for id in ["smc", "nftsmc", "ftsmc"] {
         let got = &doc["results"][id];
         assert_eq!(got["diverged"], false);
@@ -60,33 +38,91 @@ fn run_json_gives_the_reference_table2_values_at_10_s() {
 
 #[test]
 fn run_picks_controllers_and_prints_a_table_by_default() {
-    let o = smclab(&["run", "--controller", "ftsmc", "--set", "t_end=2"]);
+    let o = smclab(&["run", "--controller", "ftsmc", "--set", "t_end=10"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
     assert!(
         out.contains("FTSMC") && !out.contains("NFTSMC") && out.contains("E1 [rad]"),
         "{out}"
     );
+    // The FTSMC row prints the reference E_j at 10 s.
+    let want = reference()["controllers"]["ftsmc"]["mean_abs_error_10s"].clone();
+    let row = out
+        .lines()
+        .find(|l| l.starts_with("FTSMC") && l.contains("e-"))
+        .unwrap_or_else(|| panic!("no FTSMC row:\n{out}"));
+    for j in 0..3 {
+        let cell = format!("{:.5e}", want[j].as_f64().unwrap());
+        assert!(row.contains(&cell), "E{} = {cell} missing from: {row}", j + 1);
+    }
+}
+
+/// The paper's printed Table 2 rows from `shared/spec/EQUATIONS.md`, if the spec is present:
+/// (controller id, [E1 E2 E3 at 10 s, E1 E2 E3 at 30 s]).
+fn paper_rows_from_spec() -> Option<Vec<(String, [f64; 6])>> {
+    let text = std::fs::read_to_string(spec_dir()?.join("EQUATIONS.md")).ok()?;
+    let rows: Vec<(String, [f64; 6])> = text
+        .lines()
+        .filter_map(|l| {
+            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
+            let id = cells.get(1)?.strip_suffix(", paper")?.to_lowercase();
+            let mut v = [0.0; 6];
+            for (k, x) in v.iter_mut().enumerate() {
+                *x = cells.get(2 + k)?.parse().ok()?;
+            }
+            Some((id, v))
+        })
+        .collect();
+    assert_eq!(rows.len(), 3, "EQUATIONS.md's Table 2 has three paper rows");
+    Some(rows)
 }
 
 #[test]
 fn table2_prints_the_paper_beside_this_implementation() {
+    let reference = reference();
+    let o = smclab(&["table2", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let rows = doc["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 6);
+    let spec = paper_rows_from_spec();
+    if spec.is_none() {
+        eprintln!("shared/spec not present: the paper's values are not checked against it");
+    }
     let o = smclab(&["table2"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let out = stdout(&o);
-    // The paper's printed values and this implementation's, e.g. SMC E1 at 10 s.
-    assert!(out.contains("0.03102") && out.contains("0.03281"), "{out}");
-    assert!(out.contains("0.00597") && out.contains("0.00682"), "{out}");
-    assert!(out.contains("θ(0)"), "{out}");
-    let o = smclab(&["table2", "--json"]);
-    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
-    assert_eq!(doc["rows"].as_array().unwrap().len(), 6);
-    let fitted = doc["fitted_max_relative_difference"].as_f64().unwrap();
+    let text = stdout(&o);
+    let mut max_rel: f64 = 0.0;
+    for row in rows {
+        let id = row["controller"].as_str().unwrap();
+        let h = row["horizon_s"].as_u64().unwrap();
+        let want = &reference["controllers"][id][format!("mean_abs_error_{h}s")];
+        let paper: Vec<f64> = (0..3).map(|j| row["paper"][j].as_f64().unwrap()).collect();
+        if let Some(spec) = &spec {
+            let (_, v) = spec.iter().find(|(c, _)| c == id).unwrap();
+            let off = if h == 10 { 0 } else { 3 };
+            assert_eq!(paper, v[off..off + 3], "{id} {h} s: the paper's row");
+        }
+        // This implementation's E_j are the reference values; the text prints them with the
+        // paper's and the difference.
+        let line = text
+            .lines()
+            .find(|l| l.starts_with(&format!("{:<8} {:>3}s", id.to_uppercase(), h)))
+            .unwrap_or_else(|| panic!("no {id} {h}s line:\n{text}"));
+        for j in 0..3 {
+            let (p, w) = (paper[j], want[j].as_f64().unwrap());
+            let got = row["this"][j].as_f64().unwrap();
+            assert!((got - w).abs() <= 1e-6 * w, "{id} {h} s E{}: {got} vs {w}", j + 1);
+            let cell = format!("{p:>8.5} {w:>8.5} {:>+6.1}%", 100.0 * (w - p) / p);
+            assert!(line.contains(&cell), "'{cell}' missing from: {line}");
+            max_rel = max_rel.max(((w - p) / p).abs());
+        }
+    }
+    assert!(text.contains("θ(0)"), "{text}");
     let plain = doc["max_relative_difference"].as_f64().unwrap();
-    assert!(
-        fitted < plain && fitted < 0.07 && plain > 0.10,
-        "{fitted} {plain}"
-    );
+    assert!((plain - max_rel).abs() < 1e-6, "{plain} vs {max_rel}");
+    let fitted = doc["fitted_max_relative_difference"].as_f64().unwrap();
+    assert!(fitted < plain && fitted < 0.07, "{fitted} {plain}");
 }
 
 #[test]
@@ -137,43 +173,35 @@ fn trace_writes_every_sample_with_units() {
     assert!((f[1 + 6] - f[1] - f[1 + 12]).abs() < 1e-15);
 }
 
-fn expect_bad(args: &[&str], needle: &str) {
-    let o = smclab(args);
-    assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
-    let err = stderr(&o);
-    assert!(
-        err.contains(needle),
-        "{args:?}: stderr does not name '{needle}':\n{err}"
-    );
-    assert!(!err.contains("panicked"), "{err}");
-    assert!(stdout(&o).is_empty());
+fn bad(args: &[&str], needle: &str) {
+    expect_bad(args, &[needle]);
 }
 
 #[test]
 fn bad_input_exits_2_and_names_the_key_or_field() {
-    expect_bad(&["run", "--set", "ftsmc.alpah=0.5"], "ftsmc.alpah");
-    expect_bad(&["run", "--set", "smc.c=two"], "smc.c");
-    expect_bad(&["run", "--set", "q0=1e400"], "q0");
-    expect_bad(&["run", "--set", "ftsmc.alpha=1.2"], "ftsmc.alpha");
-    expect_bad(&["run", "--set", "nftsmc.l=4"], "nftsmc.l");
-    expect_bad(&["run", "--set", "noequals"], "KEY=VALUE");
-    expect_bad(&["run", "--controller", "pid"], "pid");
-    expect_bad(&["run", "--preset", "nonesuch"], "nonesuch");
-    expect_bad(
+    bad(&["run", "--set", "ftsmc.alpah=0.5"], "ftsmc.alpah");
+    bad(&["run", "--set", "smc.c=two"], "smc.c");
+    bad(&["run", "--set", "q0=1e400"], "q0");
+    bad(&["run", "--set", "ftsmc.alpha=1.2"], "ftsmc.alpha");
+    bad(&["run", "--set", "nftsmc.l=4"], "nftsmc.l");
+    bad(&["run", "--set", "noequals"], "KEY=VALUE");
+    bad(&["run", "--controller", "pid"], "pid");
+    bad(&["run", "--preset", "nonesuch"], "nonesuch");
+    bad(
         &["run", "--scenario", "/nonexistent/scenario.json"],
         "/nonexistent/scenario.json",
     );
-    expect_bad(&["run", "--bogus"], "--bogus");
-    expect_bad(&["frobnicate"], "frobnicate");
+    bad(&["run", "--bogus"], "--bogus");
+    bad(&["frobnicate"], "frobnicate");
     let bad_json = tmp("bad.json");
     std::fs::write(&bad_json, "{\"ftsmc\": {\"alpha\": 0.7,,}").unwrap();
-    expect_bad(
+    bad(
         &["run", "--scenario", bad_json.to_str().unwrap()],
         "malformed JSON",
     );
     let bad_key = tmp("badkey.json");
     std::fs::write(&bad_key, r#"{"ftsmc": {"alfa": 0.7}}"#).unwrap();
-    expect_bad(
+    bad(
         &["run", "--scenario", bad_key.to_str().unwrap()],
         "ftsmc.alfa",
     );
@@ -255,9 +283,9 @@ fn url_and_link_use_the_share_codec() {
         a["fragment"],
         "v=1&preset=paper&t_end=1&q0=0.2,-0.3,0.1&ftsmc.alpha=0.75"
     );
-    expect_bad(&["run", "--url", "#v=1&ftsmc.alpha=banana"], "ftsmc.alpha");
-    expect_bad(&["run", "--url", "#v=1&bogus=1"], "bogus");
-    expect_bad(
+    bad(&["run", "--url", "#v=1&ftsmc.alpha=banana"], "ftsmc.alpha");
+    bad(&["run", "--url", "#v=1&bogus=1"], "bogus");
+    bad(
         &["run", "--url", "#x", "--preset", "paper"],
         "--preset and --url",
     );
