@@ -53,7 +53,11 @@ fn run_picks_controllers_and_prints_a_table_by_default() {
         .unwrap_or_else(|| panic!("no FTSMC row:\n{out}"));
     for j in 0..3 {
         let cell = format!("{:.5e}", want[j].as_f64().unwrap());
-        assert!(row.contains(&cell), "E{} = {cell} missing from: {row}", j + 1);
+        assert!(
+            row.contains(&cell),
+            "E{} = {cell} missing from: {row}",
+            j + 1
+        );
     }
 }
 
@@ -112,7 +116,11 @@ fn table2_prints_the_paper_beside_this_implementation() {
         for j in 0..3 {
             let (p, w) = (paper[j], want[j].as_f64().unwrap());
             let got = row["this"][j].as_f64().unwrap();
-            assert!((got - w).abs() <= 1e-6 * w, "{id} {h} s E{}: {got} vs {w}", j + 1);
+            assert!(
+                (got - w).abs() <= 1e-6 * w,
+                "{id} {h} s E{}: {got} vs {w}",
+                j + 1
+            );
             let cell = format!("{p:>8.5} {w:>8.5} {:>+6.1}%", 100.0 * (w - p) / p);
             assert!(line.contains(&cell), "'{cell}' missing from: {line}");
             max_rel = max_rel.max(((w - p) / p).abs());

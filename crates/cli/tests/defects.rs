@@ -70,7 +70,13 @@ fn two_different_bases_are_refused() {
         &["preset"],
     );
     expect_bad(
-        &["run", "--url", "#v=1&preset=paper", "--set", "preset=chattering"],
+        &[
+            "run",
+            "--url",
+            "#v=1&preset=paper",
+            "--set",
+            "preset=chattering",
+        ],
         &["--url", "preset=chattering"],
     );
     expect_bad(&["run", "--set", "preset=nonesuch"], &["nonesuch"]);
@@ -118,6 +124,23 @@ fn closed_stdout_is_an_error() {
 }
 
 #[test]
+fn dev_null_opened_for_writing_is_not_a_closed_stdout() {
+    let o = Command::new("sh")
+        .arg("-c")
+        .arg("exec \"$0\" run --set t_end=0.1 >/dev/null")
+        .arg(bin())
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let o = Command::new(bin())
+        .args(["run", "--set", "t_end=0.1"])
+        .stdout(Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}
+
+#[test]
 fn a_full_disk_is_an_error() {
     if !std::path::Path::new("/dev/full").exists() {
         eprintln!("skipped: no /dev/full");
@@ -125,7 +148,12 @@ fn a_full_disk_is_an_error() {
     }
     let o = Command::new(bin())
         .args(["run", "--set", "t_end=0.1"])
-        .stdout(std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap())
+        .stdout(
+            std::fs::OpenOptions::new()
+                .write(true)
+                .open("/dev/full")
+                .unwrap(),
+        )
         .output()
         .unwrap();
     let err = stderr(&o);

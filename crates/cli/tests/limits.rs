@@ -21,7 +21,11 @@ fn assert_refused(file: &str, needles: &[&str]) -> Bounded {
     );
     assert_eq!(b.code, Some(2), "--scenario {file}: {}", b.stderr);
     for n in needles {
-        assert!(b.stderr.contains(n), "--scenario {file}: no '{n}' in:\n{}", b.stderr);
+        assert!(
+            b.stderr.contains(n),
+            "--scenario {file}: no '{n}' in:\n{}",
+            b.stderr
+        );
     }
     assert!(!b.stderr.contains("panicked"), "{}", b.stderr);
     assert!(b.stdout.is_empty(), "{}", b.stdout);
@@ -50,7 +54,10 @@ fn a_fifo_is_refused_without_opening_it() {
 fn a_directory_is_refused() {
     let dir = tmp("a-directory");
     std::fs::create_dir_all(&dir).unwrap();
-    assert_refused(dir.to_str().unwrap(), &["a-directory", "not a regular file"]);
+    assert_refused(
+        dir.to_str().unwrap(),
+        &["a-directory", "not a regular file"],
+    );
 }
 
 #[test]
@@ -78,7 +85,10 @@ fn a_50_mb_file_is_refused_quickly_in_bounded_memory() {
         .unwrap()
         .set_len(50 << 20)
         .unwrap();
-    assert_refused(sparse.to_str().unwrap(), &["sparse.json", "2097152-byte limit"]);
+    assert_refused(
+        sparse.to_str().unwrap(),
+        &["sparse.json", "2097152-byte limit"],
+    );
 }
 
 #[test]
@@ -98,7 +108,10 @@ fn the_cap_is_exact_and_a_file_under_it_is_read() {
     at.push(b' ');
     let path = tmp("over-cap.json");
     std::fs::write(&path, &at).unwrap();
-    assert_refused(path.to_str().unwrap(), &["over-cap.json", "2097152-byte limit"]);
+    assert_refused(
+        path.to_str().unwrap(),
+        &["over-cap.json", "2097152-byte limit"],
+    );
 }
 
 #[test]

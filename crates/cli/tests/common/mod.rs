@@ -25,7 +25,10 @@ pub fn bin() -> &'static str {
 }
 
 pub fn smclab(args: &[&str]) -> Output {
-    Command::new(bin()).args(args).output().expect("smclab runs")
+    Command::new(bin())
+        .args(args)
+        .output()
+        .expect("smclab runs")
 }
 
 pub fn stdout(o: &Output) -> String {
