@@ -85,15 +85,16 @@ fn kind(ft: &std::fs::FileType) -> &'static str {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
     #[test]
     fn the_cap_counts_bytes_exactly() {
         let dir = std::env::temp_dir().join(format!("smclab-read-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap_or_default();
+        std::fs::create_dir_all(&dir).unwrap();
         let p = dir.join("ten.txt");
-        std::fs::write(&p, "0123456789").unwrap_or_default();
+        std::fs::write(&p, "0123456789").unwrap();
         assert_eq!(read_capped(&p, 10).as_deref(), Ok("0123456789"));
         let e = read_capped(&p, 9).unwrap_err();
         assert!(
@@ -102,7 +103,8 @@ mod tests {
         );
         let e = read_capped(&dir, 9).unwrap_err();
         assert!(e.contains("a directory"), "{e}");
-        std::fs::write(&p, [0xff, 0xfe]).unwrap_or_default();
+        std::fs::write(&p, [0xff, 0xfe]).unwrap();
         assert!(read_capped(&p, 10).unwrap_err().contains("UTF-8"));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -78,6 +78,7 @@ fn a_50_mb_file_is_refused_quickly_in_bounded_memory() {
     write!(f, "\"t_end\": 1}}").unwrap();
     drop(f);
     let b = assert_refused(path.to_str().unwrap(), &["big.json", "2097152-byte limit"]);
+    std::fs::remove_file(&path).unwrap();
     assert!(b.elapsed < Duration::from_secs(5), "took {:?}", b.elapsed);
     // A sparse file of the same size (zeros, never written): refused by its size alone.
     let sparse = tmp("sparse.json");
@@ -89,6 +90,7 @@ fn a_50_mb_file_is_refused_quickly_in_bounded_memory() {
         sparse.to_str().unwrap(),
         &["sparse.json", "2097152-byte limit"],
     );
+    std::fs::remove_file(&sparse).unwrap();
 }
 
 #[test]
@@ -112,6 +114,7 @@ fn the_cap_is_exact_and_a_file_under_it_is_read() {
         path.to_str().unwrap(),
         &["over-cap.json", "2097152-byte limit"],
     );
+    std::fs::remove_file(&path).unwrap();
 }
 
 #[test]
