@@ -81,8 +81,10 @@ fn fragment(link: &str) -> &str {
 
 fn from_link(link: &str) -> Result<Scenario, Fail> {
     if fragment(link).split('&').all(|e| e.trim().is_empty()) {
+        let shown: String = link.chars().take(80).collect();
+        let more = if shown.len() < link.len() { "…" } else { "" };
         return Err(Fail::bad(format!(
-            "--url '{link}': the link carries no scenario (nothing after '#'); \
+            "--url '{shown}{more}': the link carries no scenario (nothing after '#'); \
 a link looks like http://127.0.0.1:8080/#v=1&preset=paper (leave --url out to run the paper preset)"
         )));
     }

@@ -104,6 +104,10 @@ fn a_link_without_a_scenario_is_refused() {
         expect_bad(&["run", "--url", link], &["--url", "carries no scenario"]);
         expect_bad(&["link", "--url", link], &["--url", "carries no scenario"]);
     }
+    // A long empty link is not echoed whole.
+    let long = format!("#{}", "&".repeat(100_000));
+    let err = expect_bad(&["run", "--url", &long], &["carries no scenario"]);
+    assert!(err.len() < 1000, "{} bytes on stderr", err.len());
     // A link with only the format version is still the paper preset, as the app reads it.
     let doc = run_json(&["run", "--url", "#v=1", "--set", "t_end=0.1", "--json"]);
     assert_eq!(doc["scenario"]["preset"], "paper");
