@@ -298,3 +298,30 @@ fn url_and_link_use_the_share_codec() {
         "--preset and --url",
     );
 }
+
+#[test]
+fn help_lists_every_command_and_flag() {
+    let o = smclab(&[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    for c in ["run", "link", "table2", "presets", "params", "Exit codes"] {
+        assert!(out.contains(c), "no '{c}' in:\n{out}");
+    }
+    let o = smclab(&["run", "--help"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    for f in [
+        "--preset <NAME>",
+        "--url <LINK>",
+        "--scenario <FILE.json>",
+        "--set <KEY=VALUE>",
+        "--controller <ID>",
+        "--json",
+        "--trace <FILE.csv>",
+        "--jobs <N>",
+    ] {
+        assert!(out.contains(f), "no '{f}' in:\n{out}");
+    }
+    bad(&["run", "--jobs", "0"], "--jobs");
+    bad(&["link", "--json"], "--json");
+}

@@ -181,3 +181,18 @@ fn a_closed_pipe_ends_the_output_quietly() {
     assert_eq!(o.status.code(), Some(0), "{err}");
     assert!(err.is_empty(), "{err}");
 }
+
+#[test]
+fn control_characters_of_the_input_are_printed_escaped() {
+    // An unknown key with an escape sequence that would clear the screen, and a file name
+    // with a bell: both are echoed, neither raw.
+    let err = expect_bad(&["run", "--set", "a\u{1b}[2Jb=1"], &["a\\u{1b}[2Jb"]);
+    assert!(!err.contains('\u{1b}'), "{err:?}");
+    let err = expect_bad(
+        &["run", "--scenario", "/nonexistent/x\u{7}y.json"],
+        &["x\\u{7}y.json"],
+    );
+    assert!(!err.contains('\u{7}'), "{err:?}");
+    let err = expect_bad(&["run", "--url", "#v=1&k\u{1b}=1"], &["k\\u{1b}"]);
+    assert!(!err.contains('\u{1b}'), "{err:?}");
+}
