@@ -69,21 +69,11 @@ impl Fail {
     }
 }
 
-/// Every control character as a visible escape (`\u{1b}`), so that input echoed in a message
-/// cannot move the cursor, recolour or clear the terminal. Newlines split lines before this.
+/// Every control character as a visible escape (`\u{1b}`, the core's form), so that input
+/// echoed in a message cannot move the cursor, recolour or clear the terminal. Newlines split
+/// lines before this.
 pub fn escape_controls(s: &str) -> String {
-    if !s.chars().any(char::is_control) {
-        return s.to_string();
-    }
-    s.chars()
-        .map(|c| {
-            if c.is_control() {
-                c.escape_unicode().to_string()
-            } else {
-                c.to_string()
-            }
-        })
-        .collect()
+    smclab_core::params::escape_controls(s.to_string())
 }
 
 #[cfg(test)]

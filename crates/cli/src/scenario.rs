@@ -102,8 +102,9 @@ a link looks like http://127.0.0.1:8080/#v=1&preset=paper (leave --url out to ru
 fn apply_file(scn: &mut Scenario, f: &str) -> Result<(), Fail> {
     let text = read_capped(Path::new(f), MAX_FILE_BYTES)
         .map_err(|e| Fail::bad(format!("--scenario {f}: {e}")))?;
-    let value: serde_json::Value = serde_json::from_str(&text)
-        .map_err(|e| Fail::bad(format!("--scenario {f}: malformed JSON: {e}")))?;
+    // The core's reader: a UTF-8 BOM is skipped, a key given twice is an error naming it.
+    let value =
+        smclab_core::json::parse(&text).map_err(|e| Fail::bad(format!("--scenario {f}: {e}")))?;
     if !value.is_object() {
         return Err(Fail::bad(format!(
             "--scenario {f}: expected a JSON object of keys and values"
