@@ -51,8 +51,9 @@ pub fn check_stdout_open() -> Result<(), Fail> {
     // O_ACCMODE = 3, O_RDWR = 2 on Linux.
     if flags.is_some_and(|f| f & 3 == 2) {
         return Err(Fail::output(
-            "the standard output is closed: the results would be lost \
-(to discard them, redirect it to /dev/null with `>/dev/null`)",
+            "the standard output is closed, or is /dev/null opened for reading and writing \
+(as Python's subprocess.DEVNULL and node's stdio 'ignore' pass it): the results would be lost \
+(to discard them on purpose, redirect it write-only: `>/dev/null`)",
         ));
     }
     Ok(())
