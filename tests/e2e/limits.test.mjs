@@ -102,7 +102,7 @@ for (const mode of modes) {
       await browser?.close();
     });
 
-    test("2 800 imported presets are stored small and survive a reload", async () => {
+    test("2 800 imported presets are stored small and survive a reload", async (t) => {
       await page.goto(baseUrl, { waitUntil: "load" });
       await page.evaluate(() => localStorage.clear());
       await page.goto(baseUrl, { waitUntil: "load" });
@@ -114,6 +114,7 @@ for (const mode of modes) {
       const stored = await page.evaluate(() => localStorage.getItem("smclab.saved"));
       // ~40 bytes a preset (its difference from the paper preset), not ~1.5 kB.
       assert.ok(stored.length < 250_000, `stored ${stored.length} characters`);
+      t.diagnostic(`${mode}: 2 800 presets stored in ${stored.length} characters`);
       await page.reload({ waitUntil: "load" });
       h = await settled(page, (h) => h.saved_presets.length > 0, "the presets after a reload");
       assert.equal(h.saved_presets.length, 2800);
@@ -162,7 +163,7 @@ for (const mode of modes) {
       assert.equal(v.last["smc.c"], "3", "the running scenario is saved");
     });
 
-    test("thousands of presets with one name import in bounded time with unique names", async () => {
+    test("thousands of presets with one name import in bounded time with unique names", async (t) => {
       await page.evaluate(() => localStorage.clear());
       await page.goto(baseUrl, { waitUntil: "load" });
       await settled(page, () => true, "start");
@@ -172,6 +173,7 @@ for (const mode of modes) {
       assert.equal(new Set(w.h.saved_presets).size, 4000, "names made unique");
       assert.equal(w.h.saved_presets[3999], "dup (4000)");
       assert.ok(w.longest < IMPORT_FRAME_MS, `longest frame ${w.longest} ms`);
+      t.diagnostic(`${mode}: 4 000 presets named dup: longest UI frame ${w.longest.toFixed(0)} ms`);
       const long = "n".repeat(200);
       const names = Array.from({ length: 10_000 }, (_, i) => (i % 2 ? long : "dup"));
       await dropFile(page, "dups2.json", presetsFile(names));
@@ -179,18 +181,20 @@ for (const mode of modes) {
       assert.equal(w.h.saved_presets.length, 14_000, `${w.h.status}; ${w.h.banner.join("\n")}`);
       assert.equal(new Set(w.h.saved_presets).size, 14_000);
       assert.ok(w.longest < IMPORT_FRAME_MS, `longest frame ${w.longest} ms`);
+      t.diagnostic(`${mode}: 10 000 more (5 000 dup, 5 000 one long name): longest UI frame ${w.longest.toFixed(0)} ms`);
       // The presets window lists them without slowing every frame.
       await click(page, "presets_open");
       await waitHook(page, (h) => h.presets_open && h.widgets["saved:0:load"], "the window with the list");
       const later = await laterFrames(page);
       assert.ok(later.length > 0 && Math.max(...later) < FRAME_MS, `frames after: ${later} ms`);
+      t.diagnostic(`${mode}: 14 000 presets, window open: UI frames ${later.map((x) => x.toFixed(1)).join(", ")} ms`);
       await page.screenshot({ path: path.join(OUT, `${mode}-limits-many-presets.png`) });
       await click(page, "presets_open");
       const h = await hook(page);
       assert.ok(h.memory_bytes < MEMORY_BYTES, `wasm memory ${h.memory_bytes}`);
     });
 
-    test("a file of 150 000 unknown keys: a short banner with the count, the full list as a download", async () => {
+    test("a file of 150 000 unknown keys: a short banner with the count, the full list as a download", async (t) => {
       const keys = {};
       for (let i = 0; i < 150_000; i++) keys[`k${i}`] = 1;
       keys.smc = { c: 3 };
@@ -199,6 +203,7 @@ for (const mode of modes) {
       await dropFile(page, "unknown.json", text);
       const w = await watchFrames(page, (h) => h.banner_total >= 150_000, "the import's banner", 180_000);
       assert.ok(w.longest < IMPORT_FRAME_MS, `longest frame ${w.longest} ms`);
+      t.diagnostic(`${mode}: 150 000 unknown keys: longest UI frame ${w.longest.toFixed(0)} ms`);
       assert.equal(w.h.banner_total, 150_000);
       assert.ok(w.h.banner.length <= 200, `the hook lists ${w.h.banner.length}`);
       assert.ok(w.h.banner[0].startsWith("k0: unknown key"), w.h.banner[0]);
@@ -215,6 +220,7 @@ for (const mode of modes) {
       fs.rmSync(file);
       const m = (await hook(page)).memory_bytes;
       assert.ok(m < MEMORY_BYTES, `wasm memory ${m}`);
+      t.diagnostic(`${mode}: UI frames after ${later.map((x) => x.toFixed(1)).join(", ")} ms; wasm memory ${(m / 2 ** 20).toFixed(0)} MB`);
       assert.deepEqual(problems, []);
     });
   });
