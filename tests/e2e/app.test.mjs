@@ -6,11 +6,9 @@ import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { serve } from "./serve.mjs";
-import { launch, hook, waitHook, centre, decodePng, countHue, distinctColours, meanLuminance } from "./lib.mjs";
+import { serveApp, openPage, hook, waitHook, centre, decodePng, countHue, distinctColours, meanLuminance } from "./lib.mjs";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
-const ROOT = path.resolve(HERE, "../..");
 const OUT = path.join(HERE, "out");
 fs.mkdirSync(OUT, { recursive: true });
 
@@ -19,20 +17,15 @@ const COLOURS = { smc: [240, 120, 20], nftsmc: [40, 120, 230], ftsmc: [30, 175, 
 
 const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
 
-let server = null;
-let baseUrl = process.env.SMCLAB_URL;
+let app = null;
+let baseUrl = null;
 
 before(async () => {
-  if (!baseUrl) {
-    const dist = process.env.SMCLAB_DIST ?? path.join(ROOT, "dist");
-    assert.ok(fs.existsSync(path.join(dist, "index.html")), "dist/index.html missing: run `trunk build --release` first");
-    const s = await serve(dist, 0);
-    server = s.server;
-    baseUrl = s.url;
-  }
+  app = await serveApp();
+  baseUrl = app.url;
 });
 
-after(() => server?.close());
+after(() => app?.close());
 
 /** Moves the mouse out of the way (no tooltips over the next target), lets a few frames
  *  render so widget rectangles are current, and returns the hook. */
@@ -56,12 +49,7 @@ for (const mode of modes) {
     const problems = [];
 
     before(async () => {
-      browser = await launch(mode);
-      page = browser.context.pages()[0] ?? (await browser.context.newPage());
-      page.on("console", (msg) => {
-        if (msg.type() === "error") problems.push(`console error: ${msg.text()}`);
-      });
-      page.on("pageerror", (err) => problems.push(`page error: ${err.message}`));
+      ({ browser, page } = await openPage(mode, problems));
       await page.goto(baseUrl, { waitUntil: "load" });
     });
 

@@ -8,6 +8,7 @@ import os from "node:os";
 import path from "node:path";
 import zlib from "node:zlib";
 import { fileURLToPath } from "node:url";
+import { serve } from "./serve.mjs";
 
 export const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
 
@@ -21,6 +22,28 @@ export const CLI = process.env.SMCLAB_CLI ?? path.resolve(ROOT, process.env.CARG
 export function cliRun(fragment, extra = []) {
   const out = execFileSync(CLI, ["run", "--url", fragment, "--json", ...extra], { encoding: "utf8", maxBuffer: 64 << 20 });
   return JSON.parse(out);
+}
+
+/** The built tuner under test: $SMCLAB_URL when it names a running server, else dist/ (or
+ *  $SMCLAB_DIST) served on a free port. Returns its base URL and how to stop the server. */
+export async function serveApp() {
+  if (process.env.SMCLAB_URL) return { url: process.env.SMCLAB_URL, close() {} };
+  const dist = process.env.SMCLAB_DIST ?? path.join(ROOT, "dist");
+  if (!fs.existsSync(path.join(dist, "index.html"))) throw new Error(`${dist}/index.html missing: run \`trunk build --release\` first`);
+  const s = await serve(dist, 0);
+  return { url: s.url, close: () => s.server.close() };
+}
+
+/** A new browser in `mode` and its page; console errors and uncaught page errors are pushed
+ *  onto `problems` (tests assert it stays empty). */
+export async function openPage(mode, problems) {
+  const browser = await launch(mode);
+  const page = browser.context.pages()[0] ?? (await browser.context.newPage());
+  page.on("console", (msg) => {
+    if (msg.type() === "error") problems.push(`console error: ${msg.text()}`);
+  });
+  page.on("pageerror", (err) => problems.push(`page error: ${err.message}`));
+  return { browser, page };
 }
 
 const COMMON = [

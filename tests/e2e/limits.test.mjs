@@ -10,11 +10,9 @@ import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { serve } from "./serve.mjs";
-import { launch, hook, waitHook, click, settled, dropFile } from "./lib.mjs";
+import { serveApp, openPage, hook, waitHook, click, settled, dropFile } from "./lib.mjs";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
-const ROOT = path.resolve(HERE, "../..");
 const OUT = path.join(HERE, "out");
 fs.mkdirSync(OUT, { recursive: true });
 const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
@@ -26,20 +24,15 @@ const IMPORT_FRAME_MS = 3000;
 /** The wasm memory the app may reach on any of these inputs. */
 const MEMORY_BYTES = 512 << 20;
 
-let server = null;
-let baseUrl = process.env.SMCLAB_URL;
+let app = null;
+let baseUrl = null;
 
 before(async () => {
-  if (!baseUrl) {
-    const dist = process.env.SMCLAB_DIST ?? path.join(ROOT, "dist");
-    assert.ok(fs.existsSync(path.join(dist, "index.html")), "dist/index.html missing: run `trunk build --release` first");
-    const s = await serve(dist, 0);
-    server = s.server;
-    baseUrl = s.url;
-  }
+  app = await serveApp();
+  baseUrl = app.url;
 });
 
-after(() => server?.close());
+after(() => app?.close());
 
 const presetsFile = (names) =>
   JSON.stringify({ schema: 1, presets: names.map((name) => ({ name, scenario: { smc: { c: 2 } } })) });
@@ -90,12 +83,7 @@ for (const mode of modes) {
     const problems = [];
 
     before(async () => {
-      browser = await launch(mode);
-      page = browser.context.pages()[0] ?? (await browser.context.newPage());
-      page.on("console", (msg) => {
-        if (msg.type() === "error") problems.push(`console error: ${msg.text()}`);
-      });
-      page.on("pageerror", (err) => problems.push(`page error: ${err.message}`));
+      ({ browser, page } = await openPage(mode, problems));
     });
 
     after(async () => {
@@ -125,12 +113,16 @@ for (const mode of modes) {
 
     test("unreadable saved data too large to back up is held, offered for download, never overwritten", async () => {
       const junk = "x".repeat(4_500_000);
+      // The running app saves when its scenario changes: let it settle on the scenario first,
+      // so that nothing it does writes over the data placed under it; then a new page load (a
+      // fragment change alone would not reload the app).
+      await page.goto(`${baseUrl}#v=1&preset=paper&t_end=2`, { waitUntil: "load" });
+      await settled(page, (h) => h.fragment.includes("t_end=2"), "the scenario before the data");
+      await page.waitForTimeout(1000);
       await page.evaluate((junk) => {
         localStorage.clear();
         localStorage.setItem("smclab.saved", junk);
       }, junk);
-      // A new page load (a fragment change alone would not reload the app).
-      await page.goto(`${baseUrl}#v=1&preset=paper&t_end=2`, { waitUntil: "load" });
       await page.reload({ waitUntil: "load" });
       let h = await settled(page, (h) => h.saved_held, "the held data");
       assert.ok(h.banner.some((l) => l.includes("could not be read") && l.includes("download")), h.banner.join("\n"));

@@ -9,31 +9,24 @@ import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { serve } from "./serve.mjs";
-import { launch, hook, waitHook, centre, decodePng, distinctColours, click, settled, frames, CLI, cliRun } from "./lib.mjs";
+import { serveApp, openPage, hook, waitHook, centre, decodePng, distinctColours, click, settled, frames, CLI, cliRun } from "./lib.mjs";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
-const ROOT = path.resolve(HERE, "../..");
 const OUT = path.join(HERE, "out");
 fs.mkdirSync(OUT, { recursive: true });
 
 const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
 
-let server = null;
-let baseUrl = process.env.SMCLAB_URL;
+let app = null;
+let baseUrl = null;
 
 before(async () => {
   assert.ok(fs.existsSync(CLI), `the smclab CLI is missing at ${CLI}: run \`cargo build --release -p smclab-cli\` (or set SMCLAB_CLI)`);
-  if (!baseUrl) {
-    const dist = path.join(ROOT, "dist");
-    assert.ok(fs.existsSync(path.join(dist, "index.html")), "dist/index.html missing: run `trunk build --release` first");
-    const s = await serve(dist, 0);
-    server = s.server;
-    baseUrl = s.url;
-  }
+  app = await serveApp();
+  baseUrl = app.url;
 });
 
-after(() => server?.close());
+after(() => app?.close());
 
 async function shot(page, name) {
   const buf = await page.screenshot({ path: path.join(OUT, `${name}.png`) });
@@ -48,13 +41,8 @@ for (const mode of modes) {
     const problems = [];
 
     before(async () => {
-      browser = await launch(mode);
+      ({ browser, page } = await openPage(mode, problems));
       await browser.context.grantPermissions(["clipboard-read", "clipboard-write"], { origin: new URL(baseUrl).origin });
-      page = browser.context.pages()[0] ?? (await browser.context.newPage());
-      page.on("console", (msg) => {
-        if (msg.type() === "error") problems.push(`console error: ${msg.text()}`);
-      });
-      page.on("pageerror", (err) => problems.push(`page error: ${err.message}`));
     });
 
     after(async () => {
