@@ -1,7 +1,7 @@
-//! The app's table per controller: its colour and its group in the gain panel, keyed by
-//! `smclab_core::ControllerId` (whose `ALL`, `as_str` (key prefix) and `label` the core keeps,
-//! and whose paper row is `smclab_core::paper::table2`). A new controller adds one arm to
-//! [`style`]; the compiler points here.
+//! What the app shows of a controller, read from its row in the core's table
+//! (`smclab_core::registry`: id, key prefix, label, colour, gains, paper row): its egui colour,
+//! its group in the gain panel and the copy of one controller's gains. Nothing here is per
+//! controller: a new controller needs no change in the app.
 
 use egui::Color32;
 use smclab_core::params::{Group, PARAMS};
@@ -19,25 +19,13 @@ pub struct Style {
     pub heading: &'static str,
 }
 
-/// SMC orange, NFTSMC blue, FTSMC green (distinct hues, readable on light and dark themes and
-/// for the common forms of colour blindness when combined with the legend labels).
+/// The row's colour, gain group (`params::Group::Gains`) and heading (its label).
 pub const fn style(id: ControllerId) -> Style {
-    match id {
-        ControllerId::Smc => Style {
-            rgb: [240, 120, 20],
-            group: Group::Smc,
-            heading: "SMC",
-        },
-        ControllerId::Nftsmc => Style {
-            rgb: [40, 120, 230],
-            group: Group::Nftsmc,
-            heading: "NFTSMC",
-        },
-        ControllerId::Ftsmc => Style {
-            rgb: [30, 175, 70],
-            group: Group::Ftsmc,
-            heading: "FTSMC (proposed)",
-        },
+    let info = id.info();
+    Style {
+        rgb: info.rgb,
+        group: Group::Gains(id),
+        heading: info.label,
     }
 }
 
@@ -49,9 +37,10 @@ pub fn color(id: ControllerId) -> Color32 {
 
 /// The controller whose gains form `group`, if any.
 pub fn of_group(group: Group) -> Option<ControllerId> {
-    ControllerId::ALL
-        .into_iter()
-        .find(|&c| style(c).group == group)
+    match group {
+        Group::Gains(id) => Some(id),
+        _ => None,
+    }
 }
 
 /// `scn` with controller `id`'s gains (the keys of its group) taken from `base`: a reset of

@@ -6,6 +6,7 @@
 //! its own state z (the super-twisting integral v; unused by SMC and NFTSMC). The simulation owns
 //! the nominal model and forms τ, so the model terms are evaluated once per stage.
 
+use crate::value::{GainKey, ParamError};
 use crate::NJ;
 
 /// What a controller commands at one stage.
@@ -24,4 +25,24 @@ pub trait Controller {
     /// The command for tracking error e = θ − θd, ė = θ̇ − θ̇d, desired acceleration θ̈d and
     /// controller state z. Must return finite values for finite inputs.
     fn command(&self, e: &[f64; NJ], de: &[f64; NJ], ddqd: &[f64; NJ], z: &[f64; NJ]) -> Command;
+}
+
+/// A law's gains as the scenario holds them (`Scenario::<prefix>`): its keys, each a per-joint
+/// value reached by key, and their validation. The registry's row of a controller names its
+/// gains type; the scenario's key table, `set`/`get`, validation and repair go through this.
+pub trait Gains {
+    /// Its keys, `<prefix>.<name>` (the row's prefix), in PARAMETERS.md's order.
+    const KEYS: &'static [GainKey];
+
+    /// The value behind one of [`Gains::KEYS`] (`None` for any other key).
+    fn field_mut(&mut self, key: &str) -> Option<&mut [f64; NJ]>;
+
+    /// Checks ranges and combinations; every error names its key.
+    fn validate(&self, errs: &mut Vec<ParamError>);
+
+    /// The keys reset together with `key` when it fails validation (a combination such as
+    /// 1 < l/q < 2); none by default.
+    fn partners(_key: &str) -> &'static [&'static str] {
+        &[]
+    }
 }

@@ -22,11 +22,23 @@
 //! The exponentials are evaluated in overflow-free form
 //! (see [`crate::math`]) so that a large |e| gives B → 0 rather than ∞/∞.
 
-use crate::controller::{Command, Controller};
+use crate::controller::{Command, Controller, Gains};
 use crate::math::{exp, ln, logistic_pair, pow, sgn};
-use crate::params::{check, ParamError};
+use crate::value::{check, gain, GainKey, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
+
+/// The keys of its gains (PARAMETERS.md; the gain panel, `smclab params`, share links).
+#[rustfmt::skip]
+pub const KEYS: &[GainKey] = &[
+    gain("ftsmc.gamma1", "γ1", "1/s", (0.1, 10.0), false, "Gain of the linear part of the manifold, dominant far from the origin (eq. 8)."),
+    gain("ftsmc.gamma2", "γ2", "", (0.1, 10.0), false, "Gain of the terminal part |e|^α, dominant near the origin (eq. 8)."),
+    gain("ftsmc.mu1", "μ1", "1/rad", (0.1, 10.0), false, "Steepness of the blend A(e) toward the linear part."),
+    gain("ftsmc.mu2", "μ2", "1/rad", (0.1, 10.0), false, "Steepness of the blend B(e) toward the terminal part."),
+    gain("ftsmc.alpha", "α", "", (0.01, 0.99), false, "Terminal exponent, 0 < α < 1: smaller is faster near e = 0 but stiffer."),
+    gain("ftsmc.sigma1", "Σ1", "", (0.0, 200.0), false, "Super-twisting proportional gain (eq. 20); eq. 23 asks Σ1 > 2K."),
+    gain("ftsmc.sigma2", "Σ2", "", (0.0, 200.0), false, "Super-twisting integral gain (eqs. 21–22); eq. 23 gives its lower bound."),
+];
 
 /// The floor on |e| in the singular term α B |e|^{α−1} ė (rad). See the module docs.
 pub const E_FLOOR: f64 = 1e-12;
@@ -58,8 +70,23 @@ pub struct FtsmcGains {
     pub sigma2: [f64; NJ],
 }
 
-impl FtsmcGains {
-    pub fn validate(&self, errs: &mut Vec<ParamError>) {
+impl Gains for FtsmcGains {
+    const KEYS: &'static [GainKey] = KEYS;
+
+    fn field_mut(&mut self, key: &str) -> Option<&mut [f64; NJ]> {
+        Some(match key {
+            "ftsmc.gamma1" => &mut self.gamma1,
+            "ftsmc.gamma2" => &mut self.gamma2,
+            "ftsmc.mu1" => &mut self.mu1,
+            "ftsmc.mu2" => &mut self.mu2,
+            "ftsmc.alpha" => &mut self.alpha,
+            "ftsmc.sigma1" => &mut self.sigma1,
+            "ftsmc.sigma2" => &mut self.sigma2,
+            _ => return None,
+        })
+    }
+
+    fn validate(&self, errs: &mut Vec<ParamError>) {
         check(
             errs,
             "ftsmc.gamma1",
@@ -110,6 +137,15 @@ impl FtsmcGains {
         }
     }
 
+    fn partners(key: &str) -> &'static [&'static str] {
+        match key {
+            "ftsmc.gamma2" => &["ftsmc.gamma1", "ftsmc.alpha"],
+            _ => &[],
+        }
+    }
+}
+
+impl FtsmcGains {
     /// ϕ = (γ2/γ1)^{1/(1−α)}, the derived crossover error (never set directly).
     pub fn phi(&self) -> [f64; NJ] {
         std::array::from_fn(|i| pow(self.gamma2[i] / self.gamma1[i], 1.0 / (1.0 - self.alpha[i])))

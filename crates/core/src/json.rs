@@ -9,7 +9,7 @@
 //! `serde_json::Value` serde_json would (serde_json has no option for it). Work is linear in the
 //! text: one map insertion per key.
 
-use crate::params::ParamError;
+use crate::value::ParamError;
 use serde::de::{DeserializeSeed, Deserializer, Error as _, MapAccess, SeqAccess, Visitor};
 use serde_json::{Map, Number, Value};
 use std::cell::RefCell;

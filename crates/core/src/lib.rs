@@ -32,13 +32,14 @@ pub mod sim;
 pub mod smc;
 pub mod totals;
 pub mod trajectory;
+pub mod value;
 
 pub use controller::{Command, Controller};
 pub use integrator::Integrator;
 pub use joint::J3;
 pub use metrics::{JointStats, Summary};
 pub use model::{Dynamics, Puma560};
-pub use registry::{AnyController, ControllerId, ControllerInfo};
+pub use registry::{AnyController, ControllerId, ControllerInfo, GainsMut, GainsRef};
 pub use run::{Run, RunStatus};
 pub use scenario::Scenario;
 pub use sim::{simulate, Simulator};

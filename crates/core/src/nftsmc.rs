@@ -1,11 +1,21 @@
 //! Nonsingular fast terminal sliding mode control, the paper's comparison law from ref. [40].
 //! Table 1: l = 5, q = 3, ϖ = 2, ξ = 0.01, Σ = 20 (the values are in `assets/presets/paper.json`).
 
-use crate::controller::{Command, Controller};
+use crate::controller::{Command, Controller, Gains};
 use crate::math::{cbrt, pow, powi, sgn};
-use crate::params::{check, ParamError};
+use crate::value::{check, gain, GainKey, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
+
+/// The keys of its gains (PARAMETERS.md; the gain panel, `smclab params`, share links).
+#[rustfmt::skip]
+pub const KEYS: &[GainKey] = &[
+    gain("nftsmc.l", "l", "", (1.0, 15.0), false, "Numerator of the exponent l/q (odd, 1 < l/q < 2)."),
+    gain("nftsmc.q", "q", "", (1.0, 15.0), false, "Denominator of the exponent l/q (odd)."),
+    gain("nftsmc.varpi", "ϖ", "", (0.1, 10.0), false, "Weight of the terminal term in s = e + ϖ⁻¹ sig(ė)^(l/q)."),
+    gain("nftsmc.sigma", "Σ", "rad/s²", (0.0, 100.0), false, "Switching gain: must dominate the unmodelled terms; larger chatters more."),
+    gain("nftsmc.xi", "ξ", "rad/s²", (0.0, 1.0), false, "Switching margin added to Σ."),
+];
 
 /// Gains of NFTSMC (keys `nftsmc.*`), per joint.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -32,8 +42,21 @@ fn is_odd_positive_integer(x: f64) -> bool {
     x.is_finite() && x >= 1.0 && x.fract() == 0.0 && x <= 999.0 && (x as i64) % 2 == 1
 }
 
-impl NftsmcGains {
-    pub fn validate(&self, errs: &mut Vec<ParamError>) {
+impl Gains for NftsmcGains {
+    const KEYS: &'static [GainKey] = KEYS;
+
+    fn field_mut(&mut self, key: &str) -> Option<&mut [f64; NJ]> {
+        Some(match key {
+            "nftsmc.l" => &mut self.l,
+            "nftsmc.q" => &mut self.q,
+            "nftsmc.varpi" => &mut self.varpi,
+            "nftsmc.sigma" => &mut self.sigma,
+            "nftsmc.xi" => &mut self.xi,
+            _ => return None,
+        })
+    }
+
+    fn validate(&self, errs: &mut Vec<ParamError>) {
         check(
             errs,
             "nftsmc.l",
@@ -85,6 +108,13 @@ impl NftsmcGains {
             "must be ≥ 0",
         );
         check(errs, "nftsmc.xi", &self.xi, |x| x >= 0.0, "must be ≥ 0");
+    }
+
+    fn partners(key: &str) -> &'static [&'static str] {
+        match key {
+            "nftsmc.l" => &["nftsmc.q"],
+            _ => &[],
+        }
     }
 }
 

@@ -1,97 +1,13 @@
-//! The one parameter namespace of `shared/spec/PARAMETERS.md`: every key with its symbol, unit
-//! and meaning, the parser for values (plain decimals, per-joint triples, a few symbolic forms
-//! such as `pi/6`), and errors that name the key.
+//! The one parameter namespace of `shared/spec/PARAMETERS.md`: every key with its symbol, unit,
+//! meaning and group. The keys of the scenario's own sections are listed here; each controller's
+//! gains come from its law's file (`<law>::KEYS`) through its row in `registry`, in
+//! [`ControllerId::ALL`] order. Parsing, formatting and errors are in `value` (re-exported here).
 
-use std::fmt;
-
-/// A rejected key or value, named as in PARAMETERS.md.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ParamError {
-    /// The key (or `json`, `file`, `fragment` for errors above the key level).
-    pub key: String,
-    pub message: String,
-}
-
-impl ParamError {
-    /// An error for `key`. Control characters (of the user's input quoted in a key or message)
-    /// are escaped as `\u{1b}`, so a message never moves a terminal's cursor or breaks a line.
-    pub fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
-        ParamError {
-            key: escape_controls(key.into()),
-            message: escape_controls(message.into()),
-        }
-    }
-}
-
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.key, self.message)
-    }
-}
-
-impl std::error::Error for ParamError {}
-
-/// `text` with every control character written as its `\u{…}` escape.
-pub fn escape_controls(text: String) -> String {
-    if !text.chars().any(char::is_control) {
-        return text;
-    }
-    let mut out = String::with_capacity(text.len() + 8);
-    for c in text.chars() {
-        if c.is_control() {
-            out.extend(c.escape_unicode());
-        } else {
-            out.push(c);
-        }
-    }
-    out
-}
-
-/// At most 40 characters of user text for a message (`…` when cut).
-pub fn clip(s: &str) -> String {
-    let mut out: String = s.chars().take(40).collect();
-    if s.chars().nth(40).is_some() {
-        out.push('…');
-    }
-    out
-}
-
-/// Formats a list of errors one per line.
-pub fn join_errors(errs: &[ParamError]) -> String {
-    errs.iter()
-        .map(ToString::to_string)
-        .collect::<Vec<_>>()
-        .join("\n")
-}
-
-/// Pushes an error for `key` if any joint value fails `ok`.
-pub fn check(
-    errs: &mut Vec<ParamError>,
-    key: &str,
-    v: &[f64],
-    ok: impl Fn(f64) -> bool,
-    what: &str,
-) {
-    if let Some((i, x)) = v.iter().enumerate().find(|(_, &x)| !ok(x)) {
-        let joint = if v.len() > 1 {
-            format!(" (joint {}: {})", i + 1, fmt_num(*x))
-        } else {
-            format!(" (got {})", fmt_num(*x))
-        };
-        errs.push(ParamError::new(key, format!("{what}{joint}")));
-    }
-}
-
-/// What kind of value a key holds.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    /// One number.
-    Scalar,
-    /// One number for all three joints, or three comma-separated numbers.
-    Joint,
-    /// An identifier or a list of identifiers.
-    Text,
-}
+use crate::registry::ControllerId;
+pub use crate::value::{
+    check, clip, escape_controls, fmt_joint, fmt_num, join_errors, parse_joint, parse_number,
+    GainKey, Kind, ParamError, MAX_VALUE_LEN,
+};
 
 /// Which group a key belongs to (for the UI's panels).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -100,9 +16,8 @@ pub enum Group {
     Initial,
     Trajectory,
     Plant,
-    Smc,
-    Nftsmc,
-    Ftsmc,
+    /// A controller's gains (the keys `<prefix>.*` of its row).
+    Gains(ControllerId),
 }
 
 /// Description of one key.
@@ -146,9 +61,10 @@ const fn p(
 use Group as G;
 use Kind as K;
 
-/// Every key of PARAMETERS.md, in its order.
+/// The keys of the scenario's own sections (run, initial state, trajectory, plant), in
+/// PARAMETERS.md's order.
 #[rustfmt::skip]
-pub const PARAMS: &[ParamSpec] = &[
+const SCENARIO_KEYS: &[ParamSpec] = &[
     p("preset", "", "", K::Text, G::Run, (0.0, 0.0), false, "Built-in scenario the other values are applied on top of."),
     p("controllers", "", "", K::Text, G::Run, (0.0, 0.0), false, "Which controllers run and are compared: any of smc, nftsmc, ftsmc, comma-separated."),
     p("t_end", "T", "s", K::Scalar, G::Run, (1.0, 60.0), false, "Simulated horizon."),
@@ -165,187 +81,66 @@ pub const PARAMS: &[ParamSpec] = &[
     p("disturbance.amplitude", "d", "N·m", K::Joint, G::Plant, (0.0, 50.0), false, "External disturbance δd = d sin(θ̇), unknown to the controllers."),
     p("plant.inertia_scale", "k_I", "", K::Scalar, G::Plant, (0.5, 2.0), false, "True plant inertias = nominal × this; the controllers keep the nominal model (ΔM, ΔQ)."),
     p("plant.gravity_scale", "k_G", "", K::Scalar, G::Plant, (0.5, 2.0), false, "True plant gravity constants = nominal × this (ΔG)."),
-    p("smc.c", "c", "1/s", K::Joint, G::Smc, (0.1, 20.0), false, "Slope of the linear surface s = ė + c e: larger converges faster on the surface."),
-    p("smc.sigma", "Σ", "rad/s²", K::Joint, G::Smc, (0.0, 100.0), false, "Switching gain: must dominate the unmodelled terms; larger chatters more."),
-    p("smc.xi", "ξ", "rad/s²", K::Joint, G::Smc, (0.0, 1.0), false, "Switching margin added to Σ (reaching speed)."),
-    p("nftsmc.l", "l", "", K::Joint, G::Nftsmc, (1.0, 15.0), false, "Numerator of the exponent l/q (odd, 1 < l/q < 2)."),
-    p("nftsmc.q", "q", "", K::Joint, G::Nftsmc, (1.0, 15.0), false, "Denominator of the exponent l/q (odd)."),
-    p("nftsmc.varpi", "ϖ", "", K::Joint, G::Nftsmc, (0.1, 10.0), false, "Weight of the terminal term in s = e + ϖ⁻¹ sig(ė)^(l/q)."),
-    p("nftsmc.sigma", "Σ", "rad/s²", K::Joint, G::Nftsmc, (0.0, 100.0), false, "Switching gain: must dominate the unmodelled terms; larger chatters more."),
-    p("nftsmc.xi", "ξ", "rad/s²", K::Joint, G::Nftsmc, (0.0, 1.0), false, "Switching margin added to Σ."),
-    p("ftsmc.gamma1", "γ1", "1/s", K::Joint, G::Ftsmc, (0.1, 10.0), false, "Gain of the linear part of the manifold, dominant far from the origin (eq. 8)."),
-    p("ftsmc.gamma2", "γ2", "", K::Joint, G::Ftsmc, (0.1, 10.0), false, "Gain of the terminal part |e|^α, dominant near the origin (eq. 8)."),
-    p("ftsmc.mu1", "μ1", "1/rad", K::Joint, G::Ftsmc, (0.1, 10.0), false, "Steepness of the blend A(e) toward the linear part."),
-    p("ftsmc.mu2", "μ2", "1/rad", K::Joint, G::Ftsmc, (0.1, 10.0), false, "Steepness of the blend B(e) toward the terminal part."),
-    p("ftsmc.alpha", "α", "", K::Joint, G::Ftsmc, (0.01, 0.99), false, "Terminal exponent, 0 < α < 1: smaller is faster near e = 0 but stiffer."),
-    p("ftsmc.sigma1", "Σ1", "", K::Joint, G::Ftsmc, (0.0, 200.0), false, "Super-twisting proportional gain (eq. 20); eq. 23 asks Σ1 > 2K."),
-    p("ftsmc.sigma2", "Σ2", "", K::Joint, G::Ftsmc, (0.0, 200.0), false, "Super-twisting integral gain (eqs. 21–22); eq. 23 gives its lower bound."),
 ];
+
+/// Number of keys: the scenario's own and every controller's gains.
+const N_KEYS: usize = {
+    let mut n = SCENARIO_KEYS.len();
+    let mut i = 0;
+    while i < ControllerId::ALL.len() {
+        n += ControllerId::ALL[i].info().keys.len();
+        i += 1;
+    }
+    n
+};
+
+/// [`SCENARIO_KEYS`] followed by each controller's gains in [`ControllerId::ALL`] order, built at
+/// compile time (a `const` table, so every use stays a plain slice with no initialisation).
+const TABLE: [ParamSpec; N_KEYS] = {
+    let mut out = [SCENARIO_KEYS[0]; N_KEYS];
+    let mut n = 0;
+    while n < SCENARIO_KEYS.len() {
+        out[n] = SCENARIO_KEYS[n];
+        n += 1;
+    }
+    let mut i = 0;
+    while i < ControllerId::ALL.len() {
+        let id = ControllerId::ALL[i];
+        let keys = id.info().keys;
+        let mut k = 0;
+        while k < keys.len() {
+            let g = keys[k];
+            out[n] = ParamSpec {
+                key: g.key,
+                symbol: g.symbol,
+                unit: g.unit,
+                kind: Kind::Joint,
+                group: Group::Gains(id),
+                doc: g.doc,
+                slider: g.slider,
+                log: g.log,
+            };
+            n += 1;
+            k += 1;
+        }
+        i += 1;
+    }
+    out
+};
+
+/// Every key of PARAMETERS.md, in its order.
+pub const PARAMS: &[ParamSpec] = &TABLE;
 
 /// The spec of a key.
 pub fn spec(key: &str) -> Option<&'static ParamSpec> {
     PARAMS.iter().find(|p| p.key == key)
 }
 
-/// Longest value text accepted (a guard against hostile input).
-pub const MAX_VALUE_LEN: usize = 256;
-
-/// Parses one number: a decimal (`0.75`, `-1e-3`), a fraction (`1/3`) or a multiple of π
-/// (`pi`, `-pi/2`, `0.2pi`, `2*pi/3`, `π/6`). Rejects non-finite results.
-pub fn parse_number(text: &str) -> Result<f64, String> {
-    let s = text.trim();
-    if s.is_empty() {
-        return Err("empty value".into());
-    }
-    if s.len() > MAX_VALUE_LEN {
-        return Err(format!("value too long ({} characters)", s.len()));
-    }
-    let lower = s.to_ascii_lowercase().replace('π', "pi");
-    let v = if let Some(pos) = lower.find("pi") {
-        let (before, after) = (&lower[..pos], &lower[pos + 2..]);
-        let coef_txt = before.trim().trim_end_matches('*').trim();
-        let coef = match coef_txt {
-            "" | "+" => 1.0,
-            "-" => -1.0,
-            t => plain(t).map_err(|_| format!("cannot read '{s}' as a number"))?,
-        };
-        let after = after.trim();
-        let den = if after.is_empty() {
-            1.0
-        } else if let Some(d) = after.strip_prefix('/') {
-            plain(d.trim()).map_err(|_| format!("cannot read '{s}' as a number"))?
-        } else {
-            return Err(format!("cannot read '{s}' as a number"));
-        };
-        coef * std::f64::consts::PI / den
-    } else if let Some((n, d)) = lower.split_once('/') {
-        let n = plain(n.trim()).map_err(|_| format!("cannot read '{s}' as a number"))?;
-        let d = plain(d.trim()).map_err(|_| format!("cannot read '{s}' as a number"))?;
-        n / d
-    } else {
-        plain(&lower).map_err(|_| format!("cannot read '{s}' as a number"))?
-    };
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("'{s}' is out of range (not a finite number)"))
-    }
-}
-
-/// A plain decimal. Rust's parser also takes "inf" and "nan"; those are refused here.
-fn plain(s: &str) -> Result<f64, ()> {
-    if s.is_empty()
-        || !s
-            .bytes()
-            .all(|b| b.is_ascii_digit() || matches!(b, b'.' | b'-' | b'+' | b'e' | b'E'))
-    {
-        return Err(());
-    }
-    s.parse::<f64>().map_err(|_| ())
-}
-
-/// Parses a per-joint value: one number for all joints, or three comma-separated numbers.
-pub fn parse_joint(text: &str) -> Result<[f64; 3], String> {
-    if text.len() > MAX_VALUE_LEN {
-        return Err(format!("value too long ({} characters)", text.len()));
-    }
-    let parts: Vec<&str> = text.split(',').collect();
-    match parts.len() {
-        1 => parse_number(parts[0]).map(|v| [v; 3]),
-        3 => {
-            let mut out = [0.0; 3];
-            for (i, t) in parts.iter().enumerate() {
-                out[i] = parse_number(t).map_err(|e| format!("joint {}: {e}", i + 1))?;
-            }
-            Ok(out)
-        }
-        n => Err(format!(
-            "expected one number or three comma-separated numbers, got {n} values"
-        )),
-    }
-}
-
-/// Formats a number as short text that parses back to the same f64: the plain decimal, or
-/// the exponent form when that is more than two characters shorter (`1e-7`, not `0.0000001`).
-pub fn fmt_num(x: f64) -> String {
-    let a = format!("{x}");
-    let b = format!("{x:e}");
-    if b.len() + 2 < a.len() {
-        b
-    } else {
-        a
-    }
-}
-
-/// Formats a per-joint value: one number when all joints agree, else three.
-pub fn fmt_joint(v: &[f64; 3]) -> String {
-    if v[0].to_bits() == v[1].to_bits() && v[1].to_bits() == v[2].to_bits() {
-        fmt_num(v[0])
-    } else {
-        format!("{},{},{}", fmt_num(v[0]), fmt_num(v[1]), fmt_num(v[2]))
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::f64::consts::PI;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
-
-    #[test]
-    fn numbers_and_symbolic_forms() {
-        assert_eq!(parse_number("0.75"), Ok(0.75));
-        assert_eq!(parse_number(" -1e-3 "), Ok(-1e-3));
-        assert_eq!(parse_number("pi/6"), Ok(PI / 6.0));
-        assert_eq!(parse_number("-pi/2"), Ok(-PI / 2.0));
-        assert_eq!(parse_number("0.2pi"), Ok(0.2 * PI));
-        assert_eq!(parse_number("0.2*pi"), Ok(0.2 * PI));
-        assert_eq!(parse_number("π"), Ok(PI));
-        assert_eq!(parse_number("1/4"), Ok(0.25));
-    }
-
-    #[test]
-    fn bad_numbers_are_refused_with_a_reason() {
-        for bad in [
-            "banana",
-            "",
-            "1e400",
-            "inf",
-            "NaN",
-            "-infinity",
-            "1/0",
-            "pi/0",
-            "2pix",
-            "0x10",
-            "1,2",
-        ] {
-            assert!(parse_number(bad).is_err(), "{bad} accepted");
-        }
-        assert!(parse_number(&"9".repeat(1000))
-            .unwrap_err()
-            .contains("too long"));
-    }
-
-    #[test]
-    fn joint_values() {
-        assert_eq!(parse_joint("0.2"), Ok([0.2; 3]));
-        assert_eq!(parse_joint("0.2,-0.3,0.1"), Ok([0.2, -0.3, 0.1]));
-        assert!(parse_joint("1,2").is_err());
-        assert!(parse_joint("1,2,x").unwrap_err().contains("joint 3"));
-    }
-
-    #[test]
-    fn formatting_round_trips_and_is_short() {
-        for x in [0.1, 1e-7, 1e300, -2.5, PI / 6.0, 0.0, 123456.0, 5e-324] {
-            assert_eq!(parse_number(&fmt_num(x)), Ok(x), "{x}");
-        }
-        assert_eq!(fmt_num(1e-7), "1e-7");
-        assert_eq!(fmt_num(0.75), "0.75");
-        assert_eq!(fmt_num(0.001), "0.001");
-        assert_eq!(fmt_joint(&[1.0, 1.0, 1.0]), "1");
-        assert_eq!(fmt_joint(&[1.0, 2.0, 3.0]), "1,2,3");
-    }
 
     #[test]
     fn every_key_of_the_spec_is_listed_once() {
@@ -354,6 +149,44 @@ mod tests {
         keys.sort_unstable();
         keys.dedup();
         assert_eq!(keys.len(), n);
-        assert_eq!(n, 31);
+        assert_eq!(SCENARIO_KEYS.len(), 16);
+    }
+
+    #[test]
+    fn the_controller_rows_and_the_gain_keys_agree() {
+        for id in ControllerId::ALL {
+            let prefix = format!("{}.", id.as_str());
+            let keys: Vec<_> = PARAMS
+                .iter()
+                .filter(|p| p.group == Group::Gains(id))
+                .collect();
+            assert!(!keys.is_empty(), "{id} has no keys");
+            for p in keys {
+                assert!(
+                    p.key.starts_with(&prefix),
+                    "{} is not under {prefix}",
+                    p.key
+                );
+                assert_eq!(p.kind, Kind::Joint, "{}", p.key);
+            }
+        }
+        // Every key under a controller's prefix is one of its gains, and every other key is
+        // one of the scenario's own.
+        for p in PARAMS {
+            let owner = ControllerId::ALL.into_iter().find(|c| {
+                p.key
+                    .strip_prefix(c.as_str())
+                    .is_some_and(|rest| rest.starts_with('.'))
+            });
+            match owner {
+                Some(id) => assert_eq!(p.group, Group::Gains(id), "{}", p.key),
+                None => assert!(
+                    !matches!(p.group, Group::Gains(_)),
+                    "{} is in a gain group without its prefix",
+                    p.key
+                ),
+            }
+            assert_eq!(ControllerId::of_key(p.key), owner, "{}", p.key);
+        }
     }
 }

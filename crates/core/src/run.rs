@@ -201,12 +201,12 @@ pub fn write_csv_rows(run: &Run, out: &mut String) {
             out,
             "{},{}",
             run.controller,
-            crate::params::fmt_num(run.t[k])
+            crate::value::fmt_num(run.t[k])
         );
         for s in Signal::ALL {
             for v in run.signal(s)[k] {
                 out.push(',');
-                out.push_str(&crate::params::fmt_num(v));
+                out.push_str(&crate::value::fmt_num(v));
             }
         }
         out.push('\n');

@@ -2,13 +2,13 @@
 //! setting a value by key. Pure data: the built-in presets are one layer up (`presets`), and
 //! reading a JSON text on top of a preset is in `load`.
 
-use crate::ftsmc::{Ftsmc, FtsmcGains};
+use crate::ftsmc::FtsmcGains;
 use crate::integrator::Integrator;
-use crate::nftsmc::{Nftsmc, NftsmcGains};
+use crate::nftsmc::NftsmcGains;
 use crate::params::{check, clip, fmt_joint, fmt_num, parse_joint, parse_number, ParamError};
 use crate::plant::{Disturbance, Friction, PlantError};
-use crate::registry::{AnyController, ControllerId};
-use crate::smc::{Smc, SmcGains};
+use crate::registry::{AnyController, ControllerId, GainsMut, GainsRef};
+use crate::smc::SmcGains;
 use crate::trajectory::Trajectory;
 use serde::{Deserialize, Serialize};
 
@@ -40,6 +40,8 @@ pub struct Scenario {
     pub friction: Friction,
     pub disturbance: Disturbance,
     pub plant: PlantError,
+    // One field per controller, named by its key prefix (a controller the paper does not have
+    // may take `#[serde(default)]` and its law's defaults instead of values in paper.json).
     pub smc: SmcGains,
     pub nftsmc: NftsmcGains,
     pub ftsmc: FtsmcGains,
@@ -67,10 +69,24 @@ impl Scenario {
 
     /// The law of a controller with this scenario's gains (validate the scenario first).
     pub fn controller(&self, id: ControllerId) -> AnyController {
+        self.gains(id).law()
+    }
+
+    /// A controller's gains (its field).
+    pub fn gains(&self, id: ControllerId) -> GainsRef<'_> {
         match id {
-            ControllerId::Smc => AnyController::Smc(Smc { gains: self.smc }),
-            ControllerId::Nftsmc => AnyController::Nftsmc(Nftsmc::new(self.nftsmc)),
-            ControllerId::Ftsmc => AnyController::Ftsmc(Ftsmc::new(self.ftsmc)),
+            ControllerId::Smc => GainsRef::Smc(&self.smc),
+            ControllerId::Nftsmc => GainsRef::Nftsmc(&self.nftsmc),
+            ControllerId::Ftsmc => GainsRef::Ftsmc(&self.ftsmc),
+        }
+    }
+
+    /// A controller's gains, to change.
+    pub fn gains_mut(&mut self, id: ControllerId) -> GainsMut<'_> {
+        match id {
+            ControllerId::Smc => GainsMut::Smc(&mut self.smc),
+            ControllerId::Nftsmc => GainsMut::Nftsmc(&mut self.nftsmc),
+            ControllerId::Ftsmc => GainsMut::Ftsmc(&mut self.ftsmc),
         }
     }
 
@@ -94,22 +110,10 @@ impl Scenario {
             "disturbance.amplitude" => F::Joint(&mut self.disturbance.amplitude),
             "plant.inertia_scale" => F::Number(&mut self.plant.inertia_scale),
             "plant.gravity_scale" => F::Number(&mut self.plant.gravity_scale),
-            "smc.c" => F::Joint(&mut self.smc.c),
-            "smc.sigma" => F::Joint(&mut self.smc.sigma),
-            "smc.xi" => F::Joint(&mut self.smc.xi),
-            "nftsmc.l" => F::Joint(&mut self.nftsmc.l),
-            "nftsmc.q" => F::Joint(&mut self.nftsmc.q),
-            "nftsmc.varpi" => F::Joint(&mut self.nftsmc.varpi),
-            "nftsmc.sigma" => F::Joint(&mut self.nftsmc.sigma),
-            "nftsmc.xi" => F::Joint(&mut self.nftsmc.xi),
-            "ftsmc.gamma1" => F::Joint(&mut self.ftsmc.gamma1),
-            "ftsmc.gamma2" => F::Joint(&mut self.ftsmc.gamma2),
-            "ftsmc.mu1" => F::Joint(&mut self.ftsmc.mu1),
-            "ftsmc.mu2" => F::Joint(&mut self.ftsmc.mu2),
-            "ftsmc.alpha" => F::Joint(&mut self.ftsmc.alpha),
-            "ftsmc.sigma1" => F::Joint(&mut self.ftsmc.sigma1),
-            "ftsmc.sigma2" => F::Joint(&mut self.ftsmc.sigma2),
-            _ => return None,
+            _ => {
+                let id = ControllerId::of_key(key)?;
+                return self.gains_mut(id).field_mut(key).map(F::Joint);
+            }
         })
     }
 
@@ -280,19 +284,16 @@ impl Scenario {
             |x| (0.0..=10.0).contains(&x),
             "must be in [0, 10]",
         );
-        self.smc.validate(e);
-        self.nftsmc.validate(e);
-        self.ftsmc.validate(e);
+        for id in ControllerId::ALL {
+            self.gains(id).validate(e);
+        }
         // A guard on the gains' magnitude: keeps every product in the laws finite. (Every check
         // above is written so that NaN fails it.)
         let mut copy = self.clone();
-        for spec in crate::params::PARAMS.iter().filter(|p| {
-            ControllerId::ALL.iter().any(|c| {
-                p.key
-                    .strip_prefix(c.as_str())
-                    .is_some_and(|rest| rest.starts_with('.'))
-            })
-        }) {
+        for spec in crate::params::PARAMS
+            .iter()
+            .filter(|p| ControllerId::of_key(p.key).is_some())
+        {
             if let Some(FieldMut::Joint(v)) = copy.field_mut(spec.key) {
                 if e.iter().all(|x| x.key != spec.key) {
                     check(e, spec.key, v, |x| x.abs() <= 1e6, "must be within ±1e6");
@@ -333,11 +334,10 @@ impl Scenario {
             for mut e in bad {
                 let mut keys = vec![e.key.clone()];
                 // Combinations: reset the partner keys too.
-                match e.key.as_str() {
-                    "nftsmc.l" => keys.push("nftsmc.q".into()),
-                    "ftsmc.gamma2" => keys.extend(["ftsmc.gamma1".into(), "ftsmc.alpha".into()]),
-                    "t_end" => keys.push("dt".into()),
-                    _ => {}
+                if e.key == "t_end" {
+                    keys.push("dt".into());
+                } else if let Some(id) = ControllerId::of_key(&e.key) {
+                    keys.extend(id.partners(&e.key).iter().map(|k| k.to_string()));
                 }
                 let mut reset = Vec::new();
                 for k in &keys {

@@ -1,11 +1,19 @@
 //! Conventional sliding mode control, the paper's comparison law from ref. [14].
 //! Table 1: c = 2, ξ = 0.01, Σ = 20 (the values are in `assets/presets/paper.json`).
 
-use crate::controller::{Command, Controller};
+use crate::controller::{Command, Controller, Gains};
 use crate::math::sgn;
-use crate::params::{check, ParamError};
+use crate::value::{check, gain, GainKey, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
+
+/// The keys of its gains (PARAMETERS.md; the gain panel, `smclab params`, share links).
+#[rustfmt::skip]
+pub const KEYS: &[GainKey] = &[
+    gain("smc.c", "c", "1/s", (0.1, 20.0), false, "Slope of the linear surface s = ė + c e: larger converges faster on the surface."),
+    gain("smc.sigma", "Σ", "rad/s²", (0.0, 100.0), false, "Switching gain: must dominate the unmodelled terms; larger chatters more."),
+    gain("smc.xi", "ξ", "rad/s²", (0.0, 1.0), false, "Switching margin added to Σ (reaching speed)."),
+];
 
 /// Gains of SMC (keys `smc.*`), per joint.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -22,8 +30,19 @@ pub struct SmcGains {
     pub xi: [f64; NJ],
 }
 
-impl SmcGains {
-    pub fn validate(&self, errs: &mut Vec<ParamError>) {
+impl Gains for SmcGains {
+    const KEYS: &'static [GainKey] = KEYS;
+
+    fn field_mut(&mut self, key: &str) -> Option<&mut [f64; NJ]> {
+        Some(match key {
+            "smc.c" => &mut self.c,
+            "smc.sigma" => &mut self.sigma,
+            "smc.xi" => &mut self.xi,
+            _ => return None,
+        })
+    }
+
+    fn validate(&self, errs: &mut Vec<ParamError>) {
         check(
             errs,
             "smc.c",
@@ -39,6 +58,12 @@ impl SmcGains {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Smc {
     pub gains: SmcGains,
+}
+
+impl Smc {
+    pub fn new(gains: SmcGains) -> Self {
+        Smc { gains }
+    }
 }
 
 impl Controller for Smc {

@@ -163,7 +163,7 @@ impl GainPanel {
             if has_error {
                 text = text.color(colors::error(dark));
             }
-            let open_default = matches!(group, Group::Run | Group::Ftsmc);
+            let open_default = matches!(group, Group::Run | Group::Gains(ControllerId::Ftsmc));
             egui::CollapsingHeader::new(text).id_salt(("group", title)).default_open(open_default).open(has_error.then_some(true)).show(ui, |ui| {
                 if let Some(c) = ctrl {
                     ui.horizontal(|ui| {
@@ -184,7 +184,7 @@ impl GainPanel {
                 for spec in PARAMS.iter().filter(|p| p.group == group && p.key != "preset") {
                     self.param_row(ui, spec, edit, errors, widgets, dark);
                 }
-                if group == Group::Ftsmc {
+                if group == Group::Gains(ControllerId::Ftsmc) {
                     let phi = edit.ftsmc.phi();
                     let txt = if phi.iter().all(|x| x.is_finite()) {
                         format!("φ = (γ2/γ1)^(1/(1−α)) = {}  (derived)", fmt_j3(&phi))
