@@ -71,7 +71,7 @@ impl Slot {
 
 /// The runs of every controller for the last valid scenario.
 pub struct Runs {
-    pub slots: [Slot; 3],
+    pub slots: [Slot; ControllerId::ALL.len()],
     /// The scenario the runs belong to (always valid).
     pub scenario: Scenario,
     /// Milliseconds spent simulating in the last frame.
@@ -210,7 +210,7 @@ mod tests {
             frames += 1;
             assert!(frames < 10_000);
         }
-        for id in ControllerId::ALL {
+        for &id in &scn.controllers {
             let s = runs.slot(id);
             assert_eq!(s.run.as_ref().map(|r| r.len()), Some(1001));
             assert!(s.summary.is_some());

@@ -15,10 +15,14 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 #[cfg(target_arch = "wasm32")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 
+/// The paper's three controllers (its Table 2 and the reference file have these; a controller
+/// added to the lab later is not part of this check).
+const PAPER: [ControllerId; 3] = [ControllerId::Smc, ControllerId::Nftsmc, ControllerId::Ftsmc];
+
 fn runs() -> &'static [Run; 3] {
     static RUNS: OnceLock<[Run; 3]> = OnceLock::new();
     RUNS.get_or_init(|| {
-        ControllerId::ALL.map(|id| simulate(&Scenario::paper(), id).expect("paper preset is valid"))
+        PAPER.map(|id| simulate(&Scenario::paper(), id).expect("paper preset is valid"))
     })
 }
 
@@ -37,7 +41,7 @@ fn runs_finish_with_every_sample() {
 
 #[test]
 fn mean_abs_error_matches_reference_at_10_and_30_s() {
-    for (run, id) in runs().iter().zip(ControllerId::ALL) {
+    for (run, id) in runs().iter().zip(PAPER) {
         let r = reference(id);
         for (t1, key) in [(10.0, "mean_abs_error_10s"), (30.0, "mean_abs_error_30s")] {
             let got = error_stats(run, 0.0, t1).unwrap().mean_abs;
@@ -68,7 +72,7 @@ fn mean_abs_error_matches_reference_at_10_and_30_s() {
 
 #[test]
 fn other_metrics_match_reference() {
-    for (run, id) in runs().iter().zip(ControllerId::ALL) {
+    for (run, id) in runs().iter().zip(PAPER) {
         let r = reference(id);
         let peak = metrics::peak_torque(run, 0.0, 30.0);
         let want = v3(&r["max_abs_torque"]);
@@ -115,7 +119,7 @@ fn other_metrics_match_reference() {
 
 #[test]
 fn logged_samples_match_reference_where_comparable() {
-    for (run, id) in runs().iter().zip(ControllerId::ALL) {
+    for (run, id) in runs().iter().zip(PAPER) {
         let r = reference(id);
         // Strictly before the marked time: at FTSMC's t = 2 s the state already chatters and
         // is decided by rounding (see `ftsmc_samples_at_2_s_are_decided_by_rounding`).
