@@ -19,6 +19,7 @@ pub mod math;
 pub mod metrics;
 pub mod model;
 pub mod nftsmc;
+pub mod objective;
 pub mod paper;
 pub mod params;
 pub mod plant;
@@ -30,6 +31,7 @@ pub mod scenario;
 pub mod share;
 pub mod sim;
 pub mod smc;
+pub mod sweep;
 pub mod totals;
 pub mod trajectory;
 
