@@ -33,6 +33,8 @@ pub enum Command {
     Presets,
     /// List every key with its symbol, unit and meaning
     Params,
+    /// Map a metric over a grid of two keys' values, one run per cell, on all cores
+    Sweep(crate::sweep_args::SweepArgs),
 }
 
 /// Where the scenario comes from: a base (`--preset`, `--url` or `--set preset=NAME`, else
@@ -72,12 +74,12 @@ pub struct RunArgs {
     pub jobs: Option<usize>,
 }
 
-fn key_value(s: &str) -> Result<(String, String), String> {
+pub(crate) fn key_value(s: &str) -> Result<(String, String), String> {
     let (k, v) = s.split_once('=').ok_or("expected KEY=VALUE")?;
     Ok((k.trim().to_string(), v.to_string()))
 }
 
-fn positive(s: &str) -> Result<usize, String> {
+pub(crate) fn positive(s: &str) -> Result<usize, String> {
     s.parse::<usize>()
         .ok()
         .filter(|&n| n >= 1)

@@ -7,9 +7,12 @@ mod args;
 mod fail;
 mod lists;
 mod output;
+mod pool;
 mod read;
 mod run;
 mod scenario;
+mod sweep;
+mod sweep_args;
 mod table;
 mod table2;
 
@@ -19,7 +22,7 @@ use fail::{escape_controls, Fail};
 use std::process::ExitCode;
 
 /// Where `scripts/serve.sh` serves the tuner.
-const BASE_URL: &str = "http://127.0.0.1:8080/";
+pub(crate) const BASE_URL: &str = "http://127.0.0.1:8080/";
 
 fn main() -> ExitCode {
     let result = output::check_stdout_open()
@@ -73,5 +76,6 @@ fn dispatch(cli: Cli) -> Result<String, Fail> {
         Some(Command::Table2 { json }) => table2::cmd_table2(json),
         Some(Command::Presets) => Ok(lists::cmd_presets()),
         Some(Command::Params) => Ok(lists::cmd_params()),
+        Some(Command::Sweep(a)) => sweep::cmd_sweep(&a),
     }
 }
