@@ -34,6 +34,7 @@ pub mod smc;
 pub mod sweep;
 pub mod totals;
 pub mod trajectory;
+pub mod tune;
 
 pub use controller::{Command, Controller};
 pub use integrator::Integrator;

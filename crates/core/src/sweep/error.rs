@@ -37,6 +37,8 @@ pub enum ErrorKind {
     InvalidValue { key: String, message: String },
     /// A shard I/N that is not 1 ≤ I ≤ N.
     Shard(String),
+    /// The tuner's starting run cannot serve as its reference (why).
+    Start(String),
 }
 
 impl SweepError {
@@ -79,6 +81,7 @@ impl fmt::Display for SweepError {
             ErrorKind::InvalidValue { key, message } => {
                 write!(f, "{}: {}", q(key), escape_controls(message.clone()))
             }
+            ErrorKind::Start(m) => write!(f, "{}", escape_controls(m.clone())),
             ErrorKind::Shard(t) => {
                 write!(f, "expected I/N with 1 ≤ I ≤ N, e.g. 2/8 (got '{}')", q(t))
             }

@@ -1,0 +1,283 @@
+//! A tuning problem: a point u of the box [0, 1]^d ↔ the free gains' values ↔ the scenarios to
+//! run (one per plant), and the cost of their runs.
+//!
+//! Cost of one run: Σ w_k · m_k / m_k(starting run), so the starting gains cost Σ w_k on the
+//! base plant. A metric that is undefined (a joint that never settles) counts as the horizon T.
+//! A diverged run costs Σ w_k · (100 + 100 · (1 − t_div/T)): more than any run that finishes
+//! close to the start, and more the earlier it diverges, so the search is led away from it.
+//! Over perturbed plants the costs are aggregated by their mean or their worst.
+
+use super::robust::Perturbation;
+use super::{Aggregate, TuneSpec, MAX_BUDGET, MAX_PLANTS};
+use crate::metrics::Summary;
+use crate::objective::Metric;
+use crate::params::{fmt_num, parse_joint, ParamError};
+use crate::registry::ControllerId;
+use crate::run::Run;
+use crate::scenario::Scenario;
+use crate::sweep::{ErrorKind, SweepError};
+use serde::Serialize;
+
+/// The divergence penalty's base, per unit of weight.
+pub const DIVERGENCE_PENALTY: f64 = 100.0;
+
+/// The cost of one point.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Evaluation {
+    /// What the optimiser minimises (the mean or the worst over the plants).
+    pub cost: f64,
+    pub mean: f64,
+    pub worst: f64,
+    /// Runs that diverged (or whose scenario was invalid).
+    pub diverged: usize,
+}
+
+/// A checked tuning problem on a base scenario.
+#[derive(Clone, Debug)]
+pub struct Problem {
+    pub spec: TuneSpec,
+    /// The one controller that runs (the free keys', else the base's only one).
+    pub controller: ControllerId,
+    /// The base with `controllers` set to it.
+    pub base: Scenario,
+    pub plants: Vec<Perturbation>,
+    /// Each cost term's value on the starting run (the base's gains, the base's plant).
+    pub reference: Vec<f64>,
+}
+
+impl Problem {
+    /// Checks the spec against the base and runs the starting scenario for the reference values
+    /// (one run, on the calling thread).
+    pub fn new(spec: &TuneSpec, base: &Scenario) -> Result<Problem, SweepError> {
+        let err = |field: &str, kind| Err(SweepError::new(field, kind));
+        if spec.free.is_empty() {
+            return err(
+                "free",
+                ErrorKind::Malformed("give at least one free gain".into()),
+            );
+        }
+        for (i, f) in spec.free.iter().enumerate() {
+            if spec.free[..i].iter().any(|g| g.key == f.key) {
+                return err("free", ErrorKind::SameKey(f.key.to_string()));
+            }
+        }
+        if spec.budget == 0 || spec.budget > MAX_BUDGET {
+            return err(
+                "budget",
+                ErrorKind::Malformed(format!("must be from 1 to {MAX_BUDGET}")),
+            );
+        }
+        if spec.robust.is_some_and(|n| n == 0 || n > MAX_PLANTS) {
+            return err(
+                "robust",
+                ErrorKind::Malformed(format!("must be from 1 to {MAX_PLANTS}")),
+            );
+        }
+        let controller = controller_of(spec, base)?;
+        let mut base = base.clone();
+        base.controllers = vec![controller];
+        let plants = spec
+            .robust
+            .map_or_else(Vec::new, |n| Perturbation::draw(n, spec.seed));
+        let mut p = Problem {
+            spec: spec.clone(),
+            controller,
+            base,
+            plants,
+            reference: Vec::new(),
+        };
+        // Every corner of the box and every plant must be a valid scenario.
+        let d = p.spec.free.len();
+        for corner in 0..(1usize << d.min(10)) {
+            let u: Vec<f64> = (0..d).map(|i| ((corner >> i) & 1) as f64).collect();
+            for s in p.scenarios(&u) {
+                s.validate().map_err(|e| invalid(&e))?;
+            }
+        }
+        let start = p.scenario(&p.start());
+        start.validate().map_err(|e| invalid(&e))?;
+        let run = crate::sim::simulate(&start, controller).map_err(|e| invalid(&e))?;
+        let summary = match (Summary::of(&run), run.diverged()) {
+            (Some(s), None) => s,
+            _ => {
+                return err(
+                    "scenario",
+                    ErrorKind::Start(
+                        "the starting gains diverge: start from gains that run (the cost is \
+                         relative to the starting run)"
+                            .into(),
+                    ),
+                )
+            }
+        };
+        for (m, _) in &p.spec.cost.terms {
+            let v = value_or_horizon(*m, &summary, run.t_last());
+            if !(v > 0.0 && v.is_finite()) {
+                return err(
+                    "cost",
+                    ErrorKind::Start(format!(
+                        "{m} of the starting run is {}: a cost term cannot be relative to it",
+                        fmt_num(v)
+                    )),
+                );
+            }
+            p.reference.push(v);
+        }
+        Ok(p)
+    }
+
+    /// The point of the base's gains (a per-joint key: its first joint's value), clamped into
+    /// the bounds.
+    pub fn start(&self) -> Vec<f64> {
+        self.spec
+            .free
+            .iter()
+            .map(|f| {
+                let v = self
+                    .base
+                    .get(f.key)
+                    .and_then(|t| parse_joint(&t).ok())
+                    .map_or(f.lo, |v| v[0]);
+                f.position(v)
+            })
+            .collect()
+    }
+
+    /// The free keys' values at u.
+    pub fn gains(&self, u: &[f64]) -> Vec<(&'static str, f64)> {
+        self.spec
+            .free
+            .iter()
+            .zip(u)
+            .map(|(f, &u)| (f.key, f.value(u)))
+            .collect()
+    }
+
+    /// The base with the gains at u (on the base's plant), as `--set KEY=VALUE` sets them.
+    pub fn scenario(&self, u: &[f64]) -> Scenario {
+        let mut s = self.base.clone();
+        for (k, v) in self.gains(u) {
+            // A numeric key and a finite value: `set` cannot refuse it.
+            let _ = s.set(k, &fmt_num(v));
+        }
+        s
+    }
+
+    /// The scenarios one evaluation of u runs: the base's plant, or each perturbed plant.
+    pub fn scenarios(&self, u: &[f64]) -> Vec<Scenario> {
+        let s = self.scenario(u);
+        if self.plants.is_empty() {
+            vec![s]
+        } else {
+            self.plants.iter().map(|p| p.apply(&s)).collect()
+        }
+    }
+
+    /// The cost of one run (see the module's doc).
+    pub fn run_cost(&self, run: &Run) -> f64 {
+        let w = self.spec.cost.total_weight();
+        let t_end = self.base.steps() as f64 * self.base.dt;
+        match (run.diverged(), Summary::of(run)) {
+            (None, Some(s)) => self
+                .spec
+                .cost
+                .terms
+                .iter()
+                .zip(&self.reference)
+                .map(|((m, wk), r)| wk * value_or_horizon(*m, &s, t_end) / r)
+                .sum(),
+            (Some((t, _)), _) => w * DIVERGENCE_PENALTY * (2.0 - (t / t_end).clamp(0.0, 1.0)),
+            (None, None) => w * DIVERGENCE_PENALTY * 2.0,
+        }
+    }
+
+    /// The cost of the runs of one point's [`Problem::scenarios`], in their order. A scenario
+    /// that failed validation (a value between valid bounds may be invalid, e.g. an even
+    /// `nftsmc.l`) costs Σ w_k · 300, more than any divergence.
+    pub fn evaluate_runs(&self, runs: &[Result<Run, Vec<ParamError>>]) -> Evaluation {
+        let invalid = self.spec.cost.total_weight() * DIVERGENCE_PENALTY * 3.0;
+        let costs: Vec<f64> = runs
+            .iter()
+            .map(|r| r.as_ref().map_or(invalid, |r| self.run_cost(r)))
+            .collect();
+        let mean = costs.iter().sum::<f64>() / costs.len().max(1) as f64;
+        let worst = costs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        Evaluation {
+            cost: match self.spec.aggregate {
+                Aggregate::Mean => mean,
+                Aggregate::Worst => worst,
+            },
+            mean,
+            worst,
+            diverged: runs
+                .iter()
+                .filter(|r| r.as_ref().map_or(true, |r| r.diverged().is_some()))
+                .count(),
+        }
+    }
+
+    /// Runs u's scenarios on the calling thread and returns their cost.
+    pub fn evaluate(&self, u: &[f64]) -> Evaluation {
+        let runs: Vec<_> = self
+            .scenarios(u)
+            .iter()
+            .map(|s| crate::sim::simulate(s, self.controller))
+            .collect();
+        self.evaluate_runs(&runs)
+    }
+
+    /// The optimiser's settings for this problem.
+    pub fn options(&self) -> super::nelder_mead::Options {
+        super::nelder_mead::Options {
+            budget: self.spec.budget,
+            seed: self.spec.seed,
+            ..Default::default()
+        }
+    }
+}
+
+fn value_or_horizon(m: Metric, s: &Summary, t_end: f64) -> f64 {
+    m.value(s).unwrap_or(t_end)
+}
+
+fn invalid(e: &[ParamError]) -> SweepError {
+    let first = e.first();
+    SweepError::new(
+        "free",
+        ErrorKind::InvalidValue {
+            key: first.map_or_else(String::new, |e| e.key.clone()),
+            message: first.map_or_else(String::new, |e| e.message.clone()),
+        },
+    )
+}
+
+/// The free keys' controller, else the base's only one.
+fn controller_of(spec: &TuneSpec, base: &Scenario) -> Result<ControllerId, SweepError> {
+    let owner = |key: &str| {
+        ControllerId::ALL.into_iter().find(|c| {
+            key.strip_prefix(c.as_str())
+                .is_some_and(|rest| rest.starts_with('.'))
+        })
+    };
+    let mut owners: Vec<ControllerId> = spec.free.iter().filter_map(|f| owner(f.key)).collect();
+    owners.dedup();
+    match (&owners[..], &base.controllers[..]) {
+        ([one], _) => Ok(*one),
+        ([], [one]) => Ok(*one),
+        ([], _) => Err(SweepError::new(
+            "free",
+            ErrorKind::Controller(format!(
+                "no free key is a controller's, and the scenario runs {} controllers: set \
+                 controllers to one ({})",
+                base.controllers.len(),
+                ControllerId::list_text("or")
+            )),
+        )),
+        _ => Err(SweepError::new(
+            "free",
+            ErrorKind::Controller(
+                "the free keys belong to several controllers: a run has one".into(),
+            ),
+        )),
+    }
+}
