@@ -35,6 +35,8 @@ pub enum Command {
     Params,
     /// Map a metric over a grid of two keys' values, one run per cell, on all cores
     Sweep(crate::sweep_args::SweepArgs),
+    /// Search free gains for the least cost (seeded Nelder–Mead on log-gains)
+    Tune(crate::sweep_args::TuneArgs),
 }
 
 /// Where the scenario comes from: a base (`--preset`, `--url` or `--set preset=NAME`, else

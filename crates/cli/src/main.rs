@@ -15,6 +15,7 @@ mod sweep;
 mod sweep_args;
 mod table;
 mod table2;
+mod tune;
 
 use args::{Cli, Command};
 use clap::{CommandFactory, Parser};
@@ -77,5 +78,6 @@ fn dispatch(cli: Cli) -> Result<String, Fail> {
         Some(Command::Presets) => Ok(lists::cmd_presets()),
         Some(Command::Params) => Ok(lists::cmd_params()),
         Some(Command::Sweep(a)) => sweep::cmd_sweep(&a),
+        Some(Command::Tune(a)) => tune::cmd_tune(&a),
     }
 }

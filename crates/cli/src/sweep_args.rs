@@ -1,7 +1,7 @@
-//! The options of `smclab sweep` (clap derive; the values are checked by the
+//! The options of `smclab sweep` and `smclab tune` (clap derive; the values are checked by the
 //! core's parsers, which name what is wrong).
 
-use crate::args::{positive, ScenarioArgs};
+use crate::args::{key_value, positive, ScenarioArgs};
 use clap::Args;
 
 #[derive(Debug, Args)]
@@ -33,6 +33,39 @@ pub struct SweepArgs {
     /// cells, in order, are the whole sweep's
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
+    /// Run on N threads (default: one per core)
+    #[arg(long, value_name = "N", value_parser = positive)]
+    pub jobs: Option<usize>,
+}
+
+#[derive(Debug, Args)]
+pub struct TuneArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// A free gain and its bounds, e.g. ftsmc.sigma1=5:200 (searched on a log scale when
+    /// LO > 0); repeatable. The other keys keep the scenario's values
+    #[arg(long = "free", value_name = "KEY=LO:HI", value_parser = key_value, required = true)]
+    pub free: Vec<(String, String)>,
+    /// The cost: metric=weight pairs (metrics as `smclab sweep --metric`), each metric divided
+    /// by its value on the starting run, e.g. e=1,tv=0.1
+    #[arg(long, value_name = "M=W,…", default_value = "e=1")]
+    pub cost: String,
+    /// Seed of the initial simplex, the restarts and the perturbed plants
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    pub seed: u64,
+    /// The cost over N perturbed plants drawn with the seed: plant.inertia_scale and
+    /// plant.gravity_scale × U[0.8, 1.2], friction and disturbance × U[0.5, 1.5] per joint
+    #[arg(long, value_name = "N", value_parser = positive)]
+    pub robust: Option<usize>,
+    /// How --robust aggregates the plants' costs: mean or worst
+    #[arg(long, value_name = "HOW", default_value = "mean")]
+    pub aggregate: String,
+    /// Cost evaluations allowed (each is one run, or N with --robust)
+    #[arg(long, value_name = "N", value_parser = positive, default_value_t = 100)]
+    pub budget: usize,
+    /// Print one JSON object instead of text
+    #[arg(long)]
+    pub json: bool,
     /// Run on N threads (default: one per core)
     #[arg(long, value_name = "N", value_parser = positive)]
     pub jobs: Option<usize>,

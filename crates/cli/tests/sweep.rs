@@ -181,7 +181,7 @@ fn every_bad_input_exits_2_naming_it() {
         (&["--x", "smc.c=a:2:2"], "--x: LO: cannot read 'a'"),
         (&["--x", "smc.c=1:2"], "--x: expected KEY:LO:HI:N"),
         (&["--x", "smc.c"], "--x: expected KEY=LO:HI:N"),
-        (&["--y", "smc.c=1:3:2"], "--y: both axes sweep 'smc.c'"),
+        (&["--y", "smc.c=1:3:2"], "--y: 'smc.c' is given twice"),
         (&["--y", "ftsmc.sigma1=1:3:2"], "belong to two controllers"),
         (&["--metric", "rms"], "--metric: unknown metric 'rms'"),
         (&["--metric", "e4"], "--metric: unknown metric 'e4'"),

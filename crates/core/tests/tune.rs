@@ -135,13 +135,12 @@ fn tuning_ftsmc_gains_lowers_the_cost_below_the_start_and_is_reproducible() {
     let p = Problem::new(&spec(&free, "e=1,tv=0.1", 40, None), &short()).unwrap();
     assert_eq!(p.controller, ControllerId::Ftsmc);
     let u0 = p.start();
-    // The paper's gains (40, 50, 1) are the starting point, and cost Σ w = 1.1 there.
+    // The paper's gains (40, 50, 1) exactly are the starting point, and cost Σ w = 1.1 there.
     let g = p.gains(&u0);
     assert_eq!(g[0].0, "ftsmc.sigma1");
-    for ((_, v), want) in g.iter().zip([40.0, 50.0, 1.0]) {
-        assert!((v / want - 1.0).abs() < 1e-12, "{g:?}");
-    }
-    assert!((p.evaluate(&u0).cost - 1.1).abs() < 1e-9);
+    let values: Vec<f64> = g.iter().map(|(_, v)| *v).collect();
+    assert_eq!(values, [40.0, 50.0, 1.0]);
+    assert_eq!(p.evaluate(&u0).cost, 1.1);
     let run = |p: &Problem| minimize(|u| p.evaluate(u).cost, &p.start(), p.options());
     let nm = run(&p);
     let (u, best) = nm.best().unwrap();

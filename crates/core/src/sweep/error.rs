@@ -76,7 +76,11 @@ impl fmt::Display for SweepError {
             ),
             ErrorKind::UnknownMetric(m) => write!(f, "{}", escape_controls(m.clone())),
             ErrorKind::Malformed(m) => write!(f, "{}", escape_controls(m.clone())),
-            ErrorKind::SameKey(k) => write!(f, "both axes sweep '{}': choose two keys", q(k)),
+            ErrorKind::SameKey(k) => write!(
+                f,
+                "'{}' is given twice: each axis or free gain needs its own key",
+                q(k)
+            ),
             ErrorKind::Controller(m) => write!(f, "{}", escape_controls(m.clone())),
             ErrorKind::InvalidValue { key, message } => {
                 write!(f, "{}: {}", q(key), escape_controls(message.clone()))

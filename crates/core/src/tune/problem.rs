@@ -43,6 +43,9 @@ pub struct Problem {
     pub plants: Vec<Perturbation>,
     /// Each cost term's value on the starting run (the base's gains, the base's plant).
     pub reference: Vec<f64>,
+    /// The starting point and the free keys' values there (the base's, clamped into the
+    /// bounds), so that the start runs exactly those values (u → value → u is not exact).
+    start: (Vec<f64>, Vec<f64>),
 }
 
 impl Problem {
@@ -85,7 +88,28 @@ impl Problem {
             base,
             plants,
             reference: Vec::new(),
+            start: (Vec::new(), Vec::new()),
         };
+        let values: Vec<f64> = p
+            .spec
+            .free
+            .iter()
+            .map(|f| {
+                p.base
+                    .get(f.key)
+                    .and_then(|t| parse_joint(&t).ok())
+                    .map_or(f.lo, |v| v[0])
+                    .clamp(f.lo, f.hi)
+            })
+            .collect();
+        let u = p
+            .spec
+            .free
+            .iter()
+            .zip(&values)
+            .map(|(f, &v)| f.position(v))
+            .collect();
+        p.start = (u, values);
         // Every corner of the box and every plant must be a valid scenario.
         let d = p.spec.free.len();
         for corner in 0..(1usize << d.min(10)) {
@@ -129,18 +153,7 @@ impl Problem {
     /// The point of the base's gains (a per-joint key: its first joint's value), clamped into
     /// the bounds.
     pub fn start(&self) -> Vec<f64> {
-        self.spec
-            .free
-            .iter()
-            .map(|f| {
-                let v = self
-                    .base
-                    .get(f.key)
-                    .and_then(|t| parse_joint(&t).ok())
-                    .map_or(f.lo, |v| v[0]);
-                f.position(v)
-            })
-            .collect()
+        self.start.0.clone()
     }
 
     /// The free keys' values at u.
@@ -149,7 +162,20 @@ impl Problem {
             .free
             .iter()
             .zip(u)
-            .map(|(f, &u)| (f.key, f.value(u)))
+            .enumerate()
+            .map(|(i, (f, &u))| {
+                let at_start = self
+                    .start
+                    .0
+                    .get(i)
+                    .is_some_and(|s| s.to_bits() == u.to_bits());
+                let v = if at_start {
+                    self.start.1[i]
+                } else {
+                    f.value(u)
+                };
+                (f.key, v)
+            })
             .collect()
     }
 
@@ -191,17 +217,26 @@ impl Problem {
         }
     }
 
-    /// The cost of the runs of one point's [`Problem::scenarios`], in their order. A scenario
-    /// that failed validation (a value between valid bounds may be invalid, e.g. an even
-    /// `nftsmc.l`) costs Σ w_k · 300, more than any divergence.
-    pub fn evaluate_runs(&self, runs: &[Result<Run, Vec<ParamError>>]) -> Evaluation {
-        let invalid = self.spec.cost.total_weight() * DIVERGENCE_PENALTY * 3.0;
-        let costs: Vec<f64> = runs
+    /// The cost of one of a point's runs and whether it diverged. A scenario that failed
+    /// validation (a value between valid bounds may be invalid, e.g. an even `nftsmc.l`)
+    /// costs Σ w_k · 300, more than any divergence, and counts as diverged.
+    pub fn outcome(&self, run: &Result<Run, Vec<ParamError>>) -> (f64, bool) {
+        match run {
+            Ok(r) => (self.run_cost(r), r.diverged().is_some()),
+            Err(_) => (
+                self.spec.cost.total_weight() * DIVERGENCE_PENALTY * 3.0,
+                true,
+            ),
+        }
+    }
+
+    /// The cost of a point from the [`Problem::outcome`]s of its runs (one per plant).
+    pub fn aggregate(&self, outcomes: &[(f64, bool)]) -> Evaluation {
+        let mean = outcomes.iter().map(|o| o.0).sum::<f64>() / outcomes.len().max(1) as f64;
+        let worst = outcomes
             .iter()
-            .map(|r| r.as_ref().map_or(invalid, |r| self.run_cost(r)))
-            .collect();
-        let mean = costs.iter().sum::<f64>() / costs.len().max(1) as f64;
-        let worst = costs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            .map(|o| o.0)
+            .fold(f64::NEG_INFINITY, f64::max);
         Evaluation {
             cost: match self.spec.aggregate {
                 Aggregate::Mean => mean,
@@ -209,21 +244,18 @@ impl Problem {
             },
             mean,
             worst,
-            diverged: runs
-                .iter()
-                .filter(|r| r.as_ref().map_or(true, |r| r.diverged().is_some()))
-                .count(),
+            diverged: outcomes.iter().filter(|o| o.1).count(),
         }
     }
 
     /// Runs u's scenarios on the calling thread and returns their cost.
     pub fn evaluate(&self, u: &[f64]) -> Evaluation {
-        let runs: Vec<_> = self
+        let outcomes: Vec<(f64, bool)> = self
             .scenarios(u)
             .iter()
-            .map(|s| crate::sim::simulate(s, self.controller))
+            .map(|s| self.outcome(&crate::sim::simulate(s, self.controller)))
             .collect();
-        self.evaluate_runs(&runs)
+        self.aggregate(&outcomes)
     }
 
     /// The optimiser's settings for this problem.
