@@ -12,7 +12,6 @@ mod read;
 mod run;
 mod scenario;
 mod sweep;
-mod sweep_args;
 mod table;
 mod table2;
 mod tune;

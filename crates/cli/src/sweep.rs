@@ -1,9 +1,9 @@
 //! `smclab sweep`: the core's sweep plan (`smclab_core::sweep`), its cells (or one shard of
 //! them) run on all cores, printed as a table, JSON, or written as CSV.
 
+use crate::args::SweepArgs;
 use crate::fail::Fail;
 use crate::output::outln;
-use crate::sweep_args::SweepArgs;
 use smclab_core::params::fmt_num;
 use smclab_core::sweep::{codec, Axis, CellResult, CellStatus, Plan, Scale, Shard, Sweep};
 use smclab_core::{objective::Metric, Scenario};

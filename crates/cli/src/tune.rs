@@ -2,9 +2,9 @@
 //! Nelder–Mead; each batch of points (and, with --robust, each point's plants) runs on all
 //! cores. Prints the best gains, their link and the cost history.
 
+use crate::args::TuneArgs;
 use crate::fail::Fail;
 use crate::output::outln;
-use crate::sweep_args::TuneArgs;
 use smclab_core::params::fmt_num;
 use smclab_core::sweep::SweepError;
 use smclab_core::tune::nelder_mead::NelderMead;
