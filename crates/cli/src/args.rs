@@ -108,7 +108,7 @@ pub struct SweepArgs {
     /// What each cell shows: e (Table 2's E_j, mean of the joints), mse, ss_max (steady-state
     /// max |e|), settle (convergence time), tv (torque total variation, chattering), peak
     /// (peak torque); append a joint 1–3 for one joint (e2, tv1)
-    #[arg(long, value_name = "M")]
+    #[arg(long, value_name = "M", default_value = "e")]
     pub metric: String,
     /// Print one JSON object (the cells in computation order, coarse to fine)
     #[arg(long, conflicts_with = "csv")]

@@ -133,14 +133,13 @@ fn diverged_cells_are_flagged_in_the_output() {
         "--y",
         "ftsmc.sigma2=40:50:1",
         "--log",
-        "--metric",
-        "e",
         "--set",
         "t_end=1",
         "--set",
         "dt=0.01",
         "--json",
     ]);
+    assert_eq!(doc["sweep"]["metric"], "e", "the default metric");
     let cells = doc["cells"].as_array().unwrap();
     assert_eq!(cells[0]["status"], "ok");
     assert_eq!(cells[1]["status"], "diverged");
