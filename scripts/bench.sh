@@ -2,7 +2,10 @@
 # Benchmarks (not tests: the machine is shared and noisy, so nothing here asserts a time).
 #  1. cargo bench -p smclab-core: one 30 s paper run per controller and one model evaluation;
 #  2. the whole `smclab run --preset paper --json` process, with hyperfine, on one thread per
-#     controller (the default) and on a single thread.
+#     controller (the default) and on a single thread;
+#  3. issue 9's sweep (64 × 64 FTSMC cells of 10 s: 4096 runs, on all cores) and auto-tune
+#     (100 evaluations of 3 FTSMC gains over 10 s), with hyperfine, printing the load (uptime)
+#     before each, since a shared machine's wall time says little without it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/smclab/target}"
@@ -13,3 +16,10 @@ bin="$CARGO_TARGET_DIR/release/smclab"
 hyperfine -N --warmup 5 --runs 50 \
   "$bin run --preset paper --json" \
   "$bin run --preset paper --json --jobs 1"
+uptime
+hyperfine -N --warmup 0 --runs 3 \
+  "$bin sweep --x ftsmc.sigma1=10:100:64 --y ftsmc.sigma2=10:100:64 --set t_end=10 --set controllers=ftsmc --json"
+uptime
+hyperfine -N --warmup 1 --runs 5 \
+  "$bin tune --free ftsmc.sigma1=5:200 --free ftsmc.sigma2=5:200 --free ftsmc.gamma1=0.2:5 --set t_end=10 --cost e=1,tv=0.1 --seed 1 --budget 100"
+uptime
