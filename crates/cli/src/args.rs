@@ -33,6 +33,22 @@ pub enum Command {
     Presets,
     /// List every key with its symbol, unit and meaning
     Params,
+    /// The lessons (assets/lessons/): list them, or check every step and claim
+    #[command(subcommand)]
+    Lesson(LessonCommand),
+}
+
+#[derive(Debug, Subcommand)]
+pub enum LessonCommand {
+    /// List the shipped lessons
+    List,
+    /// Check that every step's scenario is valid and every claim holds (exit 2 naming the
+    /// lesson, step and claim that fails); all shipped lessons, one by name, or a lesson file
+    Check {
+        /// A shipped lesson's name (see `smclab lesson list`) or a lesson FILE.json
+        #[arg(value_name = "NAME|FILE.json")]
+        name: Option<String>,
+    },
 }
 
 /// Where the scenario comes from: a base (`--preset`, `--url` or `--set preset=NAME`, else

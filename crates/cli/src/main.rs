@@ -5,6 +5,7 @@
 
 mod args;
 mod fail;
+mod lesson;
 mod lists;
 mod output;
 mod read;
@@ -13,7 +14,7 @@ mod scenario;
 mod table;
 mod table2;
 
-use args::{Cli, Command};
+use args::{Cli, Command, LessonCommand};
 use clap::{CommandFactory, Parser};
 use fail::{escape_controls, Fail};
 use std::process::ExitCode;
@@ -73,5 +74,7 @@ fn dispatch(cli: Cli) -> Result<String, Fail> {
         Some(Command::Table2 { json }) => table2::cmd_table2(json),
         Some(Command::Presets) => Ok(lists::cmd_presets()),
         Some(Command::Params) => Ok(lists::cmd_params()),
+        Some(Command::Lesson(LessonCommand::List)) => Ok(lesson::cmd_list()),
+        Some(Command::Lesson(LessonCommand::Check { name })) => lesson::cmd_check(name.as_deref()),
     }
 }

@@ -14,6 +14,7 @@ pub mod integrator;
 pub mod joint;
 pub mod json;
 pub mod kinematics;
+pub mod lesson;
 mod load;
 pub mod math;
 pub mod metrics;
