@@ -5,6 +5,8 @@
 # (tests/e2e/engines.smoke.mjs). SMCLAB_MODES=webgpu or webgl2 runs one Chromium mode;
 # SMCLAB_ENGINES=firefox or webkit one engine; SKIP_ENGINES=1 skips the Firefox/WebKit stage,
 # SKIP_CHROMIUM=1 the Chromium one (for local runs: CI runs both); SKIP_BUILD=1 reuses dist/.
+# The Chromium stage runs every tests/e2e/*.test.mjs: app, share, limits, and pwa (served under
+# /smclab/, offline, updated; in the first mode of SMCLAB_MODES only, ≈ 20 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/smclab/target}"

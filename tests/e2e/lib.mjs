@@ -24,14 +24,20 @@ export function cliRun(fragment, extra = []) {
   return JSON.parse(out);
 }
 
-/** The built tuner under test: $SMCLAB_URL when it names a running server, else dist/ (or
- *  $SMCLAB_DIST) served on a free port. Returns its base URL and how to stop the server. */
-export async function serveApp() {
-  if (process.env.SMCLAB_URL) return { url: process.env.SMCLAB_URL, close() {} };
+/** The built tuner's directory: $SMCLAB_DIST, else dist/ (checked to hold a build). */
+export function distDir() {
   const dist = process.env.SMCLAB_DIST ?? path.join(ROOT, "dist");
   if (!fs.existsSync(path.join(dist, "index.html"))) throw new Error(`${dist}/index.html missing: run \`trunk build --release\` first`);
-  const s = await serve(dist, 0);
-  return { url: s.url, close: () => s.server.close() };
+  return dist;
+}
+
+/** The built tuner under test: $SMCLAB_URL when it names a running server, else dist/ (or
+ *  `dir`) served on `port` (0: a free one) under `prefix` (`/smclab/`: a sub-path, as a host
+ *  serving it in a sub-directory). Returns its base URL, port and how to stop the server. */
+export async function serveApp({ prefix = "/", port = 0, dir = null } = {}) {
+  if (process.env.SMCLAB_URL && prefix === "/" && !dir) return { url: process.env.SMCLAB_URL, close() {} };
+  const s = await serve(dir ?? distDir(), port, prefix);
+  return { url: s.url, port: s.port, close: s.close };
 }
 
 /** A new browser in `mode` and its page; console errors and uncaught page errors are pushed

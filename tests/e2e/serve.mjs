@@ -1,5 +1,7 @@
 // A tiny static file server for dist/ (no npm dependencies). Used by the browser tests and
-// runnable alone: `node tests/e2e/serve.mjs [dir] [port]` prints the URL.
+// runnable alone: `node tests/e2e/serve.mjs [dir] [port] [prefix]` prints the URL. With a
+// prefix (e.g. `/smclab/`) the files are served under that path only, as a host serving the
+// build in a sub-directory would (everything else is 404).
 import http from "node:http";
 import fs from "node:fs";
 import path from "node:path";
@@ -17,8 +19,10 @@ const TYPES = {
   ".ico": "image/x-icon",
 };
 
-/** Serves `root` on 127.0.0.1:`port` (0 = a free port). Resolves to { server, url }. */
-export function serve(root, port = 0) {
+/** Serves `root` on 127.0.0.1:`port` (0 = a free port) under `prefix` (a path that starts and
+ *  ends with `/`). Resolves to { server, url, close() } (close also drops open connections). */
+export function serve(root, port = 0, prefix = "/") {
+  if (!prefix.startsWith("/") || !prefix.endsWith("/")) throw new Error(`prefix must start and end with /: ${prefix}`);
   const base = path.resolve(root);
   const server = http.createServer((req, res) => {
     let rel;
@@ -28,6 +32,15 @@ export function serve(root, port = 0) {
       res.writeHead(400).end("bad url");
       return;
     }
+    if (rel + "/" === prefix) {
+      res.writeHead(301, { location: prefix }).end();
+      return;
+    }
+    if (!rel.startsWith(prefix)) {
+      res.writeHead(404, { "content-type": "text/plain" }).end("not found (outside the prefix)");
+      return;
+    }
+    rel = rel.slice(prefix.length - 1);
     if (rel.endsWith("/")) rel += "index.html";
     const file = path.resolve(base, "." + rel);
     if (!file.startsWith(base + path.sep) && file !== base) {
@@ -50,7 +63,12 @@ export function serve(root, port = 0) {
     server.once("error", reject);
     server.listen(port, "127.0.0.1", () => {
       const { port: p } = server.address();
-      resolve({ server, url: `http://127.0.0.1:${p}/` });
+      const close = () =>
+        new Promise((done) => {
+          server.close(() => done());
+          server.closeAllConnections();
+        });
+      resolve({ server, url: `http://127.0.0.1:${p}${prefix}`, port: p, close });
     });
   });
 }
@@ -58,6 +76,6 @@ export function serve(root, port = 0) {
 if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
   const root = process.argv[2] ?? "dist";
   const port = Number(process.argv[3] ?? 0);
-  const { url } = await serve(root, port);
+  const { url } = await serve(root, port, process.argv[4] ?? "/");
   console.log(`serving ${root} at ${url}`);
 }
