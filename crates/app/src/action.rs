@@ -79,4 +79,6 @@ pub enum Action {
     Seek(f64),
     SetDark(bool),
     SetPresentation(bool),
+    /// Open or close the "Share to the room" window (the link's QR code).
+    ShowQr(bool),
 }

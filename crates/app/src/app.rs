@@ -22,6 +22,7 @@ use crate::ui::arm::ArmPanel;
 use crate::ui::gains::GainPanel;
 use crate::ui::plots::PlotsPanel;
 use crate::ui::presets::PresetsWindow;
+use crate::ui::qr_window::QrWindow;
 use crate::ui::{self, View};
 use crate::widgets::Widgets;
 use egui::{Ui, Vec2};
@@ -50,6 +51,7 @@ pub struct TunerApp {
     plots: PlotsPanel,
     arm: ArmPanel,
     presets: PresetsWindow,
+    qr: QrWindow,
     view: View,
     backend: String,
     widgets: Widgets,
@@ -84,6 +86,7 @@ impl TunerApp {
             plots: PlotsPanel::default(),
             arm: ArmPanel::default(),
             presets: PresetsWindow::default(),
+            qr: QrWindow::default(),
             view: View::default(),
             backend,
             widgets: Widgets::default(),
@@ -142,6 +145,7 @@ impl TunerApp {
                     self.view.presentation = on;
                     ctx.set_zoom_factor(if on { PRESENTATION_ZOOM } else { 1.0 });
                 }
+                Action::ShowQr(on) => self.qr.open = on,
                 other => {
                     let out = self.session.apply(other, &self.runs, ctx, now);
                     if let Some((scenario, why)) = out.load {
@@ -327,6 +331,8 @@ impl TunerApp {
             self.presets
                 .ui(ui.ctx(), &self.session, &self.runs, &mut self.widgets),
         );
+        let link = smclab_core::share::link(&platform::page_url(), &self.runs.scenario);
+        actions.extend(self.qr.ui(ui.ctx(), &link, &mut self.widgets));
         let (panel_actions, arm_view) = self.panels(ui, narrow);
         actions.extend(panel_actions);
         // Input last: a link or a file wins over an edit drawn from the old scenario.

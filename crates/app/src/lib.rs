@@ -18,6 +18,7 @@ pub mod hook;
 pub mod platform;
 pub mod playback;
 pub mod png;
+pub mod qr;
 pub mod runs;
 pub mod session;
 pub mod share;

@@ -7,6 +7,7 @@ pub mod gains;
 pub mod metrics;
 pub mod plots;
 pub mod presets;
+pub mod qr_window;
 pub mod strip;
 pub mod top;
 
