@@ -183,3 +183,25 @@ fn strip_window_and_banner_text_use_available_glyphs() {
         "glyphs missing from egui's fonts: {missing:?}"
     );
 }
+
+#[test]
+fn the_qr_button_opens_the_share_window_with_the_link_and_its_close_button_closes_it() {
+    let mut h = harness("v=1&preset=chattering&t_end=1");
+    settle(&mut h);
+    let scan = "Scan to open this scenario on a phone:";
+    assert!(h.query_by_label(scan).is_none());
+    h.get_by_label("QR").click();
+    for _ in 0..3 {
+        h.step(); // the click, then the new window's sizing pass
+    }
+    let _ = h.get_by_label(scan);
+    let link = h.state().hook().work.link.clone();
+    assert!(link.ends_with("#v=1&preset=chattering&t_end=1"), "{link}");
+    let _ = h.get_by_label(&link);
+    assert!(h.state().hook().widgets.contains_key("qr_code"));
+    h.get_by_label("Close window").click();
+    h.step();
+    h.step();
+    assert!(h.query_by_label(scan).is_none());
+    assert!(!h.state().hook().widgets.contains_key("qr_window"));
+}

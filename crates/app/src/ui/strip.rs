@@ -32,6 +32,13 @@ pub fn ui(
         if b.clicked() {
             actions.push(Action::CopyLink);
         }
+        let q = ui
+            .button("QR")
+            .on_hover_text("Show the link as a large QR code, for the room");
+        widgets.add(ui, "show_qr", q.rect);
+        if q.clicked() {
+            actions.push(Action::ShowQr(true));
+        }
         if let Some(c) = &session.copy {
             match c.outcome() {
                 None => {
