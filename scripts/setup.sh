@@ -2,8 +2,11 @@
 # One-time set-up for a fresh Debian machine with rustup, cargo, Node/npm and apt.
 # Idempotent: every step checks first and skips what is already there.
 # Pinned tool versions live here and nowhere else.
+# `--build-only`: only what the web build needs (no browsers): the GitHub Pages workflow.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+BUILD_ONLY=0
+[ "${1:-}" = "--build-only" ] && BUILD_ONLY=1
 
 TRUNK_VERSION=0.21.14
 # Must equal the wasm-bindgen version in Cargo.lock (checked below).
@@ -27,15 +30,15 @@ fi
 
 # 2. Chromium + ChromeDriver from Debian (never a downloaded browser), and Mesa's software
 #    Vulkan driver (lavapipe) for the 3D view's offscreen GPU test.
-if ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null \
-   || ! dpkg -s mesa-vulkan-drivers >/dev/null 2>&1; then
+if [ "$BUILD_ONLY" = 0 ] && { ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null \
+   || ! dpkg -s mesa-vulkan-drivers >/dev/null 2>&1; }; then
   log "installing chromium, chromium-driver and mesa-vulkan-drivers from apt"
   apt_install chromium chromium-driver mesa-vulkan-drivers
 fi
 
 # 2b. Firefox ESR, WebKitGTK's WebDriver (with its MiniBrowser) and Xvfb for the smoke suite
 #     in the other engines (tests/e2e/engines.smoke.mjs): about 140 MB, half a minute.
-if ! command -v firefox-esr >/dev/null || ! command -v WebKitWebDriver >/dev/null || ! command -v Xvfb >/dev/null; then
+if [ "$BUILD_ONLY" = 0 ] && { ! command -v firefox-esr >/dev/null || ! command -v WebKitWebDriver >/dev/null || ! command -v Xvfb >/dev/null; }; then
   log "installing firefox-esr, webkit2gtk-driver and xvfb from apt"
   apt_install --no-install-recommends firefox-esr webkit2gtk-driver xvfb
 fi

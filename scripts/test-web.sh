@@ -15,18 +15,8 @@ if [ ! -x node_modules/.bin/wasm-opt ] || ! command -v trunk >/dev/null \
    || { [ "${SKIP_ENGINES:-0}" != "1" ] && ! { command -v firefox-esr && command -v WebKitWebDriver && command -v Xvfb; } >/dev/null; }; then
   bash scripts/setup.sh
 fi
-if [ "${SKIP_BUILD:-0}" != "1" ]; then
-  wasm-opt --version | grep -q "version 132" || { echo "wasm-opt on PATH is not binaryen 132: $(wasm-opt --version)" >&2; exit 1; }
-  trunk build --release --offline
-fi
-wasm=$(ls dist/*.wasm | head -1)
-raw=$(stat -c %s "$wasm")
-gz=$(gzip -9 -c "$wasm" | wc -c)
-echo "web build: $wasm is $((raw / 1024)) KiB, $((gz / 1024)) KiB gzipped (budget 3072 KiB gzipped)"
-if [ "$gz" -gt $((3 * 1024 * 1024)) ]; then
-  echo "the gzipped .wasm exceeds 3 MB" >&2
-  exit 1
-fi
+# The release build (what the Pages workflow publishes) and the .wasm size budget.
+bash scripts/build-web.sh
 # tests/e2e/share.test.mjs compares the app with the CLI (found under $CARGO_TARGET_DIR).
 cargo build --release --locked -p smclab-cli
 if [ "${SKIP_CHROMIUM:-0}" != "1" ]; then
