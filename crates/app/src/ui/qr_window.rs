@@ -69,7 +69,7 @@ impl QrWindow {
         }
         let mut open = true;
         let screen = ctx.content_rect().size();
-        let size = (screen.min_elem() - 160.0).clamp(160.0, 640.0);
+        let size = (screen.min_elem() - 200.0).clamp(160.0, 640.0);
         let r = egui::Window::new("Share to the room")
             .open(&mut open)
             .collapsible(false)
