@@ -5,6 +5,7 @@
 
 mod args;
 mod fail;
+mod lesson;
 mod lists;
 mod output;
 mod pool;
@@ -16,7 +17,7 @@ mod table;
 mod table2;
 mod tune;
 
-use args::{Cli, Command};
+use args::{Cli, Command, LessonCommand};
 use clap::{CommandFactory, Parser};
 use fail::{escape_controls, Fail};
 use std::process::ExitCode;
@@ -78,5 +79,7 @@ fn dispatch(cli: Cli) -> Result<String, Fail> {
         Some(Command::Params) => Ok(lists::cmd_params()),
         Some(Command::Sweep(a)) => sweep::cmd_sweep(&a),
         Some(Command::Tune(a)) => tune::cmd_tune(&a),
+        Some(Command::Lesson(LessonCommand::List)) => Ok(lesson::cmd_list()),
+        Some(Command::Lesson(LessonCommand::Check { name })) => lesson::cmd_check(name.as_deref()),
     }
 }
