@@ -21,6 +21,7 @@ pub mod model;
 pub mod nftsmc;
 pub mod paper;
 pub mod params;
+pub mod perturbation;
 pub mod plant;
 pub mod preset_files;
 pub mod presets;
@@ -30,6 +31,7 @@ pub mod scenario;
 pub mod share;
 pub mod sim;
 pub mod smc;
+pub mod theory;
 pub mod totals;
 pub mod trajectory;
 

@@ -45,6 +45,9 @@ pub struct Run {
     pub s: Vec<[f64; NJ]>,
     /// Controller state z (FTSMC: the super-twisting integral v; 0 otherwise)
     pub z: Vec<[f64; NJ]>,
+    /// The lumped perturbation D = −M̂⁻¹Δu the run met (eqs. 2–5; rad/s²): θ̈ = w + D, where w
+    /// is the acceleration the applied torque commands through the nominal model
+    pub d: Vec<[f64; NJ]>,
     /// Whole-run metrics over every integration step, logged or not (exact for any stride).
     pub totals: Totals,
     pub status: RunStatus,
@@ -68,6 +71,7 @@ impl Run {
             tau: v(),
             s: v(),
             z: v(),
+            d: v(),
             totals: Totals::default(),
             status: RunStatus::Running,
         }
@@ -131,6 +135,7 @@ impl Run {
             Signal::Tau => &self.tau,
             Signal::S => &self.s,
             Signal::Z => &self.z,
+            Signal::D => &self.d,
         }
     }
 }
@@ -147,10 +152,11 @@ pub enum Signal {
     Tau,
     S,
     Z,
+    D,
 }
 
 impl Signal {
-    pub const ALL: [Signal; 9] = [
+    pub const ALL: [Signal; 10] = [
         Signal::Qd,
         Signal::Dqd,
         Signal::Q,
@@ -160,6 +166,7 @@ impl Signal {
         Signal::Tau,
         Signal::S,
         Signal::Z,
+        Signal::D,
     ];
 
     /// Column name stem and unit (CSV headers).
@@ -174,6 +181,7 @@ impl Signal {
             Signal::Tau => ("tau", "N m"),
             Signal::S => ("s", "1"),
             Signal::Z => ("v", "rad/s^2"),
+            Signal::D => ("D", "rad/s^2"),
         }
     }
 }

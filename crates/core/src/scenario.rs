@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 pub use crate::joint as j3;
 pub use crate::joint::J3;
 
-/// Longest horizon accepted, in steps (memory: a run logs ~220 bytes per step).
+/// Longest horizon accepted, in steps (memory: a run logs ~250 bytes per logged sample).
 pub const MAX_STEPS: usize = 600_000;
 
 /// Everything a simulation depends on. Field names are the keys of PARAMETERS.md (nested

@@ -19,7 +19,7 @@ pub const RATE_LIMIT: f64 = 1e3;
 pub const ANGLE_LIMIT: f64 = 1e4;
 
 /// Most samples a run logs: a longer horizon logs every k-th step (k = ⌈steps/(MAX_SAMPLES−1)⌉),
-/// so a run's memory stays below ≈ 22 MB (≈ 220 bytes a sample); the paper's 30 s at 1 ms
+/// so a run's memory stays below ≈ 25 MB (≈ 250 bytes a sample); the paper's 30 s at 1 ms
 /// (30 001 samples) logs every step. Whole-run metrics cover every step ([`Run::totals`]).
 pub const MAX_SAMPLES: usize = 100_001;
 
@@ -33,6 +33,8 @@ struct Aux {
     dqd: [f64; NJ],
     tau: [f64; NJ],
     s: [f64; NJ],
+    /// The lumped perturbation D = −M̂⁻¹Δu (eqs. 2–5) = θ̈ − w (only when logging).
+    d: [f64; NJ],
 }
 
 /// The closed loop: controller, nominal model, true plant. Pure function of (t, y).
@@ -90,7 +92,8 @@ impl ClosedLoop {
         } else {
             (1.0 - self.inertia_scale) * h + (1.0 - self.gravity_scale) * g - fd
         };
-        let ddq = (w + solve_sym3(&m, &r)) / self.inertia_scale;
+        let x = solve_sym3(&m, &r);
+        let ddq = (w + x) / self.inertia_scale;
         let dy = [
             dq[0], dq[1], dq[2], ddq[0], ddq[1], ddq[2], cmd.dz[0], cmd.dz[1], cmd.dz[2],
         ];
@@ -100,6 +103,16 @@ impl ClosedLoop {
         } else {
             [0.0; NJ]
         };
+        // D = −M̂⁻¹Δu with Δu = ΔMθ̈ + ΔQθ̇ + ΔG + fr + δd (eqs. 2–5); with ΔM = (k_I − 1)M̂,
+        // ΔQθ̇ = (k_I − 1)ĥ, ΔG = (k_G − 1)Ĝ this is M̂⁻¹r − (k_I − 1)θ̈ = θ̈ − w, and with
+        // θ̈ = (w + M̂⁻¹r)/k_I it is (M̂⁻¹r + (1 − k_I)w)/k_I (= M̂⁻¹r exactly without model error).
+        let d = if !log {
+            [0.0; NJ]
+        } else if self.inertia_scale == 1.0 {
+            x.into()
+        } else {
+            ((x + (1.0 - self.inertia_scale) * w) / self.inertia_scale).into()
+        };
         (
             dy,
             Aux {
@@ -107,6 +120,7 @@ impl ClosedLoop {
                 dqd: des.dq,
                 tau,
                 s: cmd.s,
+                d,
             },
         )
     }
@@ -284,6 +298,7 @@ fn log_sample(
     r.tau.push(aux.tau);
     r.s.push(aux.s);
     r.z.push([y[6], y[7], y[8]]);
+    r.d.push(aux.d);
     true
 }
 
