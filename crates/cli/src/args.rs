@@ -33,6 +33,10 @@ pub enum Command {
     Presets,
     /// List every key with its symbol, unit and meaning
     Params,
+    /// The paper's conditions against the runs, per joint: eq. 23's admissible K beside the
+    /// measured K with a verdict, eq. 15's bound beside the measured reaching and convergence
+    /// times
+    Theory(TheoryArgs),
 }
 
 /// Where the scenario comes from: a base (`--preset`, `--url` or `--set preset=NAME`, else
@@ -67,6 +71,21 @@ pub struct RunArgs {
     /// Write every logged sample of every run as CSV
     #[arg(long, value_name = "FILE.csv")]
     pub trace: Option<String>,
+    /// Run on N threads (default: one per controller)
+    #[arg(long, value_name = "N", value_parser = positive)]
+    pub jobs: Option<usize>,
+}
+
+#[derive(Debug, Args)]
+pub struct TheoryArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// The sliding criterion: a sample is in the sliding phase when |s_i| ≤ TOL
+    #[arg(long, value_name = "TOL", default_value_t = smclab_core::theory::DEFAULT_SLIDING_TOL)]
+    pub tol: f64,
+    /// Print one JSON object instead of a table
+    #[arg(long)]
+    pub json: bool,
     /// Run on N threads (default: one per controller)
     #[arg(long, value_name = "N", value_parser = positive)]
     pub jobs: Option<usize>,

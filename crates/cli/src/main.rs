@@ -12,6 +12,7 @@ mod run;
 mod scenario;
 mod table;
 mod table2;
+mod theory;
 
 use args::{Cli, Command};
 use clap::{CommandFactory, Parser};
@@ -73,5 +74,6 @@ fn dispatch(cli: Cli) -> Result<String, Fail> {
         Some(Command::Table2 { json }) => table2::cmd_table2(json),
         Some(Command::Presets) => Ok(lists::cmd_presets()),
         Some(Command::Params) => Ok(lists::cmd_params()),
+        Some(Command::Theory(a)) => theory::cmd_theory(&a),
     }
 }

@@ -8,6 +8,7 @@
 //! Data flow: [`Scenario`] → [`Simulator`] (one per controller) → [`Run`] → [`metrics`].
 //! No UI, no I/O, no clocks, no threads: the same scenario gives the same run, bit for bit.
 
+pub mod checks;
 pub mod controller;
 pub mod ftsmc;
 pub mod integrator;
