@@ -11,6 +11,8 @@
 pub mod checks;
 pub mod controller;
 pub mod ftsmc;
+pub mod gauss;
+pub mod hardware;
 pub mod integrator;
 pub mod joint;
 pub mod json;
@@ -26,6 +28,7 @@ pub mod perturbation;
 pub mod plant;
 pub mod preset_files;
 pub mod presets;
+pub mod realistic;
 pub mod registry;
 pub mod run;
 pub mod scenario;

@@ -107,6 +107,18 @@ pub fn sgn(x: f64) -> f64 {
     }
 }
 
+/// The switching function of SMC and NFTSMC: sgn(s) for φ = 0 (the paper), and with a boundary
+/// layer φ > 0 (beyond the paper) sat(s/φ) = clamp(s/φ, −1, 1), continuous, so the switching
+/// term becomes a high-gain linear feedback inside |s| < φ.
+#[inline]
+pub fn switching(s: f64, phi: f64) -> f64 {
+    if phi > 0.0 {
+        (s / phi).clamp(-1.0, 1.0)
+    } else {
+        sgn(s)
+    }
+}
+
 /// sig(x)^p := sgn(x)·|x|^p, the real odd power (never complex for negative x).
 #[inline]
 pub fn sig(x: f64, p: f64) -> f64 {

@@ -2,7 +2,7 @@
 //! Table 1: l = 5, q = 3, ϖ = 2, ξ = 0.01, Σ = 20 (the values are in `assets/presets/paper.json`).
 
 use crate::controller::{Command, Controller, Gains};
-use crate::math::{cbrt, pow, powi, sgn};
+use crate::math::{cbrt, pow, powi, sgn, switching};
 use crate::value::{check, gain, GainKey, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
@@ -15,6 +15,7 @@ pub const KEYS: &[GainKey] = &[
     gain("nftsmc.varpi", "ϖ", "", (0.1, 10.0), false, "Weight of the terminal term in s = e + ϖ⁻¹ sig(ė)^(l/q)."),
     gain("nftsmc.sigma", "Σ", "rad/s²", (0.0, 100.0), false, "Switching gain: must dominate the unmodelled terms; larger chatters more."),
     gain("nftsmc.xi", "ξ", "rad/s²", (0.0, 1.0), false, "Switching margin added to Σ."),
+    gain("nftsmc.boundary", "φ", "rad", (0.0, 0.5), false, "Boundary layer: sat(s/φ) in place of sgn(s), the classic chattering remedy (beyond the paper); 0 = sgn(s) (the paper)."),
 ];
 
 /// Gains of NFTSMC (keys `nftsmc.*`), per joint.
@@ -36,6 +37,9 @@ pub struct NftsmcGains {
     /// Switching margin ξ, ≥ 0.
     #[serde(with = "crate::joint")]
     pub xi: [f64; NJ],
+    /// Boundary layer φ ≥ 0: sat(s/φ) in place of sgn(s); 0 = sgn(s), the paper (absent = 0).
+    #[serde(with = "crate::joint", default)]
+    pub boundary: [f64; NJ],
 }
 
 fn is_odd_positive_integer(x: f64) -> bool {
@@ -52,6 +56,7 @@ impl Gains for NftsmcGains {
             "nftsmc.varpi" => &mut self.varpi,
             "nftsmc.sigma" => &mut self.sigma,
             "nftsmc.xi" => &mut self.xi,
+            "nftsmc.boundary" => &mut self.boundary,
             _ => return None,
         })
     }
@@ -108,6 +113,13 @@ impl Gains for NftsmcGains {
             "must be ≥ 0",
         );
         check(errs, "nftsmc.xi", &self.xi, |x| x >= 0.0, "must be ≥ 0");
+        check(
+            errs,
+            "nftsmc.boundary",
+            &self.boundary,
+            |x| x >= 0.0,
+            "must be ≥ 0 (0 = sgn(s), the paper)",
+        );
     }
 
     fn partners(key: &str) -> &'static [&'static str] {
@@ -159,7 +171,7 @@ impl Controller for Nftsmc {
             // w = θ̈d − ϖ (q/l) sig(ė)^{2−l/q} − (Σ+ξ) sgn(s)
             out.w[i] = ddqd[i]
                 - g.varpi[i] * (q as f64 / l as f64) * sd * powi(r, 2 * q - l)
-                - (g.sigma[i] + g.xi[i]) * sgn(s);
+                - (g.sigma[i] + g.xi[i]) * switching(s, g.boundary[i]);
             out.s[i] = s;
         }
         out

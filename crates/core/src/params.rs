@@ -16,6 +16,8 @@ pub enum Group {
     Initial,
     Trajectory,
     Plant,
+    /// Beyond the paper: actuator limits, digital controller, measurement noise (`hardware`).
+    Hardware,
     /// A controller's gains (the keys `<prefix>.*` of its row).
     Gains(ControllerId),
 }
@@ -81,6 +83,11 @@ const SCENARIO_KEYS: &[ParamSpec] = &[
     p("disturbance.amplitude", "d", "N·m", K::Joint, G::Plant, (0.0, 50.0), false, "External disturbance δd = d sin(θ̇), unknown to the controllers."),
     p("plant.inertia_scale", "k_I", "", K::Scalar, G::Plant, (0.5, 2.0), false, "True plant inertias = nominal × this; the controllers keep the nominal model (ΔM, ΔQ)."),
     p("plant.gravity_scale", "k_G", "", K::Scalar, G::Plant, (0.5, 2.0), false, "True plant gravity constants = nominal × this (ΔG)."),
+    p("actuator.tau_max", "τmax", "N·m", K::Joint, G::Hardware, (0.0, 300.0), false, "Actuator limit |τ_i| ≤ τmax_i between controller and plant; 0 = no limit (the paper). The torque plot shows the applied torque, the CSV also the commanded one."),
+    p("control.sample_time", "Ts", "s", K::Scalar, G::Hardware, (0.0, 0.02), false, "Digital controller: the law is evaluated every Ts (a multiple of h) and held in between (zero-order hold); 0 = at every ode3 stage (the paper)."),
+    p("noise.theta", "σθ", "rad", K::Joint, G::Hardware, (0.0, 1e-3), false, "Standard deviation of Gaussian noise on θ as the controller measures it (drawn at each controller sample); 0 = exact (the paper)."),
+    p("noise.theta_dot", "σθ̇", "rad/s", K::Joint, G::Hardware, (0.0, 0.05), false, "Standard deviation of Gaussian noise on θ̇ as the controller measures it; 0 = exact."),
+    p("noise.seed", "seed", "", K::Scalar, G::Hardware, (0.0, 100.0), false, "Seed of the noise generator (a whole number): the same seed gives the same run, in the browser as on the CLI."),
 ];
 
 /// Number of keys: the scenario's own and every controller's gains.
@@ -149,7 +156,8 @@ mod tests {
         keys.sort_unstable();
         keys.dedup();
         assert_eq!(keys.len(), n);
-        assert_eq!(SCENARIO_KEYS.len(), 16);
+        // 16 of the paper, 5 beyond it (actuator, control, noise)
+        assert_eq!(SCENARIO_KEYS.len(), 21);
     }
 
     #[test]

@@ -41,13 +41,16 @@ pub struct Run {
     pub de: Vec<[f64; NJ]>,
     /// τ (N·m), evaluated at the sample (the first stage of the step that starts there)
     pub tau: Vec<[f64; NJ]>,
-    /// Sliding surface s
+    /// Sliding surface s (as the controller computed it: from its measurements, at its sample)
     pub s: Vec<[f64; NJ]>,
     /// Controller state z (FTSMC: the super-twisting integral v; 0 otherwise)
     pub z: Vec<[f64; NJ]>,
     /// The lumped perturbation D = −M̂⁻¹Δu the run met (eqs. 2–5; rad/s²): θ̈ = w + D, where w
     /// is the acceleration the applied torque commands through the nominal model
     pub d: Vec<[f64; NJ]>,
+    /// The controller's commanded torque (N·m); `tau` is the applied one, after the actuator
+    /// limit (`actuator.tau_max`; equal without it)
+    pub tau_cmd: Vec<[f64; NJ]>,
     /// Whole-run metrics over every integration step, logged or not (exact for any stride).
     pub totals: Totals,
     pub status: RunStatus,
@@ -72,6 +75,7 @@ impl Run {
             s: v(),
             z: v(),
             d: v(),
+            tau_cmd: v(),
             totals: Totals::default(),
             status: RunStatus::Running,
         }
@@ -136,6 +140,7 @@ impl Run {
             Signal::S => &self.s,
             Signal::Z => &self.z,
             Signal::D => &self.d,
+            Signal::TauCmd => &self.tau_cmd,
         }
     }
 }
@@ -153,10 +158,11 @@ pub enum Signal {
     S,
     Z,
     D,
+    TauCmd,
 }
 
 impl Signal {
-    pub const ALL: [Signal; 10] = [
+    pub const ALL: [Signal; 11] = [
         Signal::Qd,
         Signal::Dqd,
         Signal::Q,
@@ -167,6 +173,7 @@ impl Signal {
         Signal::S,
         Signal::Z,
         Signal::D,
+        Signal::TauCmd,
     ];
 
     /// Column name stem and unit (CSV headers).
@@ -182,6 +189,7 @@ impl Signal {
             Signal::S => ("s", "1"),
             Signal::Z => ("v", "rad/s^2"),
             Signal::D => ("D", "rad/s^2"),
+            Signal::TauCmd => ("tau_cmd", "N m"),
         }
     }
 }

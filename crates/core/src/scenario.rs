@@ -3,6 +3,7 @@
 //! reading a JSON text on top of a preset is in `load`.
 
 use crate::ftsmc::FtsmcGains;
+use crate::hardware::{Actuator, Noise, Sampling};
 use crate::integrator::Integrator;
 use crate::nftsmc::NftsmcGains;
 use crate::params::{check, clip, fmt_joint, fmt_num, parse_joint, parse_number, ParamError};
@@ -40,6 +41,13 @@ pub struct Scenario {
     pub friction: Friction,
     pub disturbance: Disturbance,
     pub plant: PlantError,
+    /// Beyond the paper (`hardware`; absent = off, the paper).
+    #[serde(default)]
+    pub actuator: Actuator,
+    #[serde(default)]
+    pub control: Sampling,
+    #[serde(default)]
+    pub noise: Noise,
     // One field per controller, named by its key prefix (a controller the paper does not have
     // may take `#[serde(default)]` and its law's defaults instead of values in paper.json).
     pub smc: SmcGains,
@@ -110,6 +118,11 @@ impl Scenario {
             "disturbance.amplitude" => F::Joint(&mut self.disturbance.amplitude),
             "plant.inertia_scale" => F::Number(&mut self.plant.inertia_scale),
             "plant.gravity_scale" => F::Number(&mut self.plant.gravity_scale),
+            "actuator.tau_max" => F::Joint(&mut self.actuator.tau_max),
+            "control.sample_time" => F::Number(&mut self.control.sample_time),
+            "noise.theta" => F::Joint(&mut self.noise.theta),
+            "noise.theta_dot" => F::Joint(&mut self.noise.theta_dot),
+            "noise.seed" => F::Number(&mut self.noise.seed),
             _ => {
                 let id = ControllerId::of_key(key)?;
                 return self.gains_mut(id).field_mut(key).map(F::Joint);
@@ -284,6 +297,9 @@ impl Scenario {
             |x| (0.0..=10.0).contains(&x),
             "must be in [0, 10]",
         );
+        self.actuator.validate(e);
+        self.control.validate(self.dt, e);
+        self.noise.validate(e);
         for id in ControllerId::ALL {
             self.gains(id).validate(e);
         }

@@ -6,6 +6,7 @@ use crate::integrator::Integrator;
 use crate::model::{solve_sym3, ModelCoeffs, Puma560, Trig};
 use crate::params::ParamError;
 use crate::plant::{friction_and_disturbance, Disturbance, Friction};
+use crate::realistic::Extras;
 use crate::registry::{AnyController, ControllerId};
 use crate::run::{Run, RunStatus};
 use crate::scenario::Scenario;
@@ -28,13 +29,15 @@ pub type State = [f64; 3 * NJ];
 
 /// What is logged besides the state at a major step.
 #[derive(Clone, Copy, Debug, Default)]
-struct Aux {
-    qd: [f64; NJ],
-    dqd: [f64; NJ],
-    tau: [f64; NJ],
-    s: [f64; NJ],
+pub(crate) struct Aux {
+    pub qd: [f64; NJ],
+    pub dqd: [f64; NJ],
+    /// Applied torque, and the controller's commanded torque (equal without actuator limits).
+    pub tau: [f64; NJ],
+    pub tau_cmd: [f64; NJ],
+    pub s: [f64; NJ],
     /// The lumped perturbation D = −M̂⁻¹Δu (eqs. 2–5) = θ̈ − w (only when logging).
-    d: [f64; NJ],
+    pub d: [f64; NJ],
 }
 
 /// The closed loop: controller, nominal model, true plant. Pure function of (t, y).
@@ -49,6 +52,8 @@ pub struct ClosedLoop {
     pub friction: Friction,
     pub disturbance: Disturbance,
     pub traj: Trajectory,
+    /// |τ_i| ≤ τmax_i (0 = no limit; used by `realistic` only).
+    pub tau_max: [f64; NJ],
 }
 
 impl ClosedLoop {
@@ -61,6 +66,7 @@ impl ClosedLoop {
             friction: scn.friction,
             disturbance: scn.disturbance,
             traj: scn.traj,
+            tau_max: scn.actuator.tau_max,
         }
     }
 
@@ -119,6 +125,7 @@ impl ClosedLoop {
                 qd: des.q,
                 dqd: des.dq,
                 tau,
+                tau_cmd: tau,
                 s: cmd.s,
                 d,
             },
@@ -148,6 +155,8 @@ pub struct Simulator {
     /// Steps per logged sample.
     stride: usize,
     run: Run,
+    /// The extensions beyond the paper (`None`: all off, the paper's path).
+    extras: Option<Extras>,
 }
 
 impl Simulator {
@@ -182,9 +191,15 @@ impl Simulator {
             rotations: StageRotations::new(&scn.traj, scn.dt),
             stride,
             run: Run::with_capacity(id, scn.dt * stride as f64, stride, steps / stride + 1),
+            extras: Extras::new(scn),
         };
+        if let Some(ex) = &mut sim.extras {
+            let des = sim.closed_loop.traj.from_phase(&sim.phase);
+            ex.at_step(0, &sim.closed_loop, &des, &sim.y);
+        }
         if log_sample(
             &sim.closed_loop,
+            sim.extras.as_ref(),
             0.0,
             &sim.phase,
             &sim.y,
@@ -207,13 +222,13 @@ impl Simulator {
         while todo > 0 && matches!(self.run.status, RunStatus::Running) {
             let t = self.k as f64 * h;
             let base = self.phase;
+            let ex = self.extras.as_ref();
             let mut f = |c: f64, y: &State| {
-                cl.eval(
-                    &cl.traj.from_phase(&rot.advance(&cl.traj, &base, t, h, c)),
-                    y,
-                    false,
-                )
-                .0
+                let des = cl.traj.from_phase(&rot.advance(&cl.traj, &base, t, h, c));
+                match ex {
+                    None => cl.eval(&des, y, false).0,
+                    Some(ex) => cl.eval_real(&des, y, false, ex).0,
+                }
             };
             let next = self.integrator.step(&mut f, &self.y, &self.k1, h);
             let t_next = (self.k + 1) as f64 * self.dt;
@@ -225,8 +240,12 @@ impl Simulator {
             self.k += 1;
             todo -= 1;
             self.phase = cl.traj.phase_at(t_next);
+            if let Some(ex) = &mut self.extras {
+                ex.at_step(self.k, cl, &cl.traj.from_phase(&self.phase), &self.y);
+            }
             if !log_sample(
                 cl,
+                self.extras.as_ref(),
                 t_next,
                 &self.phase,
                 &self.y,
@@ -263,8 +282,10 @@ impl Simulator {
 /// Evaluates f at a major step, adds it to the run's totals, logs the sample when `keep` and
 /// keeps k1 for the next step. Returns false (and marks the run diverged) when the torque is
 /// not finite.
+#[allow(clippy::too_many_arguments)]
 fn log_sample(
     cl: &ClosedLoop,
+    extras: Option<&Extras>,
     t: f64,
     phase: &Phase,
     y: &State,
@@ -272,7 +293,11 @@ fn log_sample(
     r: &mut Run,
     keep: bool,
 ) -> bool {
-    let (dy, aux) = cl.eval(&cl.traj.from_phase(phase), y, true);
+    let des = cl.traj.from_phase(phase);
+    let (dy, aux) = match extras {
+        None => cl.eval(&des, y, true),
+        Some(ex) => cl.eval_real(&des, y, true, ex),
+    };
     if !aux.tau.iter().chain(&dy).all(|x| x.is_finite()) {
         r.status = RunStatus::Diverged {
             t,
@@ -296,6 +321,7 @@ fn log_sample(
     r.e.push(e);
     r.de.push(std::array::from_fn(|i| dq[i] - aux.dqd[i]));
     r.tau.push(aux.tau);
+    r.tau_cmd.push(aux.tau_cmd);
     r.s.push(aux.s);
     r.z.push([y[6], y[7], y[8]]);
     r.d.push(aux.d);

@@ -2,7 +2,7 @@
 //! Table 1: c = 2, ξ = 0.01, Σ = 20 (the values are in `assets/presets/paper.json`).
 
 use crate::controller::{Command, Controller, Gains};
-use crate::math::sgn;
+use crate::math::switching;
 use crate::value::{check, gain, GainKey, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
@@ -13,6 +13,7 @@ pub const KEYS: &[GainKey] = &[
     gain("smc.c", "c", "1/s", (0.1, 20.0), false, "Slope of the linear surface s = ė + c e: larger converges faster on the surface."),
     gain("smc.sigma", "Σ", "rad/s²", (0.0, 100.0), false, "Switching gain: must dominate the unmodelled terms; larger chatters more."),
     gain("smc.xi", "ξ", "rad/s²", (0.0, 1.0), false, "Switching margin added to Σ (reaching speed)."),
+    gain("smc.boundary", "φ", "rad/s", (0.0, 0.5), false, "Boundary layer: sat(s/φ) in place of sgn(s), the classic chattering remedy (beyond the paper); 0 = sgn(s) (the paper)."),
 ];
 
 /// Gains of SMC (keys `smc.*`), per joint.
@@ -28,6 +29,9 @@ pub struct SmcGains {
     /// Switching margin ξ (rad/s²), ≥ 0.
     #[serde(with = "crate::joint")]
     pub xi: [f64; NJ],
+    /// Boundary layer φ ≥ 0: sat(s/φ) in place of sgn(s); 0 = sgn(s), the paper (absent = 0).
+    #[serde(with = "crate::joint", default)]
+    pub boundary: [f64; NJ],
 }
 
 impl Gains for SmcGains {
@@ -38,6 +42,7 @@ impl Gains for SmcGains {
             "smc.c" => &mut self.c,
             "smc.sigma" => &mut self.sigma,
             "smc.xi" => &mut self.xi,
+            "smc.boundary" => &mut self.boundary,
             _ => return None,
         })
     }
@@ -52,6 +57,13 @@ impl Gains for SmcGains {
         );
         check(errs, "smc.sigma", &self.sigma, |x| x >= 0.0, "must be ≥ 0");
         check(errs, "smc.xi", &self.xi, |x| x >= 0.0, "must be ≥ 0");
+        check(
+            errs,
+            "smc.boundary",
+            &self.boundary,
+            |x| x >= 0.0,
+            "must be ≥ 0 (0 = sgn(s), the paper)",
+        );
     }
 }
 
@@ -75,7 +87,8 @@ impl Controller for Smc {
             // s = ė + c e
             let s = de[i] + g.c[i] * e[i];
             // w = θ̈d − c ė − (Σ+ξ) sgn(s)   (u = −Φ⁻¹[Π + cė − θ̈d + (Σ+ξ)sgn(s)])
-            out.w[i] = ddqd[i] - g.c[i] * de[i] - (g.sigma[i] + g.xi[i]) * sgn(s);
+            out.w[i] =
+                ddqd[i] - g.c[i] * de[i] - (g.sigma[i] + g.xi[i]) * switching(s, g.boundary[i]);
             out.s[i] = s;
         }
         out

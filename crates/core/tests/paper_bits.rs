@@ -4,31 +4,13 @@
 //! 5f36b9d), natively; the wasm32 build must give the same bits.
 
 #![allow(clippy::unwrap_used)]
-use smclab_core::{presets, simulate, ControllerId, Run, Scenario};
+mod common;
+use common::fingerprint;
+use smclab_core::{presets, simulate, ControllerId, Scenario};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 #[cfg(target_arch = "wasm32")]
 wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
-
-/// FNV-1a over the bits of t, θ, θ̇, e, ė, τ, s and z of every logged sample.
-pub fn fingerprint(run: &Run) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    let mut add = |x: f64| {
-        for b in x.to_bits().to_le_bytes() {
-            h ^= b as u64;
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-    };
-    for k in 0..run.len() {
-        add(run.t[k]);
-        for sig in [&run.q, &run.dq, &run.e, &run.de, &run.tau, &run.s, &run.z] {
-            for v in sig[k] {
-                add(v);
-            }
-        }
-    }
-    h
-}
 
 /// (preset, controller, fingerprint of its first 10 s) recorded before the extensions.
 const BEFORE: [(&str, ControllerId, u64); 9] = [

@@ -29,7 +29,7 @@ pub struct GainPanel {
 
 /// The groups that are not a controller's, in panel order; each controller's group follows
 /// (its heading from `controllers.rs`).
-const SCENARIO_GROUPS: [(Group, &str); 4] = [
+const SCENARIO_GROUPS: [(Group, &str); 5] = [
     (Group::Run, "Run"),
     (Group::Initial, "Initial state"),
     (
@@ -37,6 +37,10 @@ const SCENARIO_GROUPS: [(Group, &str); 4] = [
         "Desired trajectory θd = c + A sin(ωt + φ)",
     ),
     (Group::Plant, "Plant: friction, disturbance, model error"),
+    (
+        Group::Hardware,
+        "Beyond the paper: torque limit, digital controller, sensor noise",
+    ),
 ];
 
 fn groups() -> impl Iterator<Item = (Group, &'static str)> {

@@ -41,3 +41,23 @@ impl Lcg {
 pub fn rel_close(a: f64, b: f64, rel: f64, abs: f64) -> bool {
     (a - b).abs() <= rel * b.abs() + abs
 }
+
+/// FNV-1a over the bits of t, θ, θ̇, e, ė, τ, s and z of every logged sample.
+pub fn fingerprint(run: &smclab_core::Run) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut add = |x: f64| {
+        for b in x.to_bits().to_le_bytes() {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    for k in 0..run.len() {
+        add(run.t[k]);
+        for sig in [&run.q, &run.dq, &run.e, &run.de, &run.tau, &run.s, &run.z] {
+            for v in sig[k] {
+                add(v);
+            }
+        }
+    }
+    h
+}
