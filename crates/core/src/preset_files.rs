@@ -33,6 +33,22 @@ pub const FILES: &[(&str, &str)] = &[
         "eq23-violated",
         include_str!("../../../assets/presets/eq23-violated.json"),
     ),
+    (
+        "torque-limit-40",
+        include_str!("../../../assets/presets/torque-limit-40.json"),
+    ),
+    (
+        "digital-10ms",
+        include_str!("../../../assets/presets/digital-10ms.json"),
+    ),
+    (
+        "sensor-noise",
+        include_str!("../../../assets/presets/sensor-noise.json"),
+    ),
+    (
+        "boundary-layer",
+        include_str!("../../../assets/presets/boundary-layer.json"),
+    ),
 ];
 
 /// Is `name` one of the built-in presets?
