@@ -95,3 +95,61 @@ fn the_sliding_tolerance_is_an_option_and_bad_values_are_refused() {
     }
     assert!(stdout(&smclab(&[])).contains("theory"));
 }
+
+#[test]
+fn the_keys_beyond_the_paper_are_listed_set_and_linked() {
+    let out = stdout(&smclab(&["params"]));
+    for key in [
+        "actuator.tau_max",
+        "control.sample_time",
+        "noise.theta ",
+        "noise.theta_dot",
+        "noise.seed",
+        "smc.boundary",
+        "nftsmc.boundary",
+    ] {
+        assert!(out.contains(key), "no {key} in smclab params:\n{out}");
+    }
+    assert!(out.contains("(paper: 0)"));
+    // --set reaches the simulation: the applied torque never exceeds the limit.
+    let sets = [
+        "--set",
+        "t_end=1",
+        "--set",
+        "actuator.tau_max=40",
+        "--set",
+        "noise.theta=1e-4",
+        "--set",
+        "noise.seed=3",
+        "--controller",
+        "ftsmc",
+    ];
+    let mut args = vec!["run", "--json"];
+    args.extend_from_slice(&sets);
+    let o = smclab(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let peak = doc["results"]["ftsmc"]["peak_torque"].as_array().unwrap();
+    assert!(peak.iter().all(|p| p.as_f64().unwrap() <= 40.0), "{peak:?}");
+    let frag = doc["fragment"].as_str().unwrap();
+    assert!(
+        frag.contains("actuator.tau_max=40") && frag.contains("noise.seed=3"),
+        "{frag}"
+    );
+    // The link carries them: running it gives the same numbers, digit for digit.
+    let mut link_args = vec!["link"];
+    link_args.extend_from_slice(&sets);
+    let link = stdout(&smclab(&link_args)).trim().to_string();
+    let o = smclab(&["run", "--json", "--url", &link]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let again: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(again["results"], doc["results"]);
+    expect_bad(
+        &["run", "--set", "control.sample_time=0.0015"],
+        &["control.sample_time", "multiple"],
+    );
+    expect_bad(
+        &["run", "--set", "nftsmc.boundary=-1"],
+        &["nftsmc.boundary"],
+    );
+}

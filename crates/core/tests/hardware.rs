@@ -290,3 +290,15 @@ fn the_new_keys_travel_in_share_links() {
     let json = scn.to_json_pretty();
     assert_eq!(Scenario::from_json(&json).unwrap(), scn);
 }
+
+#[test]
+fn every_key_is_documented_in_the_repository_parameters_md() {
+    const DOC: &str = include_str!("../../../docs/PARAMETERS.md");
+    for p in smclab_core::params::PARAMS {
+        assert!(
+            DOC.contains(&format!("| `{}` |", p.key)),
+            "docs/PARAMETERS.md lacks {}",
+            p.key
+        );
+    }
+}
