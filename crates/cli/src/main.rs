@@ -15,6 +15,7 @@ mod scenario;
 mod sweep;
 mod table;
 mod table2;
+mod theory;
 mod tune;
 
 use args::{Cli, Command, LessonCommand};
@@ -81,5 +82,6 @@ fn dispatch(cli: Cli) -> Result<String, Fail> {
         Some(Command::Tune(a)) => tune::cmd_tune(&a),
         Some(Command::Lesson(LessonCommand::List)) => Ok(lesson::cmd_list()),
         Some(Command::Lesson(LessonCommand::Check { name })) => lesson::cmd_check(name.as_deref()),
+        Some(Command::Theory(a)) => theory::cmd_theory(&a),
     }
 }

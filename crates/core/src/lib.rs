@@ -8,8 +8,11 @@
 //! Data flow: [`Scenario`] → [`Simulator`] (one per controller) → [`Run`] → [`metrics`].
 //! No UI, no I/O, no clocks, no threads: the same scenario gives the same run, bit for bit.
 
+pub mod checks;
 pub mod controller;
 pub mod ftsmc;
+pub mod gauss;
+pub mod hardware;
 pub mod integrator;
 pub mod joint;
 pub mod json;
@@ -23,9 +26,11 @@ pub mod nftsmc;
 pub mod objective;
 pub mod paper;
 pub mod params;
+pub mod perturbation;
 pub mod plant;
 pub mod preset_files;
 pub mod presets;
+pub mod realistic;
 pub mod registry;
 pub mod run;
 pub mod scenario;
@@ -33,6 +38,7 @@ pub mod share;
 pub mod sim;
 pub mod smc;
 pub mod sweep;
+pub mod theory;
 pub mod totals;
 pub mod trajectory;
 pub mod tune;

@@ -41,10 +41,16 @@ pub struct Run {
     pub de: Vec<[f64; NJ]>,
     /// τ (N·m), evaluated at the sample (the first stage of the step that starts there)
     pub tau: Vec<[f64; NJ]>,
-    /// Sliding surface s
+    /// Sliding surface s (as the controller computed it: from its measurements, at its sample)
     pub s: Vec<[f64; NJ]>,
     /// Controller state z (FTSMC: the super-twisting integral v; 0 otherwise)
     pub z: Vec<[f64; NJ]>,
+    /// The lumped perturbation D = −M̂⁻¹Δu the run met (eqs. 2–5; rad/s²): θ̈ = w + D, where w
+    /// is the acceleration the applied torque commands through the nominal model
+    pub d: Vec<[f64; NJ]>,
+    /// The controller's commanded torque (N·m); `tau` is the applied one, after the actuator
+    /// limit (`actuator.tau_max`; equal without it)
+    pub tau_cmd: Vec<[f64; NJ]>,
     /// Whole-run metrics over every integration step, logged or not (exact for any stride).
     pub totals: Totals,
     pub status: RunStatus,
@@ -68,6 +74,8 @@ impl Run {
             tau: v(),
             s: v(),
             z: v(),
+            d: v(),
+            tau_cmd: v(),
             totals: Totals::default(),
             status: RunStatus::Running,
         }
@@ -131,6 +139,8 @@ impl Run {
             Signal::Tau => &self.tau,
             Signal::S => &self.s,
             Signal::Z => &self.z,
+            Signal::D => &self.d,
+            Signal::TauCmd => &self.tau_cmd,
         }
     }
 }
@@ -147,10 +157,12 @@ pub enum Signal {
     Tau,
     S,
     Z,
+    D,
+    TauCmd,
 }
 
 impl Signal {
-    pub const ALL: [Signal; 9] = [
+    pub const ALL: [Signal; 11] = [
         Signal::Qd,
         Signal::Dqd,
         Signal::Q,
@@ -160,6 +172,8 @@ impl Signal {
         Signal::Tau,
         Signal::S,
         Signal::Z,
+        Signal::D,
+        Signal::TauCmd,
     ];
 
     /// Column name stem and unit (CSV headers).
@@ -174,6 +188,8 @@ impl Signal {
             Signal::Tau => ("tau", "N m"),
             Signal::S => ("s", "1"),
             Signal::Z => ("v", "rad/s^2"),
+            Signal::D => ("D", "rad/s^2"),
+            Signal::TauCmd => ("tau_cmd", "N m"),
         }
     }
 }
