@@ -2,7 +2,7 @@
 //! actuator torque limits, a digital controller with its own sample time, and measurement noise.
 //! Every default is "off", i.e. the paper: no limit, the law evaluated at every ode3 stage,
 //! exact measurements. The simulation reads them in `sim` (the general closed loop is in
-//! `realistic`).
+//! `sim::realistic`).
 
 use crate::value::{check, ParamError};
 use crate::NJ;

@@ -30,7 +30,6 @@ pub mod perturbation;
 pub mod plant;
 pub mod preset_files;
 pub mod presets;
-pub mod realistic;
 pub mod registry;
 pub mod run;
 pub mod scenario;

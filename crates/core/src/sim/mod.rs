@@ -6,13 +6,15 @@ use crate::integrator::Integrator;
 use crate::model::{solve_sym3, ModelCoeffs, Puma560, Trig};
 use crate::params::ParamError;
 use crate::plant::{friction_and_disturbance, Disturbance, Friction};
-use crate::realistic::Extras;
+mod realistic;
+
 use crate::registry::{AnyController, ControllerId};
 use crate::run::{Run, RunStatus};
 use crate::scenario::Scenario;
 use crate::trajectory::{Desired, Phase, StageRotations, Trajectory};
 use crate::NJ;
 use nalgebra::Vector3;
+pub use realistic::{saturate, Extras, Held};
 
 /// A run is declared diverged when a joint rate exceeds this (rad/s)…
 pub const RATE_LIMIT: f64 = 1e3;

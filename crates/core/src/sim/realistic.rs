@@ -3,12 +3,12 @@
 //! limit before the true plant. Used by `sim` only when one of them is on; with all of them off
 //! the simulation takes the paper's path, bit for bit as before they existed.
 
+use super::{Aux, ClosedLoop, State};
 use crate::controller::Controller;
 use crate::gauss::Gauss;
 use crate::model::{solve_sym3, Trig};
 use crate::plant::friction_and_disturbance;
 use crate::scenario::Scenario;
-use crate::sim::{Aux, ClosedLoop, State};
 use crate::trajectory::Desired;
 use crate::NJ;
 use nalgebra::Vector3;
