@@ -276,16 +276,16 @@ fn a_cell_is_the_single_run_of_its_scenario_bit_for_bit() {
     .unwrap();
     let plan = Plan::new(&s, &short()).unwrap();
     assert_eq!(plan.controller, ControllerId::Ftsmc);
-    let cell = GridCell { ix: 1, iy: 1 };
+    let cell = GridCell { ix: 1, iy: 0 };
     let got = plan.evaluate(cell).unwrap();
     // The same scenario by hand, as `smclab run --set` builds it.
     let mut scn = short();
     scn.set("ftsmc.sigma1", "55").unwrap();
-    scn.set("ftsmc.alpha", "0.9").unwrap();
+    scn.set("ftsmc.alpha", "0.3").unwrap();
     scn.set("controllers", "ftsmc").unwrap();
     assert_eq!(plan.scenario(cell), scn);
     let want = Summary::of(&simulate(&scn, ControllerId::Ftsmc).unwrap()).unwrap();
-    assert_eq!((got.x, got.y), (55.0, 0.9));
+    assert_eq!((got.x, got.y), (55.0, 0.3));
     assert_eq!(got.status, CellStatus::Ok);
     assert_eq!(
         got.value.map(f64::to_bits),
