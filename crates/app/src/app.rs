@@ -221,6 +221,7 @@ impl TunerApp {
                         actions.extend(self.plots.ui(
                             ui,
                             &self.runs,
+                            &[],
                             t,
                             5.0 * 170.0,
                             &mut self.widgets,
@@ -256,7 +257,7 @@ impl TunerApp {
                 .size_range(300.0..=1400.0)
                 .show(ui, |ui| {
                     let h = ui.available_height();
-                    actions.extend(self.plots.ui(ui, &self.runs, t, h, &mut self.widgets));
+                    actions.extend(self.plots.ui(ui, &self.runs, &[], t, h, &mut self.widgets));
                 });
             egui::CentralPanel::default().show(ui, |ui| {
                 let avail = ui.available_size();
@@ -356,6 +357,7 @@ impl TunerApp {
             errors: &self.errors,
             parse_errors: &self.gains.parse_errors,
             widgets: &self.widgets,
+            plots: &self.plots,
             session: &self.session,
             presets_open: self.presets.open,
             arm_view,

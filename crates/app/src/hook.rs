@@ -87,6 +87,9 @@ pub struct Hook {
     pub scenario_diff: Vec<String>,
     /// Screen rectangles of named widgets in CSS pixels: [x, y, width, height].
     pub widgets: BTreeMap<String, [f32; 4]>,
+    /// The plots: figures, joints, focus, zoom window, hidden controllers, each plot's bounds
+    /// (`ui/plots.rs`).
+    pub plots: crate::ui::plots::PlotsHook,
     /// 3D view: whether the wgpu arm view is active.
     pub arm_view: String,
     /// Share link, presets, saved work, import/export (`session/`), at the top level.
@@ -152,6 +155,7 @@ pub struct Sources<'a> {
     pub errors: &'a [ParamError],
     pub parse_errors: &'a HashMap<&'static str, String>,
     pub widgets: &'a Widgets,
+    pub plots: &'a crate::ui::plots::PlotsPanel,
     pub session: &'a Session,
     /// Whether the presets window is open.
     pub presets_open: bool,
@@ -292,6 +296,7 @@ impl Hook {
             .map(|(k, v)| format!("{k}={v}"))
             .collect();
         self.widgets = s.widgets.0.clone();
+        self.plots = s.plots.hook();
         self.arm_view = s.arm_view.to_string();
         self.work = work_hook(s.session, &runs.scenario, s.presets_open);
     }

@@ -1,17 +1,20 @@
 //! The figures: one file each, listed in [`FigureId`]. A figure draws itself into a panel from
 //! the runs on screen ([`FigureCx`]) and reports its rectangle and a time the user clicked on
 //! ([`FigureOut`]); nothing in the trait assumes time on the x axis. The paper's Figs. 2–6 are
-//! time series and share one implementation (`time_series.rs`: the linked time axis,
-//! min/max decimation, the playback line, click to seek); each of their files only says what
-//! it plots.
+//! time series and share one implementation (`time_series.rs`: one row per joint on the
+//! panel's time window, min/max decimation, robust y limits (`limits.rs`), readable ticks
+//! (`ticks.rs`), reference runs faded, the playback line, click to seek); each of their files
+//! only says what it plots.
 //!
 //! A new figure: its own file here, a variant of [`FigureId`] and its arm in
 //! [`FigureId::figure`].
 
 mod error;
 mod error_rate;
+pub mod limits;
 mod surface;
 mod theta;
+pub mod ticks;
 pub mod time_series;
 mod torque;
 
@@ -24,11 +27,11 @@ pub use time_series::TraceCache;
 pub trait Figure: Sync {
     /// Its name in the test hook (`plot:<key>`).
     fn key(&self) -> &'static str;
-    /// Heading above it and the tooltip of its toggle.
+    /// Heading above it (the panel draws it) and the tooltip of its toggle.
     fn title(&self) -> &'static str;
     /// Label of its toggle.
     fn short(&self) -> &'static str;
-    /// Draws it, `cx.height` points tall.
+    /// Draws it, each of its rows `cx.height` points tall.
     fn show(&self, ui: &mut egui::Ui, cx: &mut FigureCx<'_>) -> FigureOut;
 }
 
@@ -69,16 +72,25 @@ pub type Shown = (ControllerId, Arc<Run>, u64);
 /// What a figure draws from.
 pub struct FigureCx<'a> {
     pub runs: &'a Runs,
-    /// The runs on screen, in the scenario's controller order.
+    /// The runs on screen, in the scenario's controller order (hidden controllers left out).
     pub shown: &'a [Shown],
+    /// Runs pinned as a reference, drawn faded beneath the current ones.
+    pub reference: &'a [Shown],
     /// The joints selected (0-based, at least one).
     pub joints: &'a [usize],
     /// The playback time (s).
     pub t_play: f64,
+    /// Height of one row (one joint) of a figure, axes included.
     pub height: f32,
+    /// The visible time window [t0, t1] (s), the same for every figure.
+    pub window: [f64; 2],
+    /// The last input came from a touch screen: one finger pans only the active plot.
+    pub touch: bool,
+    /// The plot (figure key, joint) tapped to activate it for touch gestures.
+    pub active: Option<(&'static str, usize)>,
     /// The log-|e| option of the plot controls.
     pub log_e: bool,
-    /// Figures with a time axis link it (pan and zoom together) under this id.
+    /// Figures with a time axis link their hover cursor under this id.
     pub link: egui::Id,
     pub dark: bool,
     /// Decimated traces of earlier frames.
@@ -87,9 +99,26 @@ pub struct FigureCx<'a> {
 
 /// What a figure reports.
 pub struct FigureOut {
+    /// The union of its rows' plot rectangles.
     pub rect: egui::Rect,
+    pub rows: Vec<RowOut>,
     /// The playback time the user clicked on.
     pub seek: Option<f64>,
+    /// The time window after the user panned or zoomed this frame.
+    pub window: Option<[f64; 2]>,
+    /// The user double-clicked (double-tapped): back to the whole run.
+    pub reset: bool,
+    /// With touch, the joint row tapped while not active: activate it.
+    pub activate: Option<usize>,
+}
+
+/// One row of a figure as drawn.
+pub struct RowOut {
+    pub joint: usize,
+    /// The plot rectangle (axes excluded).
+    pub rect: egui::Rect,
+    /// [x0, x1, y0, y1] in plot units.
+    pub bounds: [f64; 4],
 }
 
 /// The runs of `runs` that are on screen.

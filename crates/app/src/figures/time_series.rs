@@ -1,16 +1,22 @@
-//! The one implementation of the time-series figures (the paper's Figs. 2–6): a shared time
-//! axis linked across figures, the playback time as a vertical line, controllers in their
-//! colours, joints by line style, traces min/max-decimated to about two points per pixel
-//! column (cached while only the cursor moves), a diverged run marked where it stopped, and a
-//! click that moves the playback there.
+//! The one implementation of the time-series figures (the paper's Figs. 2–6): one row per
+//! selected joint ("joint k"), every row on the panel's time window (`FigureCx::window`, so
+//! all figures pan and zoom together), the playback time as a vertical line, controllers in
+//! their colours, reference runs faded beneath them, traces min/max-decimated to about two
+//! points per pixel column (cached while only the cursor moves), a y range that follows the
+//! visible data with robust limits (a spike is clipped and marked with its value, see
+//! `limits.rs`), readable ticks (`ticks.rs`), a diverged run marked where it stopped, and a
+//! click that moves the playback there. No egui_plot legend: the plots panel draws one shared
+//! legend outside the plots.
 
-use super::{Figure, FigureCx, FigureOut};
+use super::limits::{self, YLimits};
+use super::ticks;
+use super::{Figure, FigureCx, FigureOut, RowOut, Shown};
 use crate::colors;
 use crate::controllers;
 use crate::decimate::{min_max, visible_range};
-use egui::Ui;
-use egui_plot::{Corner, Legend, Line, LineStyle, Plot, PlotPoint, Text, VLine};
-use smclab_core::Run;
+use egui::{Sense, Ui};
+use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoint, Points, Text, VLine};
+use smclab_core::{ControllerId, Run};
 use std::collections::HashMap;
 use std::sync::Arc;
 
@@ -32,23 +38,31 @@ pub struct TimeSeries {
     pub log_abs: bool,
 }
 
-const JOINT_STYLES: [LineStyle; 3] = [
-    LineStyle::Solid,
-    LineStyle::Dashed { length: 8.0 },
-    LineStyle::Dotted { spacing: 4.0 },
-];
-
 /// Floor of |y| on a log plot (|y| = 0 would be −∞).
 const LOG_FLOOR: f64 = 1e-16;
 
-/// (figure key, joint, series: 0 the reference, 1 + controller index, log).
-type TraceKey = (&'static str, usize, usize, bool);
+/// Which trace of a figure's row: the desired trace, a current run or a reference run.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+enum Trace {
+    Desired,
+    Run(ControllerId),
+    Reference(ControllerId),
+}
+
+/// (figure key, joint, trace, log).
+type TraceKey = (&'static str, usize, Trace, bool);
+
+/// A decimated trace, shared between the cache and the frame drawing it.
+type Points2 = Arc<Vec<[f64; 2]>>;
 
 /// Decimated traces of the last frames, each valid for one (run, visible window, width):
 /// during playback only the cursor moves, so the traces are not decimated again every frame.
 #[derive(Default)]
 pub struct TraceCache {
-    map: HashMap<TraceKey, (TraceIdent, Vec<[f64; 2]>)>,
+    map: HashMap<TraceKey, (TraceIdent, Points2)>,
+    /// Decimations computed (not served from the cache) so far: tests check that playback
+    /// does not recompute them.
+    pub computed: u64,
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -66,25 +80,31 @@ impl TraceCache {
         key: TraceKey,
         ident: TraceIdent,
         compute: impl FnOnce(&mut Vec<[f64; 2]>),
-    ) -> Vec<[f64; 2]> {
-        let entry = self.map.entry(key).or_insert_with(|| {
-            (
-                TraceIdent {
-                    run: 0,
-                    version: 0,
-                    x0: 0,
-                    x1: 0,
-                    columns: 0,
-                },
-                Vec::new(),
-            )
-        });
-        if entry.0 != ident || ident.run == 0 {
-            compute(&mut entry.1);
-            entry.0 = ident;
+    ) -> Points2 {
+        if let Some((id, pts)) = self.map.get(&key) {
+            if *id == ident {
+                return pts.clone();
+            }
         }
-        entry.1.clone()
+        let mut buf = Vec::new();
+        compute(&mut buf);
+        self.computed += 1;
+        let pts = Arc::new(buf);
+        self.map.insert(key, (ident, pts.clone()));
+        pts
     }
+}
+
+/// A trace ready to draw.
+struct Drawn {
+    trace: Trace,
+    pts: Points2,
+}
+
+/// Sum of |Δy| of a trace: the rougher a trace (chattering), the lower it is drawn, so that a
+/// smooth trace on top of it does not hide it.
+fn roughness(pts: &[[f64; 2]]) -> f64 {
+    pts.windows(2).map(|w| (w[1][1] - w[0][1]).abs()).sum()
 }
 
 impl Figure for TimeSeries {
@@ -99,100 +119,153 @@ impl Figure for TimeSeries {
     }
 
     fn show(&self, ui: &mut Ui, cx: &mut FigureCx<'_>) -> FigureOut {
+        let mut out = FigureOut {
+            rect: egui::Rect::NOTHING,
+            rows: Vec::new(),
+            seek: None,
+            window: None,
+            reset: false,
+            activate: None,
+        };
+        let joints = cx.joints.to_vec();
+        for (i, &j) in joints.iter().enumerate() {
+            if joints.len() > 1 {
+                ui.label(
+                    egui::RichText::new(format!("joint {}", j + 1))
+                        .small()
+                        .strong(),
+                );
+            }
+            self.row(ui, cx, j, i + 1 == joints.len(), &mut out);
+        }
+        out
+    }
+}
+
+impl TimeSeries {
+    /// The y-axis label: quantity and unit.
+    fn y_label(&self, log: bool) -> String {
+        match (log, self.unit.is_empty()) {
+            (true, _) => format!("log10 |{}| ({})", self.short, self.unit),
+            (false, true) => self.short.to_string(),
+            (false, false) => format!("{} ({})", self.short, self.unit),
+        }
+    }
+
+    /// One joint's plot.
+    fn row(&self, ui: &mut Ui, cx: &mut FigureCx<'_>, j: usize, last: bool, out: &mut FigureOut) {
         let log = self.log_abs && cx.log_e;
         let t_end = cx.runs.scenario.t_end;
-        let ylabel = match (log, self.unit.is_empty()) {
-            (true, _) => format!("|{}| [{}] (log)", self.short, self.unit),
-            (false, true) => self.short.to_string(),
-            (false, false) => format!("{} [{}]", self.short, self.unit),
-        };
-        ui.label(egui::RichText::new(self.title).strong());
-        let mut plot = Plot::new(("fig", self.key))
+        let [x0, x1] = cx.window;
+        let active = !cx.touch || cx.active == Some((self.key, j));
+        let plot = Plot::new(("fig", self.key, j))
             .height(cx.height)
-            .link_axis(cx.link, [true, false])
             .link_cursor(cx.link, [true, false])
-            .legend(
-                Legend::default()
-                    .position(Corner::RightTop)
-                    .background_alpha(0.6),
-            )
-            .y_axis_label(ylabel)
-            .y_axis_min_width(46.0)
-            .include_x(0.0)
-            .include_x(t_end)
-            .allow_scroll([true, false])
+            .custom_x_axes(vec![ticks::x_axis(if last { "t (s)" } else { "" })])
+            .custom_y_axes(vec![ticks::y_axis(self.y_label(log), log)])
+            .x_grid_spacer(ticks::spacer(ticks::X_PX.0, ticks::X_PX.1))
+            .y_grid_spacer(ticks::spacer(ticks::Y_PX.0, ticks::Y_PX.1))
+            // Pan and zoom act on time only; y follows the data. With touch, one finger pans
+            // only a plot tapped to activate it (else the page scrolls), two fingers zoom.
+            .sense(if active {
+                Sense::click_and_drag()
+            } else {
+                Sense::click()
+            })
+            .allow_drag([active, false])
             .allow_zoom([true, false])
-            .allow_drag([true, false])
+            .allow_scroll([!cx.touch, false])
+            .allow_axis_zoom_drag([!cx.touch, false])
+            .allow_double_click_reset(false)
             .allow_boxed_zoom(false);
-        if log {
-            plot = plot.y_axis_formatter(|m, _| {
-                let k = m.value.round();
-                if (m.value - k).abs() < 1e-6 {
-                    format!("1e{k}")
-                } else {
-                    String::new()
-                }
-            });
-        }
         let dark = cx.dark;
         let t_play = cx.t_play;
-        let (shown, joints) = (cx.shown, cx.joints);
+        let (shown, reference) = (cx.shown, cx.reference);
         let cache = &mut *cx.cache;
+        let value = self.value;
+        let desired = self.reference;
+        let key = self.key;
         let resp = plot.show(ui, |pu| {
-            let bounds = pu.plot_bounds();
-            let auto = pu.auto_bounds().x;
-            let (x0, x1) =
-                if auto || bounds.width().partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-                    (0.0, t_end)
-                } else {
-                    (bounds.min()[0], bounds.max()[0])
-                };
             let columns = pu.response().rect.width().max(50.0) as usize;
-            let ident = |r: &Arc<Run>, version: u64| TraceIdent {
-                run: Arc::as_ptr(r) as usize,
-                version,
-                x0: x0.to_bits(),
-                x1: x1.to_bits(),
-                columns,
-            };
-            let value = self.value;
-            for &j in joints {
-                let jname = if joints.len() > 1 {
-                    format!(" {}", j + 1)
-                } else {
-                    String::new()
+            let mut get = |trace: Trace, (_, r, v): &Shown| {
+                let ident = TraceIdent {
+                    run: Arc::as_ptr(r) as usize,
+                    version: *v,
+                    x0: x0.to_bits(),
+                    x1: x1.to_bits(),
+                    columns,
                 };
-                if let (Some((name, reference)), Some((_, r, v))) = (self.reference, shown.first())
-                {
-                    let pts = cache.get((self.key, j, 0, false), ident(r, *v), |buf| {
-                        let range = visible_range(r.len(), r.dt, x0, x1);
-                        min_max(&r.t, |k| reference(r, k, j), range, columns, buf);
-                    });
+                let pts = cache.get((key, j, trace, log), ident, |buf| {
+                    let range = visible_range(r.len(), r.dt, x0, x1);
+                    let f: Series = match (trace, desired) {
+                        (Trace::Desired, Some((_, d))) => d,
+                        _ => value,
+                    };
+                    if log && trace != Trace::Desired {
+                        let y = |k| f(r, k, j).abs().max(LOG_FLOOR).log10();
+                        min_max(&r.t, y, range, columns, buf);
+                    } else {
+                        min_max(&r.t, |k| f(r, k, j), range, columns, buf);
+                    }
+                });
+                Drawn { trace, pts }
+            };
+            let faded: Vec<Drawn> = reference
+                .iter()
+                .map(|s| get(Trace::Reference(s.0), s))
+                .collect();
+            let desired_trace = match (desired, shown.first()) {
+                (Some(_), Some(s)) if !log => Some(get(Trace::Desired, s)),
+                _ => None,
+            };
+            let mut runs: Vec<Drawn> = shown.iter().map(|s| get(Trace::Run(s.0), s)).collect();
+            // Roughest first (beneath), and wider the lower it lies: a trace under another
+            // still shows on both sides of it.
+            runs.sort_by(|a, b| roughness(&b.pts).total_cmp(&roughness(&a.pts)));
+
+            let mut ys: Vec<f64> = faded
+                .iter()
+                .chain(desired_trace.iter())
+                .chain(runs.iter())
+                .flat_map(|d| d.pts.iter().map(|p| p[1]))
+                .collect();
+            let lim = limits::robust(&mut ys).unwrap_or(YLimits {
+                lo: -1.0,
+                hi: 1.0,
+                above: None,
+                below: None,
+            });
+            pu.set_plot_bounds_x(x0..=x1);
+            pu.set_plot_bounds_y(lim.lo..=lim.hi);
+
+            for d in &faded {
+                if let Trace::Reference(c) = d.trace {
                     pu.line(
-                        Line::new(format!("{name}{jname}"), pts)
-                            .color(colors::desired(dark))
-                            .width(1.5)
-                            .style(LineStyle::Dashed { length: 6.0 }),
-                    );
-                }
-                for (c, r, v) in shown {
-                    let pts = cache.get((self.key, j, 1 + c.index(), log), ident(r, *v), |buf| {
-                        let range = visible_range(r.len(), r.dt, x0, x1);
-                        if log {
-                            let y = |k| value(r, k, j).abs().max(LOG_FLOOR).log10();
-                            min_max(&r.t, y, range, columns, buf);
-                        } else {
-                            min_max(&r.t, |k| value(r, k, j), range, columns, buf);
-                        }
-                    });
-                    pu.line(
-                        Line::new(format!("{}{jname}", c.label()), pts)
-                            .color(controllers::color(*c))
-                            .width(1.6)
-                            .style(JOINT_STYLES[j]),
+                        Line::new(format!("{} (reference)", c.label()), d.pts.to_vec())
+                            .color(controllers::color(c).gamma_multiply(0.35))
+                            .width(1.0),
                     );
                 }
             }
+            if let (Some(d), Some((name, _))) = (&desired_trace, desired) {
+                pu.line(
+                    Line::new(name, d.pts.to_vec())
+                        .color(colors::desired(dark))
+                        .width(1.5)
+                        .style(LineStyle::Dashed { length: 6.0 }),
+                );
+            }
+            let n = runs.len();
+            for (layer, d) in runs.iter().enumerate() {
+                if let Trace::Run(c) = d.trace {
+                    pu.line(
+                        Line::new(c.label(), d.pts.to_vec())
+                            .color(controllers::color(c))
+                            .width(1.4 + 1.0 * (n - 1 - layer) as f32),
+                    );
+                }
+            }
+            clipped_marks(pu, &runs, &lim, dark, self.unit, log);
             for (c, r, _) in shown {
                 if let Some((t, _)) = r.diverged() {
                     pu.vline(
@@ -201,11 +274,10 @@ impl Figure for TimeSeries {
                             .style(LineStyle::Dashed { length: 4.0 })
                             .width(2.0),
                     );
-                    let b = pu.plot_bounds();
                     pu.text(
                         Text::new(
                             format!("{} diverged", c.label()),
-                            PlotPoint::new(t, b.max()[1]),
+                            PlotPoint::new(t, lim.hi),
                             format!("× {} diverged at {t:.3} s", c.label()),
                         )
                         .color(colors::error(dark))
@@ -215,16 +287,99 @@ impl Figure for TimeSeries {
             }
             pu.vline(VLine::new("", t_play).color(colors::error(dark)).width(1.5));
         });
-        let seek = if resp.response.clicked() {
-            resp.response
-                .interact_pointer_pos()
-                .map(|p| resp.transform.value_from_position(p).x.clamp(0.0, t_end))
-        } else {
-            None
-        };
-        FigureOut {
-            rect: resp.response.rect,
-            seek,
+        let r = resp.response.rect;
+        let b = resp.transform.bounds();
+        let (bx0, bx1) = (b.min()[0], b.max()[0]);
+        let tol = 1e-9 * (x1 - x0).abs().max(1e-12);
+        if (bx0 - x0).abs() > tol || (bx1 - x1).abs() > tol {
+            out.window = Some([bx0, bx1]);
         }
+        if resp.response.double_clicked() {
+            out.reset = true;
+        } else if resp.response.clicked() {
+            if active {
+                out.seek = resp
+                    .response
+                    .interact_pointer_pos()
+                    .map(|p| resp.transform.value_from_position(p).x.clamp(0.0, t_end));
+            } else {
+                out.activate = Some(j);
+            }
+        }
+        if cx.touch && active {
+            ui.painter().rect_stroke(
+                r,
+                2.0,
+                egui::Stroke::new(2.0, ui.visuals().selection.stroke.color),
+                egui::StrokeKind::Outside,
+            );
+        }
+        out.rect = out.rect.union(r);
+        out.rows.push(RowOut {
+            joint: j,
+            rect: r,
+            bounds: [bx0, bx1, b.min()[1], b.max()[1]],
+        });
+    }
+}
+
+/// Marks a value clipped by the robust limits: a triangle at the edge, at the time of the
+/// extreme, with the value beside it, in the colour of the run it belongs to.
+fn clipped_marks(
+    pu: &mut egui_plot::PlotUi<'_>,
+    runs: &[Drawn],
+    lim: &YLimits,
+    dark: bool,
+    unit: &str,
+    log: bool,
+) {
+    for (value, edge, up) in [(lim.above, lim.hi, true), (lim.below, lim.lo, false)] {
+        let Some(v) = value else { continue };
+        // The run and time of the extreme.
+        let mut best: Option<(ControllerId, [f64; 2])> = None;
+        for d in runs {
+            if let Trace::Run(c) = d.trace {
+                for p in d.pts.iter() {
+                    if p[1] == v {
+                        best = Some((c, *p));
+                    }
+                }
+            }
+        }
+        let (color, t) = match best {
+            Some((c, p)) => (controllers::color(c), p[0]),
+            None => (colors::error(dark), f64::NAN),
+        };
+        if !t.is_finite() {
+            continue;
+        }
+        let span = lim.hi - lim.lo;
+        let y = if up {
+            edge - 0.03 * span
+        } else {
+            edge + 0.03 * span
+        };
+        pu.points(
+            Points::new("clipped", vec![[t, y]])
+                .shape(if up {
+                    MarkerShape::Up
+                } else {
+                    MarkerShape::Down
+                })
+                .filled(true)
+                .radius(5.0)
+                .color(color),
+        );
+        let shown = if log { 10f64.powf(v) } else { v };
+        let text = format!("{} {unit}", crate::format::fmt_sig(shown));
+        pu.text(
+            Text::new("clipped value", PlotPoint::new(t, y), text)
+                .color(color)
+                .anchor(if up {
+                    egui::Align2::LEFT_TOP
+                } else {
+                    egui::Align2::LEFT_BOTTOM
+                }),
+        );
     }
 }

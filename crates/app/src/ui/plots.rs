@@ -1,11 +1,18 @@
-//! The plots panel: which figures and joints are shown, then the figures stacked (see
-//! `figures/`). Returns a time the user clicked on.
+//! The plots panel: which figures and joints are shown, the shared legend (`legend.rs`), then
+//! the figures stacked, or one of them filling the panel (`focus`: click its title or press
+//! 1–5, Esc returns). Every figure shows the same time window (`zoom`, None = the whole run):
+//! panning or zooming one moves them all, a double-click (double-tap) resets it. Returns a time
+//! the user clicked on.
 
 use crate::action::Action;
-use crate::figures::{self, FigureCx, FigureId, TraceCache};
+use crate::figures::{self, FigureCx, FigureId, Shown, TraceCache};
 use crate::runs::Runs;
+use crate::ui::legend;
 use crate::widgets::Widgets;
-use egui::{Id, Ui};
+use egui::{Id, Key, Modifiers, Ui};
+use serde::Serialize;
+use smclab_core::ControllerId;
+use std::collections::BTreeMap;
 use std::sync::{Arc, Mutex};
 
 /// What the plots show.
@@ -16,6 +23,19 @@ pub struct PlotsPanel {
     pub joints: [bool; 3],
     /// Fig. 3 as log10 |e|.
     pub log_e: bool,
+    /// The one figure filling the panel, if any.
+    pub focus: Option<FigureId>,
+    /// The visible time window [t0, t1] (s) of every figure; None = the whole run. Read back
+    /// from the plots each frame after the user panned or zoomed; set it to move them.
+    pub zoom: Option<[f64; 2]>,
+    /// Controllers hidden in every figure (the legend's checkboxes).
+    pub hidden: Vec<ControllerId>,
+    /// The plots as drawn in the last frame, by `<figure>:<joint>` (1-based joint).
+    pub drawn: BTreeMap<String, [f64; 4]>,
+    /// The last pointer input came from a touch screen.
+    touch: bool,
+    /// The plot activated for one-finger touch gestures, and its rectangle.
+    active: Option<(&'static str, usize, egui::Rect)>,
 }
 
 impl Default for PlotsPanel {
@@ -24,8 +44,43 @@ impl Default for PlotsPanel {
             figures: FigureId::ALL.to_vec(),
             joints: [true, false, false],
             log_e: false,
+            focus: None,
+            zoom: None,
+            hidden: Vec::new(),
+            drawn: BTreeMap::new(),
+            touch: false,
+            active: None,
         }
     }
+}
+
+/// What the test hook shows of the plots (`window.__smclab.plots`).
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct PlotsHook {
+    pub figures: Vec<String>,
+    /// Selected joints, 1-based.
+    pub joints: Vec<usize>,
+    pub focus: Option<String>,
+    pub zoom: Option<[f64; 2]>,
+    pub hidden: Vec<String>,
+    pub touch: bool,
+    /// The plot active for touch gestures (`<figure>:<joint>`).
+    pub active: Option<String>,
+    /// Each plot's bounds [t0, t1, y0, y1], by `<figure>:<joint>`.
+    pub bounds: BTreeMap<String, [f64; 4]>,
+}
+
+/// The time window of `zoom` inside [0, t_end] (its width kept when it can be); the whole run
+/// when there is none or it covers the run.
+pub fn window(zoom: Option<[f64; 2]>, t_end: f64) -> [f64; 2] {
+    let whole = [0.0, t_end];
+    let Some([a, b]) = zoom else { return whole };
+    if !(a.is_finite() && b.is_finite() && b > a) || b - a >= t_end {
+        return whole;
+    }
+    let w = b - a;
+    let a = a.clamp(0.0, t_end - w);
+    [a, a + w]
 }
 
 impl PlotsPanel {
@@ -44,6 +99,8 @@ impl PlotsPanel {
                     if on {
                         self.figures.push(id);
                         self.figures.sort();
+                    } else if self.focus == Some(id) {
+                        self.focus = None;
                     }
                 }
             }
@@ -63,19 +120,118 @@ impl PlotsPanel {
         });
     }
 
-    /// Controls and figures in `total_height` points.
+    /// Keys 1–5 focus a figure, Esc shows them all again (not while typing in a field).
+    fn keys(&mut self, ui: &Ui) {
+        if ui.ctx().egui_wants_keyboard_input() {
+            return;
+        }
+        const KEYS: [Key; 5] = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5];
+        for (k, id) in KEYS.iter().zip(FigureId::ALL) {
+            if ui.input_mut(|i| i.consume_key(Modifiers::NONE, *k)) {
+                self.focus = Some(id);
+                if !self.figures.contains(&id) {
+                    self.figures.push(id);
+                    self.figures.sort();
+                }
+            }
+        }
+        if self.focus.is_some() && ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Escape)) {
+            self.focus = None;
+        }
+    }
+
+    /// Follows where the pointer input comes from; a touch outside the active plot releases it.
+    fn touch_input(&mut self, ui: &Ui) {
+        let (touched, moved, pressed) = ui.input(|i| {
+            let touched = i
+                .events
+                .iter()
+                .any(|e| matches!(e, egui::Event::Touch { .. }));
+            let moved = i
+                .events
+                .iter()
+                .any(|e| matches!(e, egui::Event::PointerMoved(_)));
+            let pressed = i
+                .pointer
+                .any_pressed()
+                .then(|| i.pointer.press_origin())
+                .flatten();
+            (touched, moved, pressed)
+        });
+        if touched {
+            self.touch = true;
+        } else if moved {
+            self.touch = false;
+        }
+        if let (Some(p), Some((_, _, rect))) = (pressed, self.active) {
+            if !rect.contains(p) {
+                self.active = None;
+            }
+        }
+        if !self.touch {
+            self.active = None;
+        }
+    }
+
+    /// The hook's view of the plots.
+    pub fn hook(&self) -> PlotsHook {
+        PlotsHook {
+            figures: self
+                .figures
+                .iter()
+                .map(|f| f.figure().key().into())
+                .collect(),
+            joints: (0..3).filter(|&j| self.joints[j]).map(|j| j + 1).collect(),
+            focus: self.focus.map(|f| f.figure().key().into()),
+            zoom: self.zoom,
+            hidden: self.hidden.iter().map(|c| c.as_str().into()).collect(),
+            touch: self.touch,
+            active: self.active.map(|(k, j, _)| format!("{k}:{}", j + 1)),
+            bounds: self.drawn.clone(),
+        }
+    }
+
+    /// Controls, legend and figures in `total_height` points; `reference`: pinned runs drawn
+    /// faded.
     pub fn ui(
         &mut self,
         ui: &mut Ui,
         runs: &Runs,
+        reference: &[Shown],
         t_play: f64,
         total_height: f32,
         widgets: &mut Widgets,
     ) -> Vec<Action> {
+        self.keys(ui);
+        self.touch_input(ui);
         self.controls(ui);
-        let n = self.figures.len().max(1) as f32;
-        let height = ((total_height - 34.0) / n - 24.0).max(110.0);
+        let visible = |s: &Shown| !self.hidden.contains(&s.0);
+        let shown: Vec<Shown> = figures::shown(runs).into_iter().filter(visible).collect();
+        let reference: Vec<Shown> = reference.iter().filter(|s| visible(s)).cloned().collect();
+        let drawn: Vec<FigureId> = match self.focus {
+            Some(f) => vec![f],
+            None => self.figures.clone(),
+        };
+        legend::ui(
+            ui,
+            &legend::Entries {
+                controllers: &runs.scenario.controllers,
+                desired: drawn.contains(&FigureId::Theta),
+                reference: !reference.is_empty(),
+                touch_active: self.active.is_some(),
+            },
+            &mut self.hidden,
+            widgets,
+        );
+        let joints: Vec<usize> = (0..3).filter(|&j| self.joints[j]).collect();
+        let rows = (drawn.len().max(1) * joints.len()) as f32;
+        let row_label = if joints.len() > 1 { 18.0 } else { 0.0 };
+        let titles = drawn.len().max(1) as f32 * 26.0;
+        let min = if joints.len() > 1 { 100.0 } else { 120.0 };
+        let height = ((total_height - 64.0 - titles) / rows - row_label).max(min);
+        let t_end = runs.scenario.t_end;
         let mut actions = Vec::new();
+        self.drawn.clear();
         egui::ScrollArea::vertical()
             .id_salt("plots")
             .show(ui, |ui| {
@@ -89,31 +245,100 @@ impl PlotsPanel {
                 let Ok(mut cache) = cache.lock() else {
                     return;
                 };
-                let shown = figures::shown(runs);
-                let joints: Vec<usize> = (0..3).filter(|&j| self.joints[j]).collect();
-                let mut cx = FigureCx {
-                    runs,
-                    shown: &shown,
-                    joints: &joints,
-                    t_play,
-                    height,
-                    log_e: self.log_e,
-                    link: Id::unique("smclab-plots"),
-                    dark: ui.visuals().dark_mode,
-                    cache: &mut cache,
-                };
-                for id in &self.figures {
+                for (k, id) in drawn.iter().enumerate() {
                     let f = id.figure();
+                    let key_no = FigureId::ALL.iter().position(|x| x == id).unwrap_or(0) + 1;
+                    ui.horizontal(|ui| {
+                        let title = egui::RichText::new(f.title()).strong();
+                        if self.focus.is_some() {
+                            let back = ui
+                                .button("All figures")
+                                .on_hover_text("Show every figure again (Esc)");
+                            widgets.add(ui, "focus_back", back.rect);
+                            ui.label(title);
+                            if back.clicked() {
+                                self.focus = None;
+                            }
+                        } else {
+                            let t = ui.add(egui::Button::new(title).frame(false)).on_hover_text(
+                                format!(
+                                "Fill the plot area with this figure (key {key_no}; Esc returns)"
+                            ),
+                            );
+                            widgets.add(ui, &format!("title:{}", f.key()), t.rect);
+                            if t.clicked() {
+                                self.focus = Some(*id);
+                            }
+                        }
+                    });
+                    let mut cx = FigureCx {
+                        runs,
+                        shown: &shown,
+                        reference: &reference,
+                        joints: &joints,
+                        t_play,
+                        height,
+                        window: window(self.zoom, t_end),
+                        touch: self.touch,
+                        active: self.active.map(|(k, j, _)| (k, j)),
+                        log_e: self.log_e,
+                        link: Id::unique("smclab-plots"),
+                        dark: ui.visuals().dark_mode,
+                        cache: &mut cache,
+                    };
                     let out = f.show(ui, &mut cx);
                     widgets.add(ui, &format!("plot:{}", f.key()), out.rect);
+                    for r in &out.rows {
+                        widgets.add(ui, &format!("plot:{}:{}", f.key(), r.joint + 1), r.rect);
+                        self.drawn
+                            .insert(format!("{}:{}", f.key(), r.joint + 1), r.bounds);
+                    }
                     if let Some(t) = out.seek {
                         actions.push(Action::Seek(t));
                     }
+                    if let Some(w) = out.window {
+                        let w = window(Some(w), t_end);
+                        self.zoom = (w != [0.0, t_end]).then_some(w);
+                    }
+                    if out.reset {
+                        self.zoom = None;
+                    }
+                    let tapped = out
+                        .activate
+                        .and_then(|j| out.rows.iter().find(|r| r.joint == j));
+                    if let Some(r) = tapped {
+                        self.active = Some((f.key(), r.joint, r.rect));
+                    }
+                    if k + 1 < drawn.len() {
+                        ui.add_space(4.0);
+                    }
                 }
                 if shown.is_empty() {
-                    ui.weak("Computing the first runs…");
+                    ui.weak(if runs.scenario.controllers.is_empty() {
+                        "No controller to show."
+                    } else if figures::shown(runs).is_empty() {
+                        "Computing the first runs…"
+                    } else {
+                        "Every controller is hidden: tick one in the legend above."
+                    });
                 }
             });
         actions
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::window;
+
+    #[test]
+    fn the_window_stays_inside_the_run() {
+        assert_eq!(window(None, 30.0), [0.0, 30.0]);
+        assert_eq!(window(Some([2.0, 4.0]), 30.0), [2.0, 4.0]);
+        assert_eq!(window(Some([-1.0, 1.0]), 30.0), [0.0, 2.0]);
+        assert_eq!(window(Some([29.0, 32.0]), 30.0), [27.0, 30.0]);
+        assert_eq!(window(Some([-5.0, 40.0]), 30.0), [0.0, 30.0]);
+        assert_eq!(window(Some([f64::NAN, 1.0]), 30.0), [0.0, 30.0]);
+        assert_eq!(window(Some([3.0, 3.0]), 30.0), [0.0, 30.0]);
     }
 }

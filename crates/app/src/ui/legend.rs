@@ -1,0 +1,162 @@
+//! The one legend of the plots, in a row above them (never inside a plot): each controller in
+//! its colour with a checkbox that shows or hides it in every figure at once, the desired
+//! trace's dashes, and the faded reference runs when there are any.
+
+use crate::colors;
+use crate::controllers;
+use crate::widgets::Widgets;
+use egui::{Color32, Rect, Sense, Stroke, Ui, Vec2};
+use smclab_core::ControllerId;
+
+/// What the legend lists.
+pub struct Entries<'a> {
+    /// The controllers of the scenario.
+    pub controllers: &'a [ControllerId],
+    /// θd is drawn (Fig. 2 on screen).
+    pub desired: bool,
+    /// Reference runs are drawn faded.
+    pub reference: bool,
+    /// A plot is active for touch gestures.
+    pub touch_active: bool,
+}
+
+/// Draws the legend; toggles `hidden`. Widget names: `legend` (the row),
+/// `legend:<controller>` (its chip).
+pub fn ui(ui: &mut Ui, e: &Entries<'_>, hidden: &mut Vec<ControllerId>, widgets: &mut Widgets) {
+    let dark = ui.visuals().dark_mode;
+    let row = ui.horizontal_wrapped(|ui| {
+        ui.label("Show:");
+        for &c in e.controllers {
+            let mut on = !hidden.contains(&c);
+            let chip = chip(ui, &mut on, controllers::color(c), c.label())
+                .on_hover_text(format!("Show or hide {} in every figure", c.label()));
+            if on {
+                hidden.retain(|x| *x != c);
+            } else if !hidden.contains(&c) {
+                hidden.push(c);
+            }
+            widgets.add(ui, &format!("legend:{}", c.as_str()), chip.rect);
+        }
+        if e.desired {
+            ui.separator();
+            swatch(ui, colors::desired(dark), true, true);
+            ui.label("θd desired");
+        }
+        if e.reference {
+            ui.separator();
+            swatch(
+                ui,
+                ui.visuals().text_color().gamma_multiply(0.35),
+                false,
+                true,
+            );
+            ui.label("faded: reference");
+        }
+        if e.touch_active {
+            ui.separator();
+            ui.weak("Plot active: drag pans, pinch zooms, tap outside to release");
+        }
+    });
+    widgets.add(ui, "legend", row.response.rect);
+}
+
+/// A short line in a trace's colour (dashed for θd), dim when the trace is hidden.
+fn swatch(ui: &mut Ui, color: Color32, dashed: bool, on: bool) {
+    let (rect, _) = ui.allocate_exact_size(Vec2::new(22.0, 14.0), Sense::hover());
+    let color = if on { color } else { color.gamma_multiply(0.3) };
+    let y = rect.center().y;
+    let stroke = Stroke::new(3.0, color);
+    if dashed {
+        let pts = [
+            rect.left(),
+            rect.left() + 8.0,
+            rect.left() + 13.0,
+            rect.right(),
+        ];
+        ui.painter()
+            .line_segment([egui::pos2(pts[0], y), egui::pos2(pts[1], y)], stroke);
+        ui.painter()
+            .line_segment([egui::pos2(pts[2], y), egui::pos2(pts[3], y)], stroke);
+    } else {
+        ui.painter().line_segment(
+            [egui::pos2(rect.left(), y), egui::pos2(rect.right(), y)],
+            stroke,
+        );
+    }
+}
+
+/// A checkbox chip: box, a line in the trace's colour and the name, one widget (so that a row
+/// of them wraps as a whole on a phone). Clicking anywhere on it toggles `on`.
+fn chip(ui: &mut Ui, on: &mut bool, color: Color32, label: &str) -> egui::Response {
+    let text = egui::WidgetText::from(egui::RichText::new(label).strong()).into_galley(
+        ui,
+        Some(egui::TextWrapMode::Extend),
+        f32::INFINITY,
+        egui::TextStyle::Button,
+    );
+    let pad = 4.0;
+    let icon = ui.spacing().icon_width;
+    let size = Vec2::new(
+        pad + icon + pad + 22.0 + pad + text.size().x + pad,
+        text.size().y.max(icon) + 2.0 * pad,
+    );
+    let (rect, mut resp) = ui.allocate_exact_size(size, Sense::click());
+    if resp.clicked() {
+        *on = !*on;
+        resp.mark_changed();
+    }
+    let checked = *on;
+    resp.widget_info(|| egui::WidgetInfo::selected(egui::Role::CheckBox, true, checked, label));
+    let v = ui.style().interact(&resp);
+    let p = ui.painter();
+    p.rect(
+        rect,
+        4.0,
+        v.weak_bg_fill,
+        v.bg_stroke,
+        egui::StrokeKind::Inside,
+    );
+    let bx = Rect::from_min_size(
+        egui::pos2(rect.left() + pad, rect.center().y - icon / 2.0),
+        Vec2::splat(icon),
+    );
+    p.rect(
+        bx,
+        2.0,
+        ui.visuals().extreme_bg_color,
+        v.fg_stroke,
+        egui::StrokeKind::Inside,
+    );
+    if checked {
+        let s = Stroke::new(2.0, v.fg_stroke.color);
+        let a = egui::pos2(bx.left() + 0.2 * icon, bx.center().y);
+        let b = egui::pos2(bx.left() + 0.42 * icon, bx.bottom() - 0.22 * icon);
+        let c = egui::pos2(bx.right() - 0.15 * icon, bx.top() + 0.2 * icon);
+        p.line_segment([a, b], s);
+        p.line_segment([b, c], s);
+    }
+    let sw = Rect::from_min_size(
+        egui::pos2(bx.right() + pad, rect.center().y - 7.0),
+        Vec2::new(22.0, 14.0),
+    );
+    let line = if checked {
+        color
+    } else {
+        color.gamma_multiply(0.3)
+    };
+    p.line_segment(
+        [sw.left_center(), sw.right_center()],
+        Stroke::new(3.0, line),
+    );
+    let text_color = if checked {
+        color
+    } else {
+        ui.visuals().weak_text_color()
+    };
+    p.galley(
+        egui::pos2(sw.right() + pad, rect.center().y - text.size().y / 2.0),
+        text,
+        text_color,
+    );
+    resp
+}
