@@ -47,7 +47,8 @@ pub struct TunerApp {
     pub runs: Runs,
     pub playback: Playback,
     gains: GainPanel,
-    plots: PlotsPanel,
+    /// What the plots show (figures, joints, focus, zoom window, hidden controllers).
+    pub plots: PlotsPanel,
     arm: ArmPanel,
     presets: PresetsWindow,
     view: View,

@@ -119,6 +119,10 @@ pub struct RowOut {
     pub rect: egui::Rect,
     /// [x0, x1, y0, y1] in plot units.
     pub bounds: [f64; 4],
+    /// What it drew, bottom to top: controller ids, `reference:<id>` for faded runs.
+    pub traces: Vec<String>,
+    /// Values beyond the y range, marked at its edge (a clipped spike).
+    pub clipped: Vec<f64>,
 }
 
 /// The runs of `runs` that are on screen.

@@ -120,7 +120,7 @@ pub fn y_axis(label_text: String, log: bool) -> AxisHints<'static> {
     let hints = AxisHints::new_y()
         .label(label_text)
         .label_spacing(14.0..=18.0)
-        .min_thickness(46.0);
+        .min_thickness(Y_AXIS_WIDTH);
     if log {
         hints.formatter(|m, _| {
             if m.step_size >= 1.0 && (m.value - m.value.round()).abs() < 1e-9 {
@@ -133,6 +133,9 @@ pub fn y_axis(label_text: String, log: bool) -> AxisHints<'static> {
         hints.formatter(|m, _| label(m.value, m.step_size))
     }
 }
+
+/// Width of every y axis (labels and their title), so that stacked rows line up.
+pub const Y_AXIS_WIDTH: f32 = 64.0;
 
 /// Pixels between y labels the spacer aims at, and the least it accepts.
 pub const Y_PX: (f64, f64) = (30.0, 16.0);

@@ -286,7 +286,21 @@ impl TimeSeries {
                 }
             }
             pu.vline(VLine::new("", t_play).color(colors::error(dark)).width(1.5));
+            let names = faded
+                .iter()
+                .chain(runs.iter())
+                .filter_map(|d| match d.trace {
+                    Trace::Run(c) => Some(c.as_str().to_string()),
+                    Trace::Reference(c) => Some(format!("reference:{}", c.as_str())),
+                    Trace::Desired => None,
+                })
+                .collect::<Vec<_>>();
+            (
+                names,
+                [lim.above, lim.below].into_iter().flatten().collect(),
+            )
         });
+        let (traces, clipped) = resp.inner;
         let r = resp.response.rect;
         let b = resp.transform.bounds();
         let (bx0, bx1) = (b.min()[0], b.max()[0]);
@@ -319,6 +333,8 @@ impl TimeSeries {
             joint: j,
             rect: r,
             bounds: [bx0, bx1, b.min()[1], b.max()[1]],
+            traces,
+            clipped,
         });
     }
 }

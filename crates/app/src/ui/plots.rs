@@ -31,9 +31,12 @@ pub struct PlotsPanel {
     /// Controllers hidden in every figure (the legend's checkboxes).
     pub hidden: Vec<ControllerId>,
     /// The plots as drawn in the last frame, by `<figure>:<joint>` (1-based joint).
-    pub drawn: BTreeMap<String, [f64; 4]>,
-    /// The last pointer input came from a touch screen.
+    pub drawn: BTreeMap<String, DrawnPlot>,
+    /// The pointer input comes from a touch screen (until the mouse moves a second after the
+    /// last touch; at start too, so that a phone's first swipe scrolls).
     touch: bool,
+    /// Input time of the last touch event (s).
+    last_touch: f64,
     /// The plot activated for one-finger touch gestures, and its rectangle.
     active: Option<(&'static str, usize, egui::Rect)>,
 }
@@ -48,10 +51,22 @@ impl Default for PlotsPanel {
             zoom: None,
             hidden: Vec::new(),
             drawn: BTreeMap::new(),
-            touch: false,
+            touch: true,
+            last_touch: f64::NEG_INFINITY,
             active: None,
         }
     }
+}
+
+/// One plot as drawn (in the hook).
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct DrawnPlot {
+    /// [t0, t1, y0, y1] in plot units.
+    pub bounds: [f64; 4],
+    /// What it drew, bottom to top: controller ids, `reference:<id>` for faded runs.
+    pub traces: Vec<String>,
+    /// Values beyond the y range, marked at its edge (a clipped spike).
+    pub clipped: Vec<f64>,
 }
 
 /// What the test hook shows of the plots (`window.__smclab.plots`).
@@ -66,8 +81,8 @@ pub struct PlotsHook {
     pub touch: bool,
     /// The plot active for touch gestures (`<figure>:<joint>`).
     pub active: Option<String>,
-    /// Each plot's bounds [t0, t1, y0, y1], by `<figure>:<joint>`.
-    pub bounds: BTreeMap<String, [f64; 4]>,
+    /// Each plot as drawn, by `<figure>:<joint>`.
+    pub drawn: BTreeMap<String, DrawnPlot>,
 }
 
 /// The time window of `zoom` inside [0, t_end] (its width kept when it can be); the whole run
@@ -142,7 +157,7 @@ impl PlotsPanel {
 
     /// Follows where the pointer input comes from; a touch outside the active plot releases it.
     fn touch_input(&mut self, ui: &Ui) {
-        let (touched, moved, pressed) = ui.input(|i| {
+        let (touched, moved, pressed, now) = ui.input(|i| {
             let touched = i
                 .events
                 .iter()
@@ -156,11 +171,14 @@ impl PlotsPanel {
                 .any_pressed()
                 .then(|| i.pointer.press_origin())
                 .flatten();
-            (touched, moved, pressed)
+            (touched, moved, pressed, i.time)
         });
+        // Browsers follow a tap with emulated mouse events: only a mouse moving a while after
+        // the last touch is a mouse.
         if touched {
             self.touch = true;
-        } else if moved {
+            self.last_touch = now;
+        } else if moved && now - self.last_touch > 1.0 {
             self.touch = false;
         }
         if let (Some(p), Some((_, _, rect))) = (pressed, self.active) {
@@ -187,7 +205,7 @@ impl PlotsPanel {
             hidden: self.hidden.iter().map(|c| c.as_str().into()).collect(),
             touch: self.touch,
             active: self.active.map(|(k, j, _)| format!("{k}:{}", j + 1)),
-            bounds: self.drawn.clone(),
+            drawn: self.drawn.clone(),
         }
     }
 
@@ -290,8 +308,14 @@ impl PlotsPanel {
                     widgets.add(ui, &format!("plot:{}", f.key()), out.rect);
                     for r in &out.rows {
                         widgets.add(ui, &format!("plot:{}:{}", f.key(), r.joint + 1), r.rect);
-                        self.drawn
-                            .insert(format!("{}:{}", f.key(), r.joint + 1), r.bounds);
+                        self.drawn.insert(
+                            format!("{}:{}", f.key(), r.joint + 1),
+                            DrawnPlot {
+                                bounds: r.bounds,
+                                traces: r.traces.clone(),
+                                clipped: r.clipped.clone(),
+                            },
+                        );
                     }
                     if let Some(t) = out.seek {
                         actions.push(Action::Seek(t));
