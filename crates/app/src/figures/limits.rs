@@ -19,7 +19,7 @@ pub struct YLimits {
 /// the range (1 % each side).
 const TAIL: f64 = 0.01;
 /// How far past the percentiles, in units of their spread, data is still shown unclipped.
-const REACH: f64 = 0.5;
+const REACH: f64 = 1.0;
 /// Margin added to each side, as a fraction of the range.
 const MARGIN: f64 = 0.06;
 

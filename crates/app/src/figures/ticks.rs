@@ -113,6 +113,8 @@ pub fn x_axis(label_text: &str) -> AxisHints<'static> {
         .label(label_text.to_string())
         .formatter(|m, _| label(m.value, m.step_size))
         .label_spacing(40.0..=50.0)
+        // Room for the title from the first frame (egui_plot grows an axis a frame late).
+        .min_thickness(if label_text.is_empty() { 18.0 } else { 36.0 })
 }
 
 /// The y axis with its label; `log`: the values are log10 |y|, labelled as powers of ten.

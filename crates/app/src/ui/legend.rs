@@ -40,7 +40,7 @@ pub fn ui(ui: &mut Ui, e: &Entries<'_>, hidden: &mut Vec<ControllerId>, widgets:
         if e.desired {
             ui.separator();
             swatch(ui, colors::desired(dark), true, true);
-            ui.label("θd desired");
+            ui.add(egui::Label::new("θd desired").extend());
         }
         if e.reference {
             ui.separator();
@@ -50,7 +50,7 @@ pub fn ui(ui: &mut Ui, e: &Entries<'_>, hidden: &mut Vec<ControllerId>, widgets:
                 false,
                 true,
             );
-            ui.label("faded: reference");
+            ui.add(egui::Label::new("faded: reference").extend());
         }
         if e.touch_active {
             ui.separator();

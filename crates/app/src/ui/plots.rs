@@ -99,17 +99,15 @@ pub fn window(zoom: Option<[f64; 2]>, t_end: f64) -> [f64; 2] {
 }
 
 impl PlotsPanel {
-    fn controls(&mut self, ui: &mut Ui) {
+    fn controls(&mut self, ui: &mut Ui, widgets: &mut Widgets) {
         ui.horizontal_wrapped(|ui| {
             ui.label("Plots:");
             for id in FigureId::ALL {
                 let f = id.figure();
                 let mut on = self.figures.contains(&id);
-                if ui
-                    .toggle_value(&mut on, f.short())
-                    .on_hover_text(f.title())
-                    .changed()
-                {
+                let r = ui.toggle_value(&mut on, f.short()).on_hover_text(f.title());
+                widgets.add(ui, &format!("figure:{}", f.key()), r.rect);
+                if r.changed() {
                     self.figures.retain(|x| *x != id);
                     if on {
                         self.figures.push(id);
@@ -123,9 +121,9 @@ impl PlotsPanel {
             ui.label("Joints:");
             for j in 0..3 {
                 let mut on = self.joints[j];
-                if ui.toggle_value(&mut on, format!("{}", j + 1)).changed()
-                    && (on || self.joints.iter().filter(|x| **x).count() > 1)
-                {
+                let r = ui.toggle_value(&mut on, format!("{}", j + 1));
+                widgets.add(ui, &format!("joint:{}", j + 1), r.rect);
+                if r.changed() && (on || self.joints.iter().filter(|x| **x).count() > 1) {
                     self.joints[j] = on;
                 }
             }
@@ -222,7 +220,7 @@ impl PlotsPanel {
     ) -> Vec<Action> {
         self.keys(ui);
         self.touch_input(ui);
-        self.controls(ui);
+        self.controls(ui, widgets);
         let visible = |s: &Shown| !self.hidden.contains(&s.0);
         let shown: Vec<Shown> = figures::shown(runs).into_iter().filter(visible).collect();
         let reference: Vec<Shown> = reference.iter().filter(|s| visible(s)).cloned().collect();

@@ -1,0 +1,65 @@
+// Screenshots of the plots at the three reference screens (1920×1080 projector, 1280×720
+// laptop, 390×844 phone), normal and presentation mode, to look at (not a test):
+//   node tests/e2e/plot-shots.mjs [outdir]   (after `trunk build --release`; SMCLAB_MODES=webgl2)
+import fs from "node:fs";
+import path from "node:path";
+import { serveApp, openPage, waitHook, hook, click } from "./lib.mjs";
+
+const out = path.resolve(process.argv[2] ?? "tests/e2e/out/plots");
+fs.mkdirSync(out, { recursive: true });
+const mode = (process.env.SMCLAB_MODES ?? "webgl2").split(",")[0];
+const screens = [
+  ["1920x1080", 1920, 1080],
+  ["1280x720", 1280, 720],
+  ["390x844", 390, 844],
+];
+const views = [
+  ["paper", ""],
+  ["chattering", "#v=1&preset=chattering"],
+  ["sigma1-140", "#v=1&preset=paper&ftsmc.sigma1=140"],
+];
+
+const app = await serveApp();
+const problems = [];
+const { browser, page } = await openPage(mode, problems);
+try {
+  for (const [size, w, h] of screens) {
+    await page.setViewportSize({ width: w, height: h });
+    for (const [name, frag] of views) {
+      await page.goto(`${app.url.replace(/\/$/, "")}/${frag}`, { waitUntil: "load" });
+      await waitHook(page, (x) => x.ready && !x.busy, "runs", 300_000);
+      await page.keyboard.press("Space");
+      await page.waitForTimeout(800);
+      await page.screenshot({ path: path.join(out, `${size}-${name}.png`) });
+      if (name === "paper") {
+        await click(page, "presentation");
+        await waitHook(page, (x) => x.presentation, "presentation");
+        await page.waitForTimeout(1200);
+        await page.screenshot({ path: path.join(out, `${size}-${name}-present.png`) });
+        await click(page, "presentation");
+        await waitHook(page, (x) => !x.presentation, "presentation off");
+      }
+      if (name === "paper") {
+        await click(page, "joint:2");
+        await page.waitForTimeout(600);
+        await click(page, "joint:3");
+        await page.waitForTimeout(1200);
+        await page.screenshot({ path: path.join(out, `${size}-${name}-joints.png`) });
+        await click(page, "joint:2");
+        await page.waitForTimeout(600);
+        await click(page, "joint:3");
+      }
+      if (name === "chattering") {
+        await page.mouse.move(w / 2, h - 5);
+        await page.keyboard.press("4"); // focus τ
+        await page.waitForTimeout(1200);
+        await page.screenshot({ path: path.join(out, `${size}-${name}-tau-focus.png`) });
+        await page.keyboard.press("Escape");
+      }
+    }
+  }
+  console.log(`screenshots in ${out}; problems: ${JSON.stringify(problems)}; last hook plots: ${JSON.stringify((await hook(page)).plots).slice(0, 400)}`);
+} finally {
+  await browser.close();
+  app.close();
+}
