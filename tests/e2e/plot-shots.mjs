@@ -50,8 +50,9 @@ try {
         await click(page, "joint:3");
       }
       if (name === "chattering") {
-        await page.mouse.move(w / 2, h - 5);
-        await page.keyboard.press("4"); // focus τ
+        const tau = (await hook(page)).widgets["plot:tau"];
+        if (tau) await page.mouse.move(tau[0] + tau[2] / 2, Math.min(tau[1] + 20, h - 5));
+        await page.keyboard.press("4"); // focus τ (with the pointer over the plots)
         await page.waitForTimeout(1200);
         await page.screenshot({ path: path.join(out, `${size}-${name}-tau-focus.png`) });
         await page.keyboard.press("Escape");

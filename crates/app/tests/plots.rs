@@ -135,10 +135,23 @@ fn a_title_click_or_a_key_focuses_one_figure_and_escape_returns() {
         big > 3.0 * small,
         "the focused figure fills the area: {small} -> {big}"
     );
+    mouse(&mut h, rect(&h, "plot:tau").center(), None);
     h.key_press(Key::Escape);
     steps(&mut h, 2);
     assert_eq!(h.state().plots.focus, None);
     assert_eq!(plots_drawn(&h).len(), 5);
+    // Digits act with the pointer over the plots only (not after typing in a gain field).
+    let gains = rect(&h, "text:ftsmc.alpha");
+    mouse(&mut h, gains.center() + egui::vec2(0.0, 200.0), None);
+    h.key_press(Key::Num2);
+    steps(&mut h, 2);
+    assert_eq!(
+        plots_drawn(&h).len(),
+        5,
+        "a digit outside the plots does nothing"
+    );
+    let tau = rect(&h, "plot:tau");
+    mouse(&mut h, tau.center(), None);
     h.key_press(Key::Num2);
     steps(&mut h, 2);
     assert_eq!(plots_drawn(&h), ["e"]);

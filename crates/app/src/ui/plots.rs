@@ -133,9 +133,12 @@ impl PlotsPanel {
         });
     }
 
-    /// Keys 1–5 focus a figure, Esc shows them all again (not while typing in a field).
+    /// Keys 1–5 focus a figure, Esc shows them all again: while the pointer is over the plots
+    /// panel (so digits typed after a text field lost its focus elsewhere do nothing), and not
+    /// while typing in a field.
     fn keys(&mut self, ui: &Ui) {
-        if ui.ctx().egui_wants_keyboard_input() {
+        let over = ui.rect_contains_pointer(ui.max_rect());
+        if !over || ui.ctx().egui_wants_keyboard_input() {
             return;
         }
         const KEYS: [Key; 5] = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5];
@@ -278,7 +281,7 @@ impl PlotsPanel {
                         } else {
                             let t = ui.add(egui::Button::new(title).frame(false)).on_hover_text(
                                 format!(
-                                "Fill the plot area with this figure (key {key_no}; Esc returns)"
+                                "Fill the plot area with this figure (key {key_no} with the pointer over the plots; Esc returns)"
                             ),
                             );
                             widgets.add(ui, &format!("title:{}", f.key()), t.rect);
