@@ -135,7 +135,8 @@ fn a_title_click_or_a_key_focuses_one_figure_and_escape_returns() {
         big > 3.0 * small,
         "the focused figure fills the area: {small} -> {big}"
     );
-    mouse(&mut h, rect(&h, "plot:tau").center(), None);
+    let tau = rect(&h, "plot:tau");
+    mouse(&mut h, tau.center(), None);
     h.key_press(Key::Escape);
     steps(&mut h, 2);
     assert_eq!(h.state().plots.focus, None);
