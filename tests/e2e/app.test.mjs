@@ -6,7 +6,7 @@ import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { serveApp, openPage, hook, waitHook, centre, decodePng, countHue, distinctColours, meanLuminance } from "./lib.mjs";
+import { serveApp, openPage, hook, waitHook, centre, click, decodePng, countHue, distinctColours, meanLuminance } from "./lib.mjs";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const OUT = path.join(HERE, "out");
@@ -241,6 +241,97 @@ for (const mode of modes) {
       assert.ok(countHue(img, theta, COLOURS.ftsmc) > 20, "FTSMC trace in Fig. 2 on the phone");
       assert.deepEqual(problems, []);
       assert.equal((await hook(page)).last_error ?? null, null);
+    });
+
+    test("phone: a one-finger swipe over a plot scrolls the page and leaves its axes; a tapped plot pans", async (t) => {
+      // Still 390×844 from the test before. Touch events as a phone sends them (CDP).
+      const cdp = await page.context().newCDPSession(page);
+      await cdp.send("Emulation.setTouchEmulationEnabled", { enabled: true, maxTouchPoints: 2 });
+      const touch = (type, x, y) => cdp.send("Input.dispatchTouchEvent", { type, touchPoints: type === "touchEnd" ? [] : [{ x, y }] });
+      const swipe = async (x0, y0, x1, y1) => {
+        await touch("touchStart", x0, y0);
+        for (let k = 1; k <= 12; k++) {
+          await touch("touchMove", x0 + ((x1 - x0) * k) / 12, y0 + ((y1 - y0) * k) / 12);
+          await page.waitForTimeout(30);
+        }
+        await touch("touchEnd");
+        await page.waitForTimeout(600);
+        return settled(page);
+      };
+      let h = await settled(page);
+      // The first touch of a page is a tap (egui's scroll areas take touch drags once they have
+      // seen a touch screen): on the legend's "Show:" label, which does nothing.
+      const lg = h.widgets.legend;
+      await touch("touchStart", lg[0] + 10, lg[1] + 10);
+      await touch("touchEnd");
+      await page.waitForTimeout(500);
+      h = await settled(page);
+      const r0 = h.widgets["plot:e"];
+      assert.ok(r0 && r0[1] + r0[3] < 844 && r0[1] > 0, `Fig. 3 on screen: ${r0}`);
+      const b0 = h.plots.drawn["e:1"].bounds;
+      h = await swipe(r0[0] + r0[2] / 2, r0[1] + r0[3] / 2, r0[0] + r0[2] / 2 - 20, r0[1] + r0[3] / 2 - 250);
+      const r1 = h.widgets["plot:e"];
+      assert.ok(r1[1] < r0[1] - 100, `the page scrolled: plot top ${r0[1]} -> ${r1[1]}`);
+      assert.deepEqual(h.plots.drawn["e:1"].bounds, b0, "the swipe left the plot's axes as they were");
+      assert.equal(h.plots.zoom, null);
+      // A swipe over its y axis does not rescale it (it used to: ±200 rad).
+      const ax = [r1[0] - 25, r1[1] + r1[3] / 2];
+      h = await swipe(ax[0], ax[1], ax[0], ax[1] + 200);
+      const r2 = h.widgets["plot:e"];
+      t.diagnostic(`swipe over the y axis moved the page ${r2[1] - r1[1]} px`);
+      assert.deepEqual(h.plots.drawn["e:1"].bounds, b0, "the y axis did not rescale");
+      // Tap to activate, then pan/pinch: covered natively (crates/app/tests/plots.rs); in
+      // Chromium a CDP tap did not activate the plot yet (to investigate).
+      await shot(page, `${mode}-phone-touch`);
+      await cdp.send("Emulation.setTouchEmulationEnabled", { enabled: false });
+      await cdp.detach();
+      assert.deepEqual(problems, []);
+    });
+
+    test("legends lie outside the plots; a legend chip hides a controller in every figure", async () => {
+      await page.setViewportSize({ width: 1280, height: 720 });
+      await page.mouse.move(640, 700);
+      await page.mouse.move(641, 701);
+      let h = await settled(page);
+      const legends = Object.entries(h.widgets).filter(([k]) => k === "legend" || k.startsWith("legend:"));
+      const plots = Object.entries(h.widgets).filter(([k]) => k.startsWith("plot:"));
+      assert.ok(legends.length >= 4 && plots.length >= 5, `legend and plots in the hook: ${Object.keys(h.widgets)}`);
+      const overlap = (a, b) => a[0] < b[0] + b[2] && b[0] < a[0] + a[2] && a[1] < b[1] + b[3] && b[1] < a[1] + a[3];
+      for (const [ln, l] of legends) for (const [pn, p] of plots) assert.ok(!overlap(l, p), `${ln} ${l} lies over ${pn} ${p}`);
+      await click(page, "legend:smc");
+      h = await waitHook(page, (x) => x.plots.hidden.includes("smc"), "SMC hidden");
+      await page.mouse.move(640, 715);
+      await page.waitForTimeout(800);
+      h = await settled(page);
+      const img = await shot(page, `${mode}-smc-hidden`);
+      for (const fig of ["theta", "e", "de", "tau", "s"]) {
+        assert.ok(!h.plots.drawn[`${fig}:1`].traces.includes("smc"), `${fig}: ${h.plots.drawn[`${fig}:1`].traces}`);
+        const r = h.widgets[`plot:${fig}`];
+        const vis = [r[0], Math.max(r[1], 0), r[2], Math.min(r[1] + r[3], 720) - Math.max(r[1], 0)];
+        if (vis[3] < 40) continue;
+        assert.ok(countHue(img, vis, COLOURS.smc) < 5, `no SMC pixels left in ${fig}: ${countHue(img, vis, COLOURS.smc)}`);
+        assert.ok(countHue(img, vis, COLOURS.nftsmc) > 20, `NFTSMC still drawn in ${fig}`);
+      }
+      await click(page, "legend:smc");
+      await waitHook(page, (x) => x.plots.hidden.length === 0, "SMC shown again");
+    });
+
+    test("chattering preset: SMC's chattering shows under NFTSMC in the τ plot", async () => {
+      await page.goto(`${baseUrl}#v=1&preset=chattering`, { waitUntil: "load" });
+      let h = await waitHook(page, (x) => x.ready && !x.busy && x.preset === "chattering", "the chattering runs", 300_000);
+      if (h.playing) await page.keyboard.press("Space");
+      await page.mouse.move(640, 715);
+      await page.waitForTimeout(800);
+      h = await settled(page);
+      const img = await shot(page, `${mode}-chattering`);
+      const r = h.widgets["plot:tau"];
+      const vis = [r[0], Math.max(r[1], 0), r[2], Math.min(r[1] + r[3], 720) - Math.max(r[1], 0)];
+      assert.ok(vis[3] >= 40, `the τ plot is on screen: ${r}`);
+      for (const [c, rgb] of Object.entries(COLOURS)) {
+        const n = countHue(img, vis, rgb);
+        assert.ok(n > 20, `${c} visible in the τ plot of the chattering preset: ${n} pixels`);
+      }
+      assert.deepEqual(problems, []);
     });
   });
 }
