@@ -2,9 +2,10 @@
 // too large to back up), big imports never freeze the tab (thousands of presets sharing a name,
 // a file of 150 000 unknown keys), in WebGPU and WebGL2 modes. Run by scripts/test-web.sh.
 //
-// The bounds asserted here are generous (this machine renders on the CPU, under load): they
-// catch a freeze (the same inputs took 21 s to > 290 s before), not a slow frame. Measured
-// times are in docs/benchmarks.md.
+// Every frame drawn while a big file is imported is recorded (a setter on `window.__smclab`
+// sees each hook the app publishes), and none may spend more than FRAME_MS of UI work (the
+// hook's `ui_ms`): the import is spread over frames with its progress in the status line, and
+// the app answers input meanwhile. Measured times are in docs/benchmarks.md.
 import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
@@ -17,10 +18,9 @@ const OUT = path.join(HERE, "out");
 fs.mkdirSync(OUT, { recursive: true });
 const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
 
-/** Longest UI frame allowed after a big input has been taken in (ms of the hook's `ui_ms`). */
-const FRAME_MS = 250;
-/** Longest single frame allowed for taking the input itself. */
-const IMPORT_FRAME_MS = 3000;
+/** Longest UI frame allowed, during an import and after it (ms of the hook's `ui_ms`): issue
+ *  12's "no frame spends more than ~100 ms of UI work on any input". */
+const FRAME_MS = 100;
 /** The wasm memory the app may reach on any of these inputs. */
 const MEMORY_BYTES = 512 << 20;
 
@@ -37,25 +37,40 @@ after(() => app?.close());
 const presetsFile = (names) =>
   JSON.stringify({ schema: 1, presets: names.map((name) => ({ name, scenario: { smc: { c: 2 } } })) });
 
-/** Polls the hook until `pred`, recording the longest `ui_ms` seen on the way and after. */
-async function watchFrames(page, pred, what, timeoutMs = 180_000) {
-  let longest = 0;
-  let frames = 0;
-  let last = -1;
-  const h = await waitHook(
-    page,
-    (h) => {
-      if (h.frame !== last) {
-        last = h.frame;
-        frames++;
-        longest = Math.max(longest, h.ui_ms);
-      }
-      return pred(h);
-    },
-    what,
-    timeoutMs,
-  );
-  return { h, longest, frames };
+/** Records every hook the app publishes from now on (a setter on `window.__smclab`): frame,
+ *  `ui_ms`, the import's progress and the status line. */
+async function recordFrames(page) {
+  await page.evaluate(() => {
+    window.__frames = [];
+    if (window.__recording) return;
+    window.__recording = true;
+    let current = window.__smclab;
+    Object.defineProperty(window, "__smclab", {
+      configurable: true,
+      get: () => current,
+      set: (v) => {
+        current = v;
+        window.__frames.push({ frame: v.frame, ui_ms: v.ui_ms, import: v.import, status: v.status, theme: v.theme });
+      },
+    });
+  });
+}
+
+/** Drops a file, runs `during` (if any), and waits until `pred` with no import running;
+ *  returns the hook, every frame drawn meanwhile and the longest `ui_ms` among them. */
+async function importWatched(page, name, text, pred, what, timeoutMs = 180_000, during = null) {
+  await recordFrames(page);
+  await dropFile(page, name, text);
+  if (during) await during();
+  const h = await waitHook(page, (h) => !h.import && pred(h), what, timeoutMs);
+  const frames = await page.evaluate(() => window.__frames);
+  const longest = Math.max(0, ...frames.map((f) => f.ui_ms));
+  return { h, frames, longest };
+}
+
+/** The frames of an import that showed its progress, and the progress they showed. */
+function progressOf(frames) {
+  return frames.filter((f) => f.import).map((f) => ({ done: f.import.done, total: f.import.total, what: f.import.what, status: f.status }));
 }
 
 /** Then a few more frames (the app keeps drawing while the banner or the window is open). */
@@ -155,25 +170,32 @@ for (const mode of modes) {
       assert.equal(v.last["smc.c"], "3", "the running scenario is saved");
     });
 
-    test("thousands of presets with one name import in bounded time with unique names", async (t) => {
+    test("thousands of presets with one name import over frames, none over 100 ms, with unique names", async (t) => {
       await page.evaluate(() => localStorage.clear());
       await page.goto(baseUrl, { waitUntil: "load" });
       await settled(page, () => true, "start");
       // 4 000 named `dup` (168 kB); then 10 000 (5 000 `dup`, 5 000 one 200-character name).
-      await dropFile(page, "dups.json", presetsFile(Array(4000).fill("dup")));
-      let w = await watchFrames(page, (h) => h.saved_presets.length === 4000, "4 000 presets named dup", 120_000);
+      let w = await importWatched(page, "dups.json", presetsFile(Array(4000).fill("dup")), (h) => h.saved_presets.length === 4000, "4 000 presets named dup", 120_000);
+      t.diagnostic(`${mode}: 4 000 presets named dup: ${w.frames.length} frames, longest UI frame ${w.longest.toFixed(0)} ms, parse ${w.h.import_parse_ms?.toFixed(0)} ms`);
+      assert.ok(w.longest <= FRAME_MS, `longest frame ${w.longest} ms (frames: ${w.frames.map((f) => f.ui_ms.toFixed(0))})`);
       assert.equal(new Set(w.h.saved_presets).size, 4000, "names made unique");
       assert.equal(w.h.saved_presets[3999], "dup (4000)");
-      assert.ok(w.longest < IMPORT_FRAME_MS, `longest frame ${w.longest} ms`);
-      t.diagnostic(`${mode}: 4 000 presets named dup: longest UI frame ${w.longest.toFixed(0)} ms`);
       const long = "n".repeat(200);
       const names = Array.from({ length: 10_000 }, (_, i) => (i % 2 ? long : "dup"));
-      await dropFile(page, "dups2.json", presetsFile(names));
-      w = await watchFrames(page, (h) => h.saved_presets.length === 14_000 || h.banner_sources.includes("import"), "10 000 more", 180_000);
+      const file = presetsFile(names);
+      assert.ok(file.length > 1_400_000 && file.length < 1_500_000, `${file.length} bytes`);
+      w = await importWatched(page, "dups2.json", file, (h) => h.saved_presets.length === 14_000 || h.banner_sources.includes("import"), "10 000 more", 180_000);
+      t.diagnostic(`${mode}: 10 000 more (5 000 dup, 5 000 one long name, ${(file.length / 1e6).toFixed(2)} MB): ${w.frames.length} frames, longest UI frame ${w.longest.toFixed(0)} ms, parse ${w.h.import_parse_ms?.toFixed(0)} ms`);
+      assert.ok(w.longest <= FRAME_MS, `longest frame ${w.longest} ms (frames: ${w.frames.map((f) => f.ui_ms.toFixed(0))})`);
       assert.equal(w.h.saved_presets.length, 14_000, `${w.h.status}; ${w.h.banner.join("\n")}`);
       assert.equal(new Set(w.h.saved_presets).size, 14_000);
-      assert.ok(w.longest < IMPORT_FRAME_MS, `longest frame ${w.longest} ms`);
-      t.diagnostic(`${mode}: 10 000 more (5 000 dup, 5 000 one long name): longest UI frame ${w.longest.toFixed(0)} ms`);
+      assert.equal(w.h.status, "imported 10000 preset(s) from dups2.json");
+      // The progress was shown, counting up, and the presets appeared only at the end.
+      const p = progressOf(w.frames).filter((f) => f.what === "presets");
+      assert.ok(p.length >= 5, `progress in ${p.length} frames`);
+      assert.ok(p.every((f, i) => f.total === 10_000 && (i === 0 || f.done >= p[i - 1].done)), JSON.stringify(p.slice(0, 5)));
+      assert.ok(p.some((f) => f.done > 0 && f.done < 10_000 && /^Importing dups2\.json… [\d ]+ of 10 000 presets/.test(f.status)), JSON.stringify(p.slice(0, 5)));
+      t.diagnostic(`${mode}: progress shown: ${p.slice(0, 3).map((f) => f.status).join(" | ")}`);
       // The presets window lists them without slowing every frame.
       await click(page, "presets_open");
       await waitHook(page, (h) => h.presets_open && h.widgets["saved:0:load"], "the window with the list");
@@ -192,10 +214,22 @@ for (const mode of modes) {
       keys.smc = { c: 3 };
       const text = JSON.stringify(keys);
       assert.ok(text.length > 1_500_000 && text.length < 2_000_000, `${text.length} bytes`);
-      await dropFile(page, "unknown.json", text);
-      const w = await watchFrames(page, (h) => h.banner_total >= 150_000, "the import's banner", 180_000);
-      assert.ok(w.longest < IMPORT_FRAME_MS, `longest frame ${w.longest} ms`);
-      t.diagnostic(`${mode}: 150 000 unknown keys: longest UI frame ${w.longest.toFixed(0)} ms`);
+      // The app answers input while the file is worked through: a theme switch lands before
+      // the import ends.
+      const theme0 = (await hook(page)).theme;
+      const done = (h) => h.banner_total >= 150_000;
+      const w = await importWatched(page, "unknown.json", text, done, "the import's banner", 180_000, async () => {
+        const h = await waitHook(page, (h) => (h.import && h.import.done > 0) || done(h), "the import under way", 60_000);
+        if (h.import) await click(page, "theme");
+      });
+      t.diagnostic(`${mode}: 150 000 unknown keys: ${w.frames.length} frames, longest UI frame ${w.longest.toFixed(0)} ms, parse ${w.h.import_parse_ms?.toFixed(0)} ms`);
+      assert.ok(w.longest <= FRAME_MS, `longest frame ${w.longest} ms (frames: ${w.frames.map((f) => f.ui_ms.toFixed(0))})`);
+      const switched = w.frames.findIndex((f) => f.theme !== theme0);
+      assert.ok(switched >= 0 && w.frames[switched].import, "the theme switched while the import was running");
+      const p = progressOf(w.frames);
+      assert.ok(p.some((f) => f.what === "keys" && f.done > 0 && f.done < f.total && /^Importing unknown\.json… [\d ]+ of 150 001 keys/.test(f.status)), JSON.stringify(p.slice(0, 3)));
+      t.diagnostic(`${mode}: progress shown: ${p.slice(0, 2).map((f) => f.status).join(" | ")}`);
+      await click(page, "theme");
       assert.equal(w.h.banner_total, 150_000);
       assert.ok(w.h.banner.length <= 200, `the hook lists ${w.h.banner.length}`);
       assert.ok(w.h.banner[0].startsWith("k0: unknown key"), w.h.banner[0]);

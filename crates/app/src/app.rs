@@ -162,6 +162,8 @@ impl TunerApp {
     /// Replaces the edited scenario; the gain panel forgets the text it showed for what was
     /// replaced wholesale.
     fn load(&mut self, scenario: Scenario, why: Why) {
+        // A scenario file still being read would overwrite this: it is cancelled.
+        self.session.scenario_replaced(why);
         self.edit = scenario;
         match why {
             Why::Edit => {}

@@ -137,6 +137,21 @@ pub struct WorkHook {
     /// The size of the wasm memory (bytes; 0 natively): what any input may grow it to is
     /// bounded, and the browser tests check it.
     pub memory_bytes: u64,
+    /// The import being worked through (spread over frames): `{name, what, done, total,
+    /// queued}`; null when none runs.
+    pub import: Option<ImportHook>,
+    /// How long the last import's JSON parse took (ms, in the frame that took the file up).
+    pub import_parse_ms: Option<f64>,
+}
+
+/// Where a running import stands.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct ImportHook {
+    pub name: String,
+    pub what: String,
+    pub done: usize,
+    pub total: usize,
+    pub queued: usize,
 }
 
 /// What the hook is filled from.
@@ -210,6 +225,14 @@ fn work_hook(session: &Session, running: &Scenario, presets_open: bool) -> WorkH
         presets_open,
         storage: session.storage(),
         memory_bytes: platform::memory_bytes(),
+        import: session.import_progress().map(|p| ImportHook {
+            name: p.name,
+            what: p.what.to_string(),
+            done: p.done,
+            total: p.total,
+            queued: p.queued,
+        }),
+        import_parse_ms: session.last_parse_ms,
     }
 }
 

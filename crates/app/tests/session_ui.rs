@@ -136,8 +136,10 @@ fn saving_a_named_preset_and_a_banner_from_an_import() {
         path: "x.json".into(),
         bytes: text.into_bytes(),
     }));
-    h.step();
-    h.step();
+    // The file arrives, is taken up (parsed) in the next frame, and its one slice applies it.
+    for _ in 0..4 {
+        h.step();
+    }
     assert_eq!(h.state().edit.smc.xi, [0.02; 3], "the rest applies");
     let sources: Vec<_> = h.state().session.banner.iter().map(|n| n.source).collect();
     assert_eq!(sources, [smclab_app::session::banner::Source::Import]);

@@ -7,7 +7,9 @@
 //!
 //! The duplicate check is a small hand-written serde visitor that builds the same
 //! `serde_json::Value` serde_json would (serde_json has no option for it). Work is linear in the
-//! text: one map insertion per key.
+//! text: one map insertion per key; a key's dotted path is a chain of borrowed parent keys,
+//! written out only for the error (a 1.7 MB file of 150 000 keys is parsed in the browser's
+//! frame that takes it up, see docs/benchmarks.md).
 
 use crate::params::ParamError;
 use serde::de::{DeserializeSeed, Deserializer, Error as _, MapAccess, SeqAccess, Visitor};
@@ -22,7 +24,10 @@ pub fn parse(text: &str) -> Result<Value, ParamError> {
     let duplicate = RefCell::new(None);
     let mut de = serde_json::Deserializer::from_str(text);
     let seed = Node {
-        path: "",
+        path: Path {
+            key: "",
+            parent: None,
+        },
         duplicate: &duplicate,
     };
     let parsed = seed.deserialize(&mut de).and_then(|v| de.end().map(|()| v));
@@ -39,28 +44,35 @@ pub fn parse(text: &str) -> Result<Value, ParamError> {
     })
 }
 
-/// One JSON value at a dotted path; records the first duplicate key it meets.
+/// Where a value is: its key and the path of the object holding it (items of an array are
+/// at the array's path).
+#[derive(Clone, Copy)]
+struct Path<'a> {
+    key: &'a str,
+    parent: Option<&'a Path<'a>>,
+}
+
+impl Path<'_> {
+    /// The dotted path, `a.b.c` (the root's empty key left out).
+    fn dotted(&self, last: &str) -> String {
+        let mut keys = vec![last];
+        let mut at = Some(self);
+        while let Some(p) = at {
+            if !p.key.is_empty() || p.parent.is_some() {
+                keys.push(p.key);
+            }
+            at = p.parent;
+        }
+        keys.reverse();
+        keys.join(".")
+    }
+}
+
+/// One JSON value at a path; records the first duplicate key it meets.
 #[derive(Clone, Copy)]
 struct Node<'a> {
-    path: &'a str,
+    path: Path<'a>,
     duplicate: &'a RefCell<Option<String>>,
-}
-
-/// `Node` with an owned path (the seed of an object's member).
-struct Member<'a> {
-    path: String,
-    duplicate: &'a RefCell<Option<String>>,
-}
-
-impl<'de> DeserializeSeed<'de> for Member<'_> {
-    type Value = Value;
-    fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Value, D::Error> {
-        Node {
-            path: &self.path,
-            duplicate: self.duplicate,
-        }
-        .deserialize(d)
-    }
 }
 
 impl<'de> DeserializeSeed<'de> for Node<'_> {
@@ -112,22 +124,25 @@ impl<'de> Visitor<'de> for Node<'_> {
     }
 
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Value, A::Error> {
+        use serde_json::map::Entry;
         let mut out = Map::new();
         while let Some(key) = map.next_key::<String>()? {
-            let path = if self.path.is_empty() {
-                key.clone()
-            } else {
-                format!("{}.{key}", self.path)
-            };
-            if out.contains_key(&key) {
-                *self.duplicate.borrow_mut() = Some(path);
-                return Err(A::Error::custom("duplicate key"));
+            match out.entry(key) {
+                Entry::Vacant(e) => {
+                    let v = map.next_value_seed(Node {
+                        path: Path {
+                            key: e.key(),
+                            parent: Some(&self.path),
+                        },
+                        duplicate: self.duplicate,
+                    })?;
+                    e.insert(v);
+                }
+                Entry::Occupied(e) => {
+                    *self.duplicate.borrow_mut() = Some(self.path.dotted(e.key()));
+                    return Err(A::Error::custom("duplicate key"));
+                }
             }
-            let v = map.next_value_seed(Member {
-                path,
-                duplicate: self.duplicate,
-            })?;
-            out.insert(key, v);
         }
         Ok(Value::Object(out))
     }

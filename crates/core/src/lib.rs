@@ -14,7 +14,7 @@ pub mod integrator;
 pub mod joint;
 pub mod json;
 pub mod kinematics;
-mod load;
+pub mod load;
 pub mod math;
 pub mod metrics;
 pub mod model;

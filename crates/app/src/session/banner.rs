@@ -47,6 +47,14 @@ pub struct Banner(pub Vec<Notice>);
 impl Banner {
     /// Replaces the lines from `source` (removed when `items` is empty).
     pub fn notify(&mut self, source: Source, items: Vec<ParamError>) {
+        let mut folder = Folder::default();
+        folder.fold(&items);
+        self.notify_folded(source, items, folder);
+    }
+
+    /// [`Banner::notify`] with the lines already folded (an import folds 150 000 of them a
+    /// slice per frame); `folder` has folded exactly `items`.
+    pub fn notify_folded(&mut self, source: Source, items: Vec<ParamError>, folder: Folder) {
         self.0.retain(|n| n.source != source);
         if items.is_empty() {
             return;
@@ -65,7 +73,7 @@ impl Banner {
             Source::SavedWork => "Saved work:".to_string(),
             Source::Saving => "Your work was not saved:".to_string(),
         };
-        let lines = dedup_lines(&items);
+        let lines = folder.lines;
         self.0.push(Notice {
             source,
             title,
@@ -115,21 +123,34 @@ impl Banner {
 
 /// The banner's lines, `key: reason`, with repeats of the same line folded into a count (a
 /// link of junk repeats one complaint many times), in first-seen order; linear in the number
-/// of items.
-pub fn dedup_lines(items: &[ParamError]) -> Vec<(String, usize)> {
-    let mut out: Vec<(String, usize)> = Vec::new();
-    let mut at: HashMap<String, usize> = HashMap::new();
-    for e in items {
-        let line = format!("{}: {}", e.key, e.message);
-        match at.get(&line) {
-            Some(&i) => out[i].1 += 1,
-            None => {
-                at.insert(line.clone(), out.len());
-                out.push((line, 1));
+/// of items. Resumable: items can be folded a slice at a time.
+#[derive(Default)]
+pub struct Folder {
+    lines: Vec<(String, usize)>,
+    at: HashMap<String, usize>,
+}
+
+impl Folder {
+    /// Folds `items` in after those folded before.
+    pub fn fold(&mut self, items: &[ParamError]) {
+        for e in items {
+            let line = format!("{}: {}", e.key, e.message);
+            match self.at.get(&line) {
+                Some(&i) => self.lines[i].1 += 1,
+                None => {
+                    self.at.insert(line.clone(), self.lines.len());
+                    self.lines.push((line, 1));
+                }
             }
         }
     }
-    out
+}
+
+/// The folded lines of `items` at once (see [`Folder`]).
+pub fn dedup_lines(items: &[ParamError]) -> Vec<(String, usize)> {
+    let mut f = Folder::default();
+    f.fold(items);
+    f.lines
 }
 
 #[cfg(test)]

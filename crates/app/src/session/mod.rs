@@ -10,6 +10,8 @@ pub mod banner;
 mod exports;
 mod import;
 
+pub use import::{ImportProgress, MAX_QUEUED, PRESET_UNITS, UNITS_PER_FRAME};
+
 use crate::action::{Action, Why};
 use crate::platform::{self, CopyResult, FilePicker, Inbox};
 use crate::png;
@@ -17,8 +19,10 @@ use crate::runs::Runs;
 use crate::share::{self, Change, FragmentSync, Nav};
 use crate::storage::{Backend, SaveError, Store, UserPreset};
 use banner::{Banner, Source};
+use import::Import;
 use smclab_core::params::ParamError;
 use smclab_core::{presets, Scenario};
+use std::collections::VecDeque;
 use std::sync::{Arc, Mutex};
 
 /// How long the "copied" confirmation stays, and twice that the status line (ms).
@@ -82,6 +86,13 @@ pub struct Session {
     listening: bool,
     /// Whether the address bar is driven (false in native tests without a browser).
     browser: bool,
+    /// The import being worked through a slice per frame, and the files waiting behind it.
+    importing: Option<Import>,
+    queue: VecDeque<(String, String)>,
+    /// How long the last import's JSON parse took (ms; a measurement for the hook).
+    pub last_parse_ms: Option<f64>,
+    /// The frame time last seen (ms).
+    now: f64,
 }
 
 impl Default for Session {
@@ -109,6 +120,10 @@ impl Session {
             last_export: None,
             listening: false,
             browser: platform::IS_WEB,
+            importing: None,
+            queue: VecDeque::new(),
+            last_parse_ms: None,
+            now: 0.0,
         }
     }
 
@@ -224,6 +239,7 @@ impl Session {
     /// that arrived (→ imports), the screenshot that arrived (→ the PNG export).
     pub fn input(&mut self, ctx: &egui::Context, now: f64) -> Vec<Action> {
         let mut actions = Vec::new();
+        self.now = now;
         if !self.listening {
             self.listening = true;
             platform::listen_navigation(ctx);
@@ -260,6 +276,11 @@ impl Session {
             .unwrap_or_default();
         for (name, text) in arrived {
             actions.push(Action::Import { name, text });
+        }
+        // A slice of the running import (a scenario file ends in a load, applied last).
+        actions.extend(self.import_frame(now));
+        if self.importing.is_some() || !self.queue.is_empty() {
+            ctx.request_repaint();
         }
         let shot = self.shot.lock().ok().and_then(|mut s| s.take());
         if let Some(img) = shot {
@@ -336,11 +357,10 @@ impl Session {
     /// Applies an action that is the session's business (the others are ignored).
     pub fn apply(&mut self, action: Action, runs: &Runs, ctx: &egui::Context, now: f64) -> Outcome {
         let mut out = Outcome::default();
+        self.now = now;
         match action {
             Action::Import { name, text } => match text {
-                Ok(text) => {
-                    out.load = self.import_text(&name, &text, now).map(|s| (s, Why::File));
-                }
+                Ok(text) => self.queue_import(name, text, now),
                 Err(e) => self.notify(
                     Source::Import,
                     vec![ParamError::new(name, format!("could not be read: {e}"))],

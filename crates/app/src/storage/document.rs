@@ -21,10 +21,40 @@ pub fn compact_scenario(s: &Scenario) -> Value {
     let base = presets::base(&s.preset).unwrap_or_else(Scenario::paper);
     let mut m = Map::new();
     m.insert("preset".into(), Value::String(s.preset.clone()));
-    for (k, v) in s.diff(&base) {
+    for (k, v) in diff(s, &base) {
         m.insert(k.to_string(), Value::String(v));
     }
     Value::Object(m)
+}
+
+/// `s.diff(base)` (the keys whose values differ, with their text), without formatting the keys
+/// that are equal: `Scenario::diff` formats every key of both scenarios, about 100 values a
+/// preset, and every save writes all the user's presets (14 000 of them took ~0.7 s in wasm).
+/// Values with the same bits format the same, so only the others are formatted and compared
+/// as text, as `diff` does.
+pub fn diff(s: &Scenario, base: &Scenario) -> Vec<(&'static str, String)> {
+    use smclab_core::scenario::FieldMut as F;
+    let (mut a, mut b) = (s.clone(), base.clone());
+    let bits = |x: &[f64], y: &[f64]| x.iter().zip(y).all(|(x, y)| x.to_bits() == y.to_bits());
+    smclab_core::params::PARAMS
+        .iter()
+        .filter(|p| p.key != "preset")
+        .filter_map(|p| {
+            let same = match (a.field_mut(p.key)?, b.field_mut(p.key)) {
+                (F::Number(x), Some(F::Number(y))) => x.to_bits() == y.to_bits(),
+                (F::Joint(x), Some(F::Joint(y))) => bits(&x[..], &y[..]),
+                (F::Integrator(x), Some(F::Integrator(y))) => x == y,
+                (F::Controllers(x), Some(F::Controllers(y))) => x == y,
+                (F::Text(x), Some(F::Text(y))) => x == y,
+                _ => false,
+            };
+            if same {
+                return None;
+            }
+            let v = s.get(p.key)?;
+            (base.get(p.key).as_deref() != Some(v.as_str())).then_some((p.key, v))
+        })
+        .collect()
 }
 
 fn document_value(saved: &Saved) -> Value {
@@ -38,9 +68,33 @@ fn document_value(saved: &Saved) -> Value {
     })
 }
 
-/// The document as written to the store (compact JSON).
+/// The document as written to the store (compact JSON): the same content as
+/// [`to_document`], written piece by piece rather than through one `serde_json::Value` of the
+/// whole document (every save writes all the user's presets; building that value for 14 000
+/// presets cost several times writing them).
 pub fn to_stored(saved: &Saved) -> String {
-    serde_json::to_string(&document_value(saved)).unwrap_or_default()
+    let text = |v: &Value| serde_json::to_string(v).unwrap_or_default();
+    let mut out = String::with_capacity(64 + 56 * saved.presets.len());
+    out.push_str(&format!(
+        "{{\"schema\":{SCHEMA},\"app\":\"smclab\",\"last\":"
+    ));
+    match &saved.last {
+        Some(s) => out.push_str(&text(&compact_scenario(s))),
+        None => out.push_str("null"),
+    }
+    out.push_str(",\"presets\":[");
+    for (i, p) in saved.presets.iter().enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        out.push_str("{\"name\":");
+        out.push_str(&text(&Value::String(p.name.clone())));
+        out.push_str(",\"scenario\":");
+        out.push_str(&text(&compact_scenario(&p.scenario)));
+        out.push('}');
+    }
+    out.push_str("]}");
+    out
 }
 
 /// The document as an exported presets file (the same content, indented for people).
@@ -53,10 +107,22 @@ pub fn is_document(v: &Value) -> bool {
     v.get("schema").is_some() || v.get("presets").is_some() || v.get("last_link").is_some()
 }
 
-/// A scenario from its stored JSON, leniently (a key this version no longer knows is reported
-/// and skipped, the rest applies).
+/// A JSON text parsed by the project's one reader (`smclab_core::json::parse`: a byte-order
+/// mark is skipped, a key given twice is refused by name), with a message for people.
+pub fn parse_json(text: &str) -> Result<Value, String> {
+    smclab_core::json::parse(text).map_err(|e| {
+        if e.key == "json" {
+            format!("not valid JSON ({})", e.message)
+        } else {
+            format!("the key '{}' is {}", e.key, e.message)
+        }
+    })
+}
+
+/// A scenario from its stored JSON value, leniently (a key this version no longer knows is
+/// reported and skipped, the rest applies).
 fn scenario_of(v: &Value, what: &str, notes: &mut Vec<ParamError>) -> Scenario {
-    let (scn, errs) = Scenario::from_json_lenient(&v.to_string());
+    let (scn, errs) = Scenario::from_json_value_lenient(v);
     for e in errs {
         notes.push(ParamError::new(format!("{what}: {}", e.key), e.message));
     }
@@ -73,122 +139,204 @@ pub fn parse_document(text: &str) -> Result<(Saved, Vec<ParamError>), String> {
             super::MAX_DOC_BYTES
         ));
     }
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let v: Value = serde_json::from_str(text).map_err(|e| format!("not valid JSON ({e})"))?;
-    if !v.is_object() {
-        return Err("not a JSON object".into());
+    let mut r = Reading::start(parse_json(text)?)?;
+    r.step(usize::MAX);
+    Ok(r.finish())
+}
+
+/// The presets still to read: schema 1's list, or format 0's (name, fragment) pairs.
+enum Items {
+    V1(std::vec::IntoIter<Value>),
+    V0(std::vec::IntoIter<(String, Value)>),
+}
+
+/// A parsed document being read a slice of presets at a time (an import of 10 000 presets is
+/// spread over frames); [`parse_document`] reads it to the end at once, so both are one path.
+pub struct Reading {
+    last: Option<Scenario>,
+    items: Items,
+    total: usize,
+    done: usize,
+    presets: Vec<UserPreset>,
+    notes: Vec<ParamError>,
+    /// Format 0: the migration note is added by [`Reading::finish`].
+    v0: bool,
+}
+
+impl Reading {
+    /// Checks the document's shape and schema and reads its last scenario; `Err` when it
+    /// cannot be read at all.
+    pub fn start(v: Value) -> Result<Reading, String> {
+        let Value::Object(mut map) = v else {
+            return Err("not a JSON object".into());
+        };
+        match map.get("schema") {
+            None => start_v0(map),
+            Some(s) => match s.as_u64() {
+                Some(1) => {
+                    let mut notes = Vec::new();
+                    let last = match map.get("last") {
+                        None | Some(Value::Null) => None,
+                        Some(s @ Value::Object(_)) => {
+                            Some(scenario_of(s, "last scenario", &mut notes))
+                        }
+                        Some(_) => {
+                            notes.push(note("the last scenario is not a JSON object; skipped"));
+                            None
+                        }
+                    };
+                    let items = match map.remove("presets") {
+                        None | Some(Value::Null) => Vec::new(),
+                        Some(Value::Array(items)) => items,
+                        Some(_) => return Err("'presets' is not a list".into()),
+                    };
+                    Ok(Reading::new(
+                        last,
+                        Items::V1(items.into_iter()),
+                        notes,
+                        false,
+                    ))
+                }
+                Some(n) if n > SCHEMA => Err(format!(
+                    "written by a newer SMC Lab (schema {n}; this version reads up to {SCHEMA})"
+                )),
+                _ => Err(format!("unknown schema {s}")),
+            },
+        }
     }
-    match v.get("schema") {
-        None => {
-            let (saved, mut notes) = migrate_v0(&v)?;
+
+    fn new(last: Option<Scenario>, items: Items, notes: Vec<ParamError>, v0: bool) -> Reading {
+        let total = match &items {
+            Items::V1(i) => i.len(),
+            Items::V0(i) => i.len(),
+        };
+        Reading {
+            last,
+            items,
+            total,
+            done: 0,
+            presets: Vec::with_capacity(total),
+            notes,
+            v0,
+        }
+    }
+
+    /// Reads up to `n` more presets; true when all are read.
+    pub fn step(&mut self, n: usize) -> bool {
+        for _ in 0..n {
+            let i = self.done;
+            match &mut self.items {
+                Items::V1(it) => {
+                    let Some(item) = it.next() else { break };
+                    self.v1_item(i, &item);
+                }
+                Items::V0(it) => {
+                    let Some((name, frag)) = it.next() else { break };
+                    self.v0_item(&name, &frag);
+                }
+            }
+            self.done += 1;
+        }
+        self.done == self.total
+    }
+
+    fn v1_item(&mut self, i: usize, item: &Value) {
+        let name = item
+            .get("name")
+            .and_then(Value::as_str)
+            .map(str::trim)
+            .filter(|n| !n.is_empty());
+        match (name, item.get("scenario")) {
+            (Some(name), Some(s @ Value::Object(_))) => {
+                let name = clip_name(name);
+                let scenario = scenario_of(s, &format!("preset '{name}'"), &mut self.notes);
+                self.presets.push(UserPreset { name, scenario });
+            }
+            _ => self.notes.push(note(format!(
+                "preset #{} has no name or no scenario object; skipped",
+                i + 1
+            ))),
+        }
+    }
+
+    fn v0_item(&mut self, name: &str, frag: &Value) {
+        match frag {
+            Value::String(frag) if !name.trim().is_empty() => {
+                let scenario = decode_v0(frag, &format!("preset '{name}'"), &mut self.notes);
+                self.presets.push(UserPreset {
+                    name: clip_name(name.trim()),
+                    scenario,
+                });
+            }
+            _ => self.notes.push(note(format!(
+                "format 0: preset '{name}' is not a link fragment; skipped"
+            ))),
+        }
+    }
+
+    /// Presets read so far, and in the document.
+    pub fn progress(&self) -> (usize, usize) {
+        (self.done, self.total)
+    }
+
+    /// Reads what is left; the saved work and the notes (migration, keys skipped).
+    pub fn finish(mut self) -> (Saved, Vec<ParamError>) {
+        self.step(usize::MAX);
+        let mut notes = self.notes;
+        if self.v0 {
             notes.insert(
                 0,
                 note(format!(
                     "migrated from format 0 (no schema version) to schema {SCHEMA}: {} preset(s)",
-                    saved.presets.len()
+                    self.presets.len()
                 )),
             );
-            Ok((saved, notes))
         }
-        Some(s) => match s.as_u64() {
-            Some(1) => parse_v1(&v),
-            Some(n) if n > SCHEMA => Err(format!(
-                "written by a newer SMC Lab (schema {n}; this version reads up to {SCHEMA})"
-            )),
-            _ => Err(format!("unknown schema {s}")),
-        },
+        let saved = Saved {
+            last: self.last,
+            presets: self.presets,
+        };
+        (saved, notes)
     }
 }
 
-fn parse_v1(v: &Value) -> Result<(Saved, Vec<ParamError>), String> {
-    let mut notes = Vec::new();
-    let last = match v.get("last") {
-        None | Some(Value::Null) => None,
-        Some(s @ Value::Object(_)) => Some(scenario_of(s, "last scenario", &mut notes)),
-        Some(_) => {
-            notes.push(note("the last scenario is not a JSON object; skipped"));
-            None
-        }
-    };
-    let mut presets = Vec::new();
-    match v.get("presets") {
-        None | Some(Value::Null) => {}
-        Some(Value::Array(items)) => {
-            for (i, item) in items.iter().enumerate() {
-                let name = item
-                    .get("name")
-                    .and_then(Value::as_str)
-                    .map(str::trim)
-                    .filter(|n| !n.is_empty());
-                match (name, item.get("scenario")) {
-                    (Some(name), Some(s @ Value::Object(_))) => {
-                        let name = clip_name(name);
-                        let scenario = scenario_of(s, &format!("preset '{name}'"), &mut notes);
-                        presets.push(UserPreset { name, scenario });
-                    }
-                    _ => notes.push(note(format!(
-                        "preset #{} has no name or no scenario object; skipped",
-                        i + 1
-                    ))),
-                }
-            }
-        }
-        Some(_) => return Err("'presets' is not a list".into()),
+/// A format-0 fragment decoded with the share-link decoder (rejections become notes).
+fn decode_v0(frag: &str, what: &str, notes: &mut Vec<ParamError>) -> Scenario {
+    let d = smclab_core::share::decode(frag);
+    for e in d.rejected {
+        notes.push(ParamError::new(format!("{what}: {}", e.key), e.message));
     }
-    Ok((Saved { last, presets }, notes))
+    d.scenario
 }
 
 /// Format 0, written before the document had a schema version: the state as share-link
 /// fragments, `{"last_link": "v=1&preset=paper&…", "presets": {"<name>": "<fragment>", …}}`.
 /// Migrated by decoding every fragment with the share-link decoder (rejections become notes);
 /// presets come out sorted by name (a JSON object has no order).
-pub fn migrate_v0(v: &Value) -> Result<(Saved, Vec<ParamError>), String> {
-    let mut notes = Vec::new();
-    let decode = |frag: &str, what: &str, notes: &mut Vec<ParamError>| {
-        let d = smclab_core::share::decode(frag);
-        for e in d.rejected {
-            notes.push(ParamError::new(format!("{what}: {}", e.key), e.message));
-        }
-        d.scenario
-    };
-    let last = match v.get("last_link") {
-        None | Some(Value::Null) => None,
-        Some(Value::String(s)) => Some(decode(s, "last scenario", &mut notes)),
-        Some(_) => return Err("format 0: 'last_link' is not a string".into()),
-    };
-    let mut presets = Vec::new();
-    match v.get("presets") {
-        None | Some(Value::Null) => {}
-        Some(Value::Object(map)) => {
-            let mut names: Vec<&String> = map.keys().collect();
-            names.sort();
-            for name in names {
-                match map.get(name.as_str()) {
-                    Some(Value::String(frag)) if !name.trim().is_empty() => {
-                        let scenario = decode(frag, &format!("preset '{name}'"), &mut notes);
-                        presets.push(UserPreset {
-                            name: clip_name(name.trim()),
-                            scenario,
-                        });
-                    }
-                    _ => notes.push(note(format!(
-                        "format 0: preset '{name}' is not a link fragment; skipped"
-                    ))),
-                }
-            }
-        }
-        Some(_) => return Err("format 0: 'presets' is not an object".into()),
-    }
-    if last.is_none()
-        && presets.is_empty()
-        && v.get("last_link").is_none()
-        && v.get("presets").is_none()
-    {
+fn start_v0(mut map: Map<String, Value>) -> Result<Reading, String> {
+    if !map.contains_key("last_link") && !map.contains_key("presets") {
         return Err(
             "no schema version and not format 0 (neither 'last_link' nor 'presets')".into(),
         );
     }
-    Ok((Saved { last, presets }, notes))
+    let mut notes = Vec::new();
+    let last = match map.get("last_link") {
+        None | Some(Value::Null) => None,
+        Some(Value::String(s)) => Some(decode_v0(s, "last scenario", &mut notes)),
+        Some(_) => return Err("format 0: 'last_link' is not a string".into()),
+    };
+    let mut items: Vec<(String, Value)> = match map.remove("presets") {
+        None | Some(Value::Null) => Vec::new(),
+        Some(Value::Object(m)) => m.into_iter().collect(),
+        Some(_) => return Err("format 0: 'presets' is not an object".into()),
+    };
+    items.sort_by(|a, b| a.0.cmp(&b.0));
+    Ok(Reading::new(
+        last,
+        Items::V0(items.into_iter()),
+        notes,
+        true,
+    ))
 }
 
 /// A preset name as kept: no control characters, at most 80 characters.

@@ -15,7 +15,7 @@
 //!   preset costs tens of bytes, not kilobytes ([`document`]).
 //!
 //! The stored document carries a schema version (`"schema": 1`); older documents are migrated
-//! (format 0: see [`document::migrate_v0`]). The same document shape is the presets
+//! (format 0: see [`document::Reading`]). The same document shape is the presets
 //! export/import file.
 
 pub mod backend;
@@ -23,7 +23,7 @@ pub mod document;
 pub mod names;
 
 pub use backend::{Backend, Memory};
-pub use document::{is_document, migrate_v0, parse_document, to_document, to_stored};
+pub use document::{is_document, parse_document, parse_json, to_document, to_stored, Reading};
 pub use names::{unique_name, Namer};
 
 use smclab_core::params::ParamError;

@@ -326,3 +326,108 @@ fn imported_names_are_unique_against_the_saved_ones() {
     assert_eq!(names[3999], "dup (4001)");
     assert_eq!(store.saved().presets.len(), 4001);
 }
+
+/// Saved work with a key given twice cannot come from this app's writes (serde_json never
+/// writes one): it is treated as any unreadable document — the key is named, the text is
+/// backed up byte for byte before anything is written, or held (downloadable, never
+/// overwritten) when the backup does not fit. It is not read with one of the two values
+/// picked silently.
+#[test]
+fn saved_work_with_a_key_given_twice_is_refused_by_name_and_kept() {
+    let doc =
+        r#"{"schema":1,"last":null,"presets":[{"name":"a","scenario":{"smc.c":"3","smc.c":"4"}}]}"#;
+    let err = parse_document(doc).expect_err("refused");
+    assert!(
+        err.contains("'presets.scenario.smc.c'") && err.contains("more than once"),
+        "{err}"
+    );
+    let mut m = Memory::default();
+    m.set(KEY, doc).expect("set");
+    let (mut store, notes) = open(&m);
+    assert!(store.held().is_none());
+    assert_eq!(store.saved(), &Saved::default());
+    assert!(
+        notes[0].message.contains("presets.scenario.smc.c")
+            && notes[0].message.contains("smclab.backup.1"),
+        "{}",
+        notes[0]
+    );
+    assert_eq!(peek(&store, "smclab.backup.1").as_deref(), Some(doc));
+    // No room for the backup: held, and no write goes over it.
+    let padded = format!("{doc}{}", " ".repeat(3_000_000));
+    let mut m = Memory::with_quota(5_000_000);
+    m.set(KEY, &padded).expect("set");
+    let (mut held, notes) = open(&m);
+    assert!(held.held().is_some(), "{notes:?}");
+    assert!(
+        notes[0].message.contains("presets.scenario.smc.c"),
+        "{}",
+        notes[0]
+    );
+    assert_eq!(
+        held.commit(held.with_last(&gains(0.7))),
+        Err(SaveError::Held)
+    );
+    assert_eq!(peek(&held, KEY).as_deref(), Some(padded.as_str()));
+    store
+        .flush()
+        .expect("the first store writes afresh after its backup");
+}
+
+/// The store's `diff` (formatting only the keys that differ) is `Scenario::diff`, key for key
+/// and text for text, also for values whose bits differ but whose text does not (and the other
+/// way round: -0 and 0).
+#[test]
+fn the_fast_diff_is_the_scenarios_diff() {
+    let mut cases: Vec<Scenario> = smclab_core::presets::all()
+        .iter()
+        .map(|p| p.scenario())
+        .collect();
+    let mut s = gains(0.1 + 0.2);
+    s.q0 = [-0.0, 1e-300, 0.1];
+    s.smc.c = [2.0, 2.0, 2.000_000_000_000_000_4];
+    s.controllers
+        .retain(|c| *c != smclab_core::ControllerId::Smc);
+    cases.push(s);
+    let mut t = Scenario::paper();
+    t.dt = 0.002;
+    t.integrator = smclab_core::Integrator::Rk4;
+    t.preset = "chattering".into();
+    cases.push(t);
+    for s in &cases {
+        for base in smclab_core::presets::all().iter().map(|p| p.scenario()) {
+            assert_eq!(
+                document::diff(s, &base),
+                s.diff(&base),
+                "{} on {}",
+                s.preset,
+                base.preset
+            );
+        }
+    }
+}
+
+/// The stored document, written piece by piece, is the exported one without the indentation.
+#[test]
+fn the_stored_document_is_the_exported_one_compacted() {
+    let mut chat = smclab_core::presets::get("chattering")
+        .expect("preset")
+        .scenario();
+    chat.smc.sigma = [33.0; 3];
+    for saved in [
+        Saved::default(),
+        Saved {
+            last: Some(gains(0.75)),
+            presets: vec![
+                preset("a \"quoted\" \\ name\u{e9}", chat),
+                preset("b", gains(0.7)),
+            ],
+        },
+    ] {
+        let stored: serde_json::Value = serde_json::from_str(&to_stored(&saved)).expect("json");
+        let exported: serde_json::Value = serde_json::from_str(&to_document(&saved)).expect("json");
+        assert_eq!(stored, exported);
+        let (back, notes) = parse_document(&to_stored(&saved)).expect("readable");
+        assert_eq!((back, notes), (saved, vec![]));
+    }
+}
