@@ -68,29 +68,45 @@ fn document_value(saved: &Saved) -> Value {
     })
 }
 
-/// The document as written to the store (compact JSON): the same content as
-/// [`to_document`], written piece by piece rather than through one `serde_json::Value` of the
-/// whole document (every save writes all the user's presets; building that value for 14 000
-/// presets cost several times writing them).
+/// A scenario's compact form (see [`compact_scenario`]) as JSON text.
+pub fn compact_text(s: &Scenario) -> String {
+    serde_json::to_string(&compact_scenario(s)).unwrap_or_default()
+}
+
+/// The document as written to the store (compact JSON).
 pub fn to_stored(saved: &Saved) -> String {
-    let text = |v: &Value| serde_json::to_string(v).unwrap_or_default();
+    let compact: Vec<String> = saved
+        .presets
+        .iter()
+        .map(|p| compact_text(&p.scenario))
+        .collect();
+    stored_text(saved, &compact)
+}
+
+/// The stored document from its parts, `compact[i]` being [`compact_text`] of preset `i`'s
+/// scenario: the same content as [`to_document`], written piece by piece rather than through
+/// one `serde_json::Value` of the whole document (every save writes all the user's presets;
+/// building that value for 14 000 presets cost several times writing them, and the store
+/// keeps the presets' texts from its last write, see `Store::commit`).
+pub fn stored_text(saved: &Saved, compact: &[String]) -> String {
+    let name = |n: &str| serde_json::to_string(n).unwrap_or_default();
     let mut out = String::with_capacity(64 + 56 * saved.presets.len());
     out.push_str(&format!(
         "{{\"schema\":{SCHEMA},\"app\":\"smclab\",\"last\":"
     ));
     match &saved.last {
-        Some(s) => out.push_str(&text(&compact_scenario(s))),
+        Some(s) => out.push_str(&compact_text(s)),
         None => out.push_str("null"),
     }
     out.push_str(",\"presets\":[");
-    for (i, p) in saved.presets.iter().enumerate() {
+    for (i, (p, c)) in saved.presets.iter().zip(compact).enumerate() {
         if i > 0 {
             out.push(',');
         }
         out.push_str("{\"name\":");
-        out.push_str(&text(&Value::String(p.name.clone())));
+        out.push_str(&name(&p.name));
         out.push_str(",\"scenario\":");
-        out.push_str(&text(&compact_scenario(&p.scenario)));
+        out.push_str(c);
         out.push('}');
     }
     out.push_str("]}");

@@ -23,7 +23,9 @@ pub mod document;
 pub mod names;
 
 pub use backend::{Backend, Memory};
-pub use document::{is_document, parse_document, parse_json, to_document, to_stored, Reading};
+pub use document::{
+    is_document, parse_document, parse_json, stored_text, to_document, to_stored, Reading,
+};
 pub use names::{unique_name, Namer};
 
 use smclab_core::params::ParamError;
@@ -107,6 +109,10 @@ pub struct Store {
     backend: Box<dyn Backend>,
     saved: Saved,
     held: Option<Held>,
+    /// The compact JSON text of each of `saved.presets`' scenarios as last written (empty
+    /// before the first write): a save reuses the text of every preset whose scenario did not
+    /// change, so saving 14 000 presets does not re-derive 14 000 differences every time.
+    compact: Vec<String>,
 }
 
 fn note(msg: impl Into<String>) -> ParamError {
@@ -129,6 +135,7 @@ impl Store {
             backend: Box::new(Memory::default()),
             saved: Saved::default(),
             held: None,
+            compact: Vec::new(),
         }
     }
 
@@ -181,6 +188,7 @@ impl Store {
                 backend,
                 saved,
                 held,
+                compact: Vec::new(),
             },
             notes,
         )
@@ -212,12 +220,24 @@ impl Store {
         if self.held.is_some() {
             return Err(SaveError::Held);
         }
-        let doc = to_stored(&next);
+        let compact: Vec<String> = next
+            .presets
+            .iter()
+            .enumerate()
+            .map(
+                |(i, p)| match (self.saved.presets.get(i), self.compact.get(i)) {
+                    (Some(was), Some(text)) if was.scenario == p.scenario => text.clone(),
+                    _ => document::compact_text(&p.scenario),
+                },
+            )
+            .collect();
+        let doc = stored_text(&next, &compact);
         if doc.len() > MAX_SAVE_BYTES {
             return Err(SaveError::TooLarge { bytes: doc.len() });
         }
         self.backend.set(KEY, &doc).map_err(SaveError::Store)?;
         self.saved = next;
+        self.compact = compact;
         Ok(())
     }
 

@@ -431,3 +431,34 @@ fn the_stored_document_is_the_exported_one_compacted() {
         assert_eq!((back, notes), (saved, vec![]));
     }
 }
+
+/// A save reuses the texts of the presets whose scenarios did not change since the last write:
+/// what it writes is what a fresh write of the same saved work would be, after every kind of
+/// change (add, rename, delete, the last scenario, a preset replaced in place).
+#[test]
+fn a_save_reusing_the_presets_texts_writes_what_a_fresh_write_would() {
+    let (mut store, _) = open(&Memory::default());
+    let fresh = |s: &Store| to_stored(s.saved());
+    store
+        .add_presets(vec![preset("a", gains(0.7)), preset("b", gains(0.8))])
+        .expect("add");
+    assert_eq!(peek(&store, KEY), Some(fresh(&store)));
+    store
+        .add_presets(vec![preset("c", gains(0.9))])
+        .expect("add");
+    store.rename(0, "z").expect("rename");
+    assert_eq!(peek(&store, KEY), Some(fresh(&store)));
+    store.delete(0).expect("delete");
+    assert_eq!(
+        peek(&store, KEY),
+        Some(fresh(&store)),
+        "the texts after it shift"
+    );
+    store.commit(store.with_last(&gains(0.65))).expect("last");
+    assert_eq!(peek(&store, KEY), Some(fresh(&store)));
+    let mut next = store.saved().clone();
+    next.presets[1].scenario = gains(0.55);
+    store.commit(next).expect("replaced in place");
+    assert_eq!(peek(&store, KEY), Some(fresh(&store)));
+    assert!(peek(&store, KEY).expect("doc").contains("0.55"));
+}
