@@ -18,7 +18,7 @@ pub mod joint;
 pub mod json;
 pub mod kinematics;
 pub mod lesson;
-mod load;
+pub mod load;
 pub mod math;
 pub mod metrics;
 pub mod model;
