@@ -29,32 +29,50 @@ pub fn write_stdout(text: &str) -> Result<(), Fail> {
     }
 }
 
-/// Refuses to work for nobody. Rust's runtime replaces a closed stdout (`smclab run >&-`) with
-/// `/dev/null` opened read-write before `main`, so every write "succeeds" and the output is
-/// lost; that is recognised here (Linux: `/proc/self/fd*/1`). A shell's `>/dev/null` opens it
-/// write-only and is left alone. (A parent that passes `/dev/null` opened read-write, as
-/// Python's `subprocess.DEVNULL` does, looks the same and is refused too.)
+/// Refuses to work for nobody: a standard output that was closed when the process started
+/// (`smclab run >&-`) is an error, since everything written would be lost. Rust's runtime
+/// replaces a closed stdout by `/dev/null` opened read-write before `main`, which looks exactly
+/// like the `/dev/null` a parent passes on purpose (a shell's `>/dev/null`, Python's
+/// `subprocess.DEVNULL`, node's stdio `'ignore'`), so the descriptor is looked at before that
+/// ([`probe::stdout_was_closed`]); any `/dev/null` is a reader that wants nothing and is fine.
 pub fn check_stdout_open() -> Result<(), Fail> {
-    let Ok(target) = std::fs::read_link("/proc/self/fd/1") else {
-        return Ok(());
-    };
-    if target != std::path::Path::new("/dev/null") {
-        return Ok(());
-    }
-    let Ok(info) = std::fs::read_to_string("/proc/self/fdinfo/1") else {
-        return Ok(());
-    };
-    let flags = info
-        .lines()
-        .find_map(|l| l.strip_prefix("flags:"))
-        .and_then(|f| u32::from_str_radix(f.trim(), 8).ok());
-    // O_ACCMODE = 3, O_RDWR = 2 on Linux.
-    if flags.is_some_and(|f| f & 3 == 2) {
+    if probe::stdout_was_closed() {
         return Err(Fail::output(
-            "the standard output is closed, or is /dev/null opened for reading and writing \
-(as Python's subprocess.DEVNULL and node's stdio 'ignore' pass it): the results would be lost \
-(to discard them on purpose, redirect it write-only: `>/dev/null`)",
+            "the standard output is closed: the results would be lost \
+(to discard them on purpose, redirect it to /dev/null)",
         ));
     }
     Ok(())
+}
+
+#[cfg(unix)]
+#[allow(unsafe_code)]
+mod probe {
+    use std::sync::atomic::{AtomicBool, Ordering};
+
+    static CLOSED: AtomicBool = AtomicBool::new(false);
+
+    /// Runs before `main` (and before Rust's runtime reopens closed standard descriptors):
+    /// records whether descriptor 1 was closed. Only EBADF counts; any open file is left to
+    /// the final write, whose failure is an error.
+    // SAFETY: no Rust runtime state is touched; `fcntl(F_GETFD)` on a plain integer descriptor
+    // reads its flags and has no other effect, and the atomic store needs no initialisation.
+    #[ctor::ctor(unsafe)]
+    fn look_at_stdout() {
+        let r = unsafe { libc::fcntl(libc::STDOUT_FILENO, libc::F_GETFD) };
+        let closed = r == -1 && std::io::Error::last_os_error().raw_os_error() == Some(libc::EBADF);
+        CLOSED.store(closed, Ordering::Relaxed);
+    }
+
+    pub fn stdout_was_closed() -> bool {
+        CLOSED.load(Ordering::Relaxed)
+    }
+}
+
+#[cfg(not(unix))]
+mod probe {
+    /// Elsewhere a closed stdout is left to the final write.
+    pub fn stdout_was_closed() -> bool {
+        false
+    }
 }

@@ -145,6 +145,47 @@ fn dev_null_opened_for_writing_is_not_a_closed_stdout() {
 }
 
 #[test]
+fn dev_null_opened_for_reading_and_writing_is_not_a_closed_stdout() {
+    // What Python's subprocess.DEVNULL and node's stdio 'ignore' pass: /dev/null opened O_RDWR,
+    // the same flags as the /dev/null Rust's runtime puts in place of a closed stdout.
+    let devnull = || {
+        std::fs::OpenOptions::new()
+            .read(true)
+            .write(true)
+            .open("/dev/null")
+            .unwrap()
+    };
+    let o = Command::new(bin())
+        .args(["run", "--set", "t_end=0.1"])
+        .stdout(devnull())
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stderr(&o).is_empty(), "{}", stderr(&o));
+    // All three standard descriptors on it, and a link command, as a test runner might.
+    let o = Command::new(bin())
+        .args(["link", "--set", "smc.c=3"])
+        .stdin(devnull())
+        .stdout(devnull())
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    // A closed stdout beside an open stderr is still refused, also with stdin closed.
+    let o = Command::new("sh")
+        .arg("-c")
+        .arg("exec \"$0\" link --set smc.c=3 >&- <&-")
+        .arg(bin())
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("standard output is closed"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
 fn a_full_disk_is_an_error() {
     if !std::path::Path::new("/dev/full").exists() {
         eprintln!("skipped: no /dev/full");
