@@ -95,7 +95,31 @@ a link looks like http://127.0.0.1:8080/#v=1&preset=paper (leave --url out to ru
             d.rejected,
         ));
     }
+    if let Some(note) = view_note(&d.view) {
+        eprintln!("{note}");
+    }
     Ok(d.scenario)
+}
+
+/// The one note for the tuner's view keys of a link (figures, joints, zoom, playback time, …):
+/// they do not change a run, so they are named and ignored; `None` when there are none.
+fn view_note(view: &[(String, String)]) -> Option<String> {
+    const SHOWN: usize = 8;
+    if view.is_empty() {
+        return None;
+    }
+    let mut names: Vec<String> = view
+        .iter()
+        .take(SHOWN)
+        .map(|(k, _)| smclab_core::params::escape_controls(smclab_core::params::clip(k)))
+        .collect();
+    if view.len() > SHOWN {
+        names.push(format!("{} more", view.len() - SHOWN));
+    }
+    Some(format!(
+        "smclab: note: --url: the tuner's view keys do not change the runs and are ignored: {}",
+        names.join(", ")
+    ))
 }
 
 /// Applies one `--scenario` file: read with the size cap, a JSON object, every key valid.

@@ -325,3 +325,34 @@ fn help_lists_every_command_and_flag() {
     bad(&["run", "--jobs", "0"], "--jobs");
     bad(&["link", "--json"], "--json");
 }
+
+#[test]
+fn a_links_view_keys_are_named_in_one_note_and_ignored() {
+    let plain = "#v=1&preset=paper&t_end=0.2&smc.c=3";
+    let viewed =
+        "#v=1&view.figures=theta,tau&preset=paper&t_end=0.2&view.t=0.1&smc.c=3&view.j%01=2";
+    let a = smclab(&["run", "--url", plain, "--json"]);
+    let b = smclab(&["run", "--url", viewed, "--json"]);
+    assert!(a.status.success() && b.status.success(), "{}", stderr(&b));
+    assert_eq!(
+        stdout(&a),
+        stdout(&b),
+        "the view changes nothing of the run"
+    );
+    assert!(stderr(&a).is_empty(), "{}", stderr(&a));
+    let note = stderr(&b);
+    assert_eq!(note.lines().count(), 1, "{note}");
+    assert!(
+        note.contains("note") && note.contains("view.figures, view.t, view.j\\u{1}"),
+        "{note}"
+    );
+    // `link` writes the canonical link without them, with the same note.
+    let l = smclab(&["link", "--url", viewed]);
+    assert!(l.status.success(), "{}", stderr(&l));
+    assert!(
+        stdout(&l).ends_with("#v=1&preset=paper&t_end=0.2&smc.c=3\n"),
+        "{}",
+        stdout(&l)
+    );
+    assert_eq!(stderr(&l), note);
+}

@@ -2,6 +2,11 @@
 //! `#v=1&preset=paper&ftsmc.alpha=0.75&q0=0.2,-0.3,0.1` — a format version, the preset, then
 //! only the keys whose values differ from the preset, in PARAMETERS.md's order.
 //!
+//! Keys under [`VIEW_PREFIX`] (`view.figures=theta,e`, `view.t=12.3`, …) are the app's view
+//! state, not the scenario: [`decode`] returns them separately in [`Decoded::view`], as read
+//! (percent-decoded, the last of a repeated key), and the scenario is decoded as if they were
+//! not there. The core does not know figures; the app checks them.
+//!
 //! Decoding never fails: every entry that cannot be used (unknown key, bad value, broken
 //! percent-encoding, an invalid combination, anything past the size limits) is reported by name
 //! and skipped, and the rest applies. The app and `smclab run --url` use this same code, and
@@ -19,11 +24,18 @@ pub const MAX_FRAGMENT_BYTES: usize = 16 * 1024;
 /// Most `key=value` entries read; the rest are ignored and reported.
 pub const MAX_ENTRIES: usize = 128;
 
-/// A decoded link: the scenario to run and what was rejected (empty for a clean link).
+/// The reserved prefix of view keys (the app's figures, joints, zoom, playback time, …).
+pub const VIEW_PREFIX: &str = "view.";
+
+/// A decoded link: the scenario to run, what was rejected (empty for a clean link) and the
+/// view entries, untouched.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Decoded {
     pub scenario: Scenario,
     pub rejected: Vec<ParamError>,
+    /// The `view.*` entries (key with its prefix, value), in the link's order; never applied
+    /// to the scenario nor checked here.
+    pub view: Vec<(String, String)>,
 }
 
 /// The fragment for a scenario, without the leading `#`.
@@ -193,13 +205,20 @@ pub fn decode(input: &str) -> Decoded {
             )),
         }
     }
+    let (view, entries): (Vec<_>, Vec<_>) = entries
+        .into_iter()
+        .partition(|(k, _)| k.starts_with(VIEW_PREFIX));
     for (k, v) in entries.iter().filter(|(k, _)| k != "v" && k != "preset") {
         if let Err(e) = scenario.set(k, v) {
             rejected.push(e);
         }
     }
     let scenario = scenario.repaired(&mut rejected);
-    Decoded { scenario, rejected }
+    Decoded {
+        scenario,
+        rejected,
+        view,
+    }
 }
 
 /// Percent-encodes everything outside the characters a fragment value needs.
@@ -256,6 +275,34 @@ mod tests {
     #[test]
     fn the_paper_preset_encodes_to_version_and_preset_only() {
         assert_eq!(encode(&Scenario::paper()), "v=1&preset=paper");
+    }
+
+    #[test]
+    fn view_keys_come_back_untouched_and_leave_the_scenario_alone() {
+        let plain = decode("#v=1&preset=paper&ftsmc.alpha=0.75&t_end=5");
+        let with_view = decode(
+            "#v=1&view.figures=theta,e&preset=paper&ftsmc.alpha=0.75&view.t=9%2E5&t_end=5&view.bogus=%01x&view.t=12.3",
+        );
+        assert_eq!(with_view.scenario, plain.scenario);
+        assert!(plain.view.is_empty());
+        let view: Vec<(&str, &str)> = with_view
+            .view
+            .iter()
+            .map(|(k, v)| (k.as_str(), v.as_str()))
+            .collect();
+        assert_eq!(
+            view,
+            [
+                ("view.figures", "theta,e"),
+                ("view.bogus", "\u{1}x"),
+                ("view.t", "12.3")
+            ]
+        );
+        // Only the repeated key is reported; the view keys themselves are not the core's to judge.
+        let keys: Vec<&str> = with_view.rejected.iter().map(|e| e.key.as_str()).collect();
+        assert_eq!(keys, ["view.t"]);
+        // Encoding never writes a view key.
+        assert!(!encode(&with_view.scenario).contains(VIEW_PREFIX));
     }
 
     #[test]
