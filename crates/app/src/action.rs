@@ -79,4 +79,6 @@ pub enum Action {
     Seek(f64),
     SetDark(bool),
     SetPresentation(bool),
+    /// Show a link's view (figures, joints, log |e|, focus, window, playback time, reference).
+    ApplyView(crate::view_link::ViewState),
 }

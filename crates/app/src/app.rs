@@ -23,6 +23,7 @@ use crate::ui::gains::GainPanel;
 use crate::ui::plots::PlotsPanel;
 use crate::ui::presets::PresetsWindow;
 use crate::ui::{self, View};
+use crate::view_link::ViewState;
 use crate::widgets::Widgets;
 use egui::{Ui, Vec2};
 use smclab_core::params::ParamError;
@@ -59,6 +60,9 @@ pub struct TunerApp {
     was_narrow: bool,
     /// Share link, saved work, banner, import/export (`session/`).
     pub session: Session,
+    /// Whether a reference run is pinned (core7's stand-in for the view link until the
+    /// reference feature lands).
+    pub pinned_reference: bool,
 }
 
 impl TunerApp {
@@ -92,6 +96,7 @@ impl TunerApp {
             layout_init: false,
             was_narrow: false,
             session,
+            pinned_reference: false,
         }
     }
 
@@ -138,6 +143,7 @@ impl TunerApp {
                     self.view.dark = dark;
                     set_theme(ctx, dark);
                 }
+                Action::ApplyView(v) => self.apply_view(v),
                 Action::SetPresentation(on) => {
                     self.view.presentation = on;
                     ctx.set_zoom_factor(if on { PRESENTATION_ZOOM } else { 1.0 });
@@ -168,6 +174,31 @@ impl TunerApp {
             Why::Reset(Some(c)) => self.gains.resync_controller(c),
             _ => self.gains.resync(),
         }
+    }
+
+    /// The view a share link carries (`view_link`): the plots' figures, joints, log |e|, focus
+    /// and window, the playback time when paused, whether a reference is pinned.
+    pub fn view_state(&self) -> ViewState {
+        ViewState {
+            figures: self.plots.figures.clone(),
+            joints: self.plots.joints,
+            log_e: self.plots.log_e,
+            focus: self.plots.focus,
+            zoom: self.plots.zoom,
+            t: (!self.playback.playing).then_some(self.playback.t),
+            reference: self.pinned_reference,
+        }
+    }
+
+    /// Shows a link's view (decoded and checked by `view_link`); without a time it plays.
+    fn apply_view(&mut self, v: ViewState) {
+        (self.plots.figures, self.plots.joints) = (v.figures, v.joints);
+        (self.plots.log_e, self.plots.focus, self.plots.zoom) = (v.log_e, v.focus, v.zoom);
+        match v.t {
+            Some(t) => self.playback.seek(t, self.edit.t_end),
+            None => self.playback.playing = true,
+        }
+        self.pinned_reference = v.reference;
     }
 
     /// Checks the edited scenario; when valid and different, re-runs what it affects. Returns
@@ -335,7 +366,9 @@ impl TunerApp {
         // (3) Actions, (4) runs, and the address bar and saved work follow them.
         let why = self.apply(actions, ui.ctx(), now);
         let sim_ms = self.recompute();
-        self.session.follow(ui.ctx(), &self.runs.scenario, why, now);
+        let view_link = self.view_state().encode();
+        let running = &self.runs.scenario;
+        self.session.follow(ui.ctx(), running, &view_link, why, now);
         if sim_ms.is_some() {
             ui.ctx().request_repaint();
         }
@@ -352,6 +385,7 @@ impl TunerApp {
             backend: &self.backend,
             playback: &self.playback,
             view: &self.view,
+            view_link: &view_link,
             runs: &self.runs,
             errors: &self.errors,
             parse_errors: &self.gains.parse_errors,

@@ -89,6 +89,8 @@ pub struct Hook {
     pub widgets: BTreeMap<String, [f32; 4]>,
     /// 3D view: whether the wgpu arm view is active.
     pub arm_view: String,
+    /// The view as a link carries it (`view.figures=…&view.t=…`; empty for the default view).
+    pub view_link: String,
     /// Share link, presets, saved work, import/export (`session/`), at the top level.
     #[serde(flatten)]
     pub work: WorkHook,
@@ -147,6 +149,8 @@ pub struct Sources<'a> {
     pub backend: &'a str,
     pub playback: &'a Playback,
     pub view: &'a View,
+    /// The view's `view.*` entries (`view_link`).
+    pub view_link: &'a str,
     pub runs: &'a Runs,
     /// Validation errors of the edited scenario and syntax errors of the gain panel's entries.
     pub errors: &'a [ParamError],
@@ -179,7 +183,7 @@ fn work_hook(session: &Session, running: &Scenario, presets_open: bool) -> WorkH
     WorkHook {
         fragment: session.fragment().to_string(),
         fragment_pending: session.fragment_pending(),
-        link: smclab_core::share::link(&platform::page_url(), running),
+        link: session.link(running),
         history_pushes: pushes,
         history_replaces: replaces,
         banner: banner
@@ -238,6 +242,7 @@ impl Hook {
         self.t_end = runs.scenario.t_end;
         self.theme = if s.view.dark { "dark" } else { "light" }.into();
         self.presentation = s.view.presentation;
+        self.view_link = s.view_link.to_string();
         self.busy = runs.busy();
         let mut all_ready = true;
         self.controllers.clear();

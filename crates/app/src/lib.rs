@@ -23,6 +23,7 @@ pub mod session;
 pub mod share;
 pub mod storage;
 pub mod ui;
+pub mod view_link;
 pub mod widgets;
 
 pub use app::TunerApp;

@@ -16,6 +16,7 @@ use crate::png;
 use crate::runs::Runs;
 use crate::share::{self, Change, FragmentSync, Nav};
 use crate::storage::{Backend, SaveError, Store, UserPreset};
+use crate::view_link::{self, ViewState};
 use banner::{Banner, Source};
 use smclab_core::params::ParamError;
 use smclab_core::{presets, Scenario};
@@ -67,6 +68,9 @@ pub struct Session {
     sync: FragmentSync,
     /// The running scenario last seen (the fragment and the saved work follow it).
     seen: Option<Scenario>,
+    /// The view last seen (`view_link`; the fragment follows it) and a link's view to apply.
+    seen_view: String,
+    view_in: Option<ViewState>,
     pub store: Store,
     save_due: Option<f64>,
     pub banner: Banner,
@@ -96,6 +100,8 @@ impl Session {
         Session {
             sync: FragmentSync::new(fragment),
             seen: None,
+            seen_view: String::new(),
+            view_in: None,
             store,
             save_due: None,
             banner: Banner::default(),
@@ -118,9 +124,10 @@ impl Session {
         let (store, notes) = Store::open(backend);
         let mut s = Session::with_store(store, fragment);
         let scenario = if !fragment.trim().is_empty() {
-            let d = smclab_core::share::decode(fragment);
-            s.notify(Source::Link, d.rejected);
-            d.scenario
+            let (scenario, rejected, view) = view_link::decode_link(fragment);
+            s.notify(Source::Link, rejected);
+            s.view_in = Some(view);
+            scenario
         } else {
             s.store.saved().last.clone().unwrap_or_else(Scenario::paper)
         };
@@ -231,18 +238,24 @@ impl Session {
         if self.browser && platform::IS_WEB {
             let frag = platform::read_fragment();
             if self.sync.external(&frag) {
-                let d = smclab_core::share::decode(&frag);
-                self.notify(Source::Link, d.rejected);
+                let (scenario, rejected, view) = view_link::decode_link(&frag);
+                self.notify(Source::Link, rejected);
                 // The address bar shows the canonical form at once (even when the scenario
                 // equals the one running, so no change would be observed).
-                let canonical = smclab_core::share::encode(&d.scenario);
+                self.seen_view = view.encode();
+                let canonical = view_link::fragment(&scenario, &self.seen_view);
                 let navs = self.sync.change(&canonical, now, Change::Immediate);
                 self.write(navs);
                 actions.push(Action::Load {
-                    scenario: d.scenario,
+                    scenario,
                     why: Why::Link,
                 });
+                self.view_in = Some(view);
             }
+        }
+        // A link's view, after its scenario (at start-up: the first frame).
+        if let Some(view) = self.view_in.take() {
+            actions.push(Action::ApplyView(view));
         }
         let dropped: Vec<egui::DroppedFileHandle> = ctx.input(|i| i.raw.dropped_files.clone());
         for f in dropped {
@@ -289,9 +302,24 @@ impl Session {
     }
 
     /// After the runs took the frame's scenario: the fragment and the saved work follow the
-    /// running scenario, `why` saying how the history records a change.
-    pub fn follow(&mut self, ctx: &egui::Context, running: &Scenario, why: Why, now: f64) {
+    /// running scenario and the view (`view.encode()`), `why` saying how the history records a
+    /// change of the scenario; a change of the view alone replaces the entry, debounced.
+    pub fn follow(
+        &mut self,
+        ctx: &egui::Context,
+        running: &Scenario,
+        view: &str,
+        why: Why,
+        now: f64,
+    ) {
+        if self.seen.as_ref() == Some(running) && self.seen_view != view {
+            self.seen_view = view.to_string();
+            let frag = view_link::fragment(running, view);
+            let navs = self.sync.change(&frag, now, Change::Edit);
+            self.write(navs);
+        }
         if self.seen.as_ref() != Some(running) {
+            self.seen_view = view.to_string();
             let preset_changed = self
                 .seen
                 .as_ref()
@@ -305,7 +333,7 @@ impl Session {
                 Why::Link => Change::Immediate,
                 _ => Change::Deliberate,
             };
-            let frag = smclab_core::share::encode(running);
+            let frag = view_link::fragment(running, view);
             let navs = self.sync.change(&frag, now, kind);
             self.write(navs);
             self.seen = Some(running.clone());
@@ -386,7 +414,7 @@ impl Session {
                 Err(e) => self.set_status(e, true, now),
             },
             Action::CopyLink => {
-                let link = smclab_core::share::link(&platform::page_url(), &runs.scenario);
+                let link = self.link(&runs.scenario);
                 let result: CopyResult = Arc::default();
                 platform::copy_to_clipboard(ctx, &link, result.clone());
                 self.copy = Some(Copy {
@@ -400,6 +428,11 @@ impl Session {
             _ => {}
         }
         out
+    }
+
+    /// The share link of the running scenario with the view last seen.
+    pub fn link(&self, running: &Scenario) -> String {
+        view_link::link(&platform::page_url(), running, &self.seen_view)
     }
 
     /// The running scenario's preset title and description (empty for an unknown preset).

@@ -16,6 +16,10 @@ pub struct PlotsPanel {
     pub joints: [bool; 3],
     /// Fig. 3 as log10 |e|.
     pub log_e: bool,
+    /// The figure shown large, if any, and the visible time window (None: the whole run).
+    // (core7: the fields only, for the view link; the figures helper gives them behaviour.)
+    pub focus: Option<FigureId>,
+    pub zoom: Option<[f64; 2]>,
 }
 
 impl Default for PlotsPanel {
@@ -24,6 +28,8 @@ impl Default for PlotsPanel {
             figures: FigureId::ALL.to_vec(),
             joints: [true, false, false],
             log_e: false,
+            focus: None,
+            zoom: None,
         }
     }
 }
