@@ -101,6 +101,32 @@ for (const mode of modes) {
       await shot(page, `${mode}-share-link`);
     });
 
+    test("a link's view keys open that view; a link change applies another; the CLI ignores them", async () => {
+      const scn = "v=1&preset=paper&t_end=2&smc.c=3";
+      const view = "view.figures=theta,tau&view.joints=2,3&view.log_e=1&view.t=1.25";
+      await page.goto(`${baseUrl}#${scn}&${view}`, { waitUntil: "load" });
+      let h = await settled(page, (h) => h.view_link === view && h.widgets["plot:tau"], "the link's view");
+      assert.equal(h.fragment, `${scn}&${view}`, "the address bar keeps the view");
+      assert.equal(h.t, 1.25);
+      assert.equal(h.playing, false, "paused at the link's time");
+      assert.deepEqual(h.banner, [], "a clean view gives no banner");
+      assert.ok(h.widgets["plot:theta"] && h.widgets["plot:tau"], "Figs. 2 and 5 are drawn");
+      assert.ok(!h.widgets["plot:e"] && !h.widgets["plot:de"] && !h.widgets["plot:s"], `only the link's figures: ${Object.keys(h.widgets).filter((k) => k.startsWith("plot:"))}`);
+      // The CLI runs the same scenario, with or without the view keys.
+      assert.deepEqual(cliRun(h.fragment).results, cliRun(scn).results);
+      // A same-document change of the link (typed, back/forward) applies its view too, and a bad
+      // view key is named in the banner while the rest applies.
+      await page.evaluate((f) => { location.hash = f; }, `#${scn}&view.joints=3&view.figures=e,phase`);
+      // (The widgets are listed from the frame that draws: one after the view is applied.)
+      h = await settled(page, (h) => h.view_link === "view.joints=3" && h.widgets["plot:e"], "the changed link's view");
+      assert.ok(h.banner.some((l) => l.startsWith("view.figures: unknown figure 'phase'")), h.banner.join("\n"));
+      assert.equal(h.playing, true, "no time in the link: playing");
+      assert.ok(h.widgets["plot:theta"] && h.widgets["plot:e"], `the default figures are back (Fig. 3 again): ${Object.keys(h.widgets).filter((k) => k.startsWith("plot:"))} view ${h.view_link} frag ${h.fragment}`);
+      await shot(page, `${mode}-share-view`);
+      await click(page, "banner_close");
+      await waitHook(page, (h) => h.banner.length === 0, "the banner dismissed");
+    });
+
     test("dragging a slider rewrites the fragment without adding history entries", async () => {
       let h = await hook(page);
       const len0 = await historyLength(page);
