@@ -104,8 +104,10 @@ for (const mode of modes) {
     test("a link's view keys open that view; a link change applies another; the CLI ignores them", async () => {
       const scn = "v=1&preset=paper&t_end=2&smc.c=3";
       const view = "view.figures=theta,tau&view.joints=2,3&view.log_e=1&view.t=1.25";
+      const before = (await hook(page)).fragment; // restored at the end for the tests after
       await page.goto(`${baseUrl}#${scn}&${view}`, { waitUntil: "load" });
-      let h = await settled(page, (h) => h.view_link === view && h.widgets["plot:tau"], "the link's view");
+      // (The widgets are listed from the frame that draws: one after the view is applied.)
+      let h = await settled(page, (h) => h.view_link === view && h.widgets["plot:tau"] && !h.widgets["plot:e"], "the link's view");
       assert.equal(h.fragment, `${scn}&${view}`, "the address bar keeps the view");
       assert.equal(h.t, 1.25);
       assert.equal(h.playing, false, "paused at the link's time");
@@ -117,14 +119,16 @@ for (const mode of modes) {
       // A same-document change of the link (typed, back/forward) applies its view too, and a bad
       // view key is named in the banner while the rest applies.
       await page.evaluate((f) => { location.hash = f; }, `#${scn}&view.joints=3&view.figures=e,phase`);
-      // (The widgets are listed from the frame that draws: one after the view is applied.)
       h = await settled(page, (h) => h.view_link === "view.joints=3" && h.widgets["plot:e"], "the changed link's view");
       assert.ok(h.banner.some((l) => l.startsWith("view.figures: unknown figure 'phase'")), h.banner.join("\n"));
       assert.equal(h.playing, true, "no time in the link: playing");
-      assert.ok(h.widgets["plot:theta"] && h.widgets["plot:e"], `the default figures are back (Fig. 3 again): ${Object.keys(h.widgets).filter((k) => k.startsWith("plot:"))} view ${h.view_link} frag ${h.fragment}`);
+      assert.ok(h.widgets["plot:theta"] && h.widgets["plot:e"], "the default figures are back (Fig. 3 again)");
       await shot(page, `${mode}-share-view`);
       await click(page, "banner_close");
       await waitHook(page, (h) => h.banner.length === 0, "the banner dismissed");
+      // Back to the scenario before and the default view for the tests that follow.
+      await page.evaluate((f) => { location.hash = f; }, `#${before}`);
+      await settled(page, (h) => h.view_link === "" && h.fragment === before, "the default view");
     });
 
     test("dragging a slider rewrites the fragment without adding history entries", async () => {
