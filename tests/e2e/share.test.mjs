@@ -104,7 +104,7 @@ for (const mode of modes) {
     test("a link's view keys open that view; a link change applies another; the CLI ignores them", async () => {
       const scn = "v=1&preset=paper&t_end=2&smc.c=3";
       const view = "view.figures=theta,tau&view.joints=2,3&view.log_e=1&view.t=1.25";
-      const before = (await hook(page)).fragment; // restored at the end for the tests after
+      const before = (await hook(page))?.fragment ?? scn; // restored at the end for the tests after
       await page.goto(`${baseUrl}#${scn}&${view}`, { waitUntil: "load" });
       // (The widgets are listed from the frame that draws: one after the view is applied.)
       let h = await settled(page, (h) => h.view_link === view && h.widgets["plot:tau"] && !h.widgets["plot:e"], "the link's view");
