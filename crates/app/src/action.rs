@@ -81,4 +81,6 @@ pub enum Action {
     SetPresentation(bool),
     /// Open or close the "Share to the room" window (the link's QR code).
     ShowQr(bool),
+    /// Show a link's view (figures, joints, log |e|, focus, window, playback time, reference).
+    ApplyView(crate::view_link::ViewState),
 }

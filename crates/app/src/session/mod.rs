@@ -9,6 +9,7 @@
 pub mod banner;
 mod exports;
 mod import;
+mod input;
 
 pub use import::{ImportProgress, MAX_QUEUED, PRESET_UNITS, UNITS_PER_FRAME};
 
@@ -18,6 +19,7 @@ use crate::png;
 use crate::runs::Runs;
 use crate::share::{self, Change, FragmentSync, Nav};
 use crate::storage::{Backend, SaveError, Store, UserPreset};
+use crate::view_link::{self, ViewState};
 use banner::{Banner, Source};
 use import::Import;
 use smclab_core::params::ParamError;
@@ -71,6 +73,9 @@ pub struct Session {
     sync: FragmentSync,
     /// The running scenario last seen (the fragment and the saved work follow it).
     seen: Option<Scenario>,
+    /// The view last seen (`view_link`; the fragment follows it) and a link's view to apply.
+    seen_view: String,
+    view_in: Option<ViewState>,
     pub store: Store,
     save_due: Option<f64>,
     pub banner: Banner,
@@ -107,6 +112,8 @@ impl Session {
         Session {
             sync: FragmentSync::new(fragment),
             seen: None,
+            seen_view: String::new(),
+            view_in: None,
             store,
             save_due: None,
             banner: Banner::default(),
@@ -133,9 +140,10 @@ impl Session {
         let (store, notes) = Store::open(backend);
         let mut s = Session::with_store(store, fragment);
         let scenario = if !fragment.trim().is_empty() {
-            let d = smclab_core::share::decode(fragment);
-            s.notify(Source::Link, d.rejected);
-            d.scenario
+            let (scenario, rejected, view) = view_link::decode_link(fragment);
+            s.notify(Source::Link, rejected);
+            s.view_in = Some(view);
+            scenario
         } else {
             s.store.saved().last.clone().unwrap_or_else(Scenario::paper)
         };
@@ -235,84 +243,25 @@ impl Session {
         }
     }
 
-    /// Before the panels: the address bar changed under the app (decoded → a load), files
-    /// that arrived (→ imports), the screenshot that arrived (→ the PNG export).
-    pub fn input(&mut self, ctx: &egui::Context, now: f64) -> Vec<Action> {
-        let mut actions = Vec::new();
-        self.now = now;
-        if !self.listening {
-            self.listening = true;
-            platform::listen_navigation(ctx);
-        }
-        if self.browser && platform::IS_WEB {
-            let frag = platform::read_fragment();
-            if self.sync.external(&frag) {
-                let d = smclab_core::share::decode(&frag);
-                self.notify(Source::Link, d.rejected);
-                // The address bar shows the canonical form at once (even when the scenario
-                // equals the one running, so no change would be observed).
-                let canonical = smclab_core::share::encode(&d.scenario);
-                let navs = self.sync.change(&canonical, now, Change::Immediate);
-                self.write(navs);
-                actions.push(Action::Load {
-                    scenario: d.scenario,
-                    why: Why::Link,
-                });
-            }
-        }
-        let dropped: Vec<egui::DroppedFileHandle> = ctx.input(|i| i.raw.dropped_files.clone());
-        for f in dropped {
-            let name = f
-                .path()
-                .file_name()
-                .map(|n| n.to_string_lossy().to_string())
-                .unwrap_or_else(|| "dropped file".into());
-            platform::read_dropped(ctx, f, name, &self.inbox);
-        }
-        let arrived = self
-            .inbox
-            .lock()
-            .map(|mut q| std::mem::take(&mut *q))
-            .unwrap_or_default();
-        for (name, text) in arrived {
-            actions.push(Action::Import { name, text });
-        }
-        // A slice of the running import (a scenario file ends in a load, applied last).
-        actions.extend(self.import_frame(now));
-        if self.importing.is_some() || !self.queue.is_empty() {
-            ctx.request_repaint();
-        }
-        let shot = self.shot.lock().ok().and_then(|mut s| s.take());
-        if let Some(img) = shot {
-            self.shot_pending = None;
-            let bytes = png::encode_image(&img);
-            self.export("smclab.png", "image/png", &bytes, now);
-        } else if let Some(t) = self.shot_pending {
-            if now - t > SHOT_TIMEOUT_MS {
-                self.shot_pending = None;
-                self.set_status(
-                    "PNG export failed: the renderer did not deliver a screenshot",
-                    true,
-                    now,
-                );
-            } else {
-                // The screenshot is taken when a frame is painted: keep painting (an idle,
-                // paused app would otherwise never deliver it).
-                ctx.request_repaint();
-            }
-        }
-        if let Some(c) = &self.copy {
-            if c.outcome() == Some(Ok(())) && now - c.at > CONFIRM_MS {
-                self.copy = None;
-            }
-        }
-        actions
-    }
-
     /// After the runs took the frame's scenario: the fragment and the saved work follow the
-    /// running scenario, `why` saying how the history records a change.
-    pub fn follow(&mut self, ctx: &egui::Context, running: &Scenario, why: Why, now: f64) {
+    /// running scenario and the view (`view.encode()`), `why` saying how the history records a
+    /// change of the scenario; a change of the view alone replaces the entry, debounced.
+    pub fn follow(
+        &mut self,
+        ctx: &egui::Context,
+        running: &Scenario,
+        view: &str,
+        why: Why,
+        now: f64,
+    ) {
+        if self.seen.as_ref() == Some(running) && self.seen_view != view {
+            self.seen_view = view.to_string();
+            let frag = view_link::fragment(running, view);
+            let navs = self.sync.change(&frag, now, Change::Edit);
+            self.write(navs);
+        }
         if self.seen.as_ref() != Some(running) {
+            self.seen_view = view.to_string();
             let preset_changed = self
                 .seen
                 .as_ref()
@@ -326,7 +275,7 @@ impl Session {
                 Why::Link => Change::Immediate,
                 _ => Change::Deliberate,
             };
-            let frag = smclab_core::share::encode(running);
+            let frag = view_link::fragment(running, view);
             let navs = self.sync.change(&frag, now, kind);
             self.write(navs);
             self.seen = Some(running.clone());
@@ -406,7 +355,7 @@ impl Session {
                 Err(e) => self.set_status(e, true, now),
             },
             Action::CopyLink => {
-                let link = smclab_core::share::link(&platform::page_url(), &runs.scenario);
+                let link = self.link(&runs.scenario);
                 let result: CopyResult = Arc::default();
                 platform::copy_to_clipboard(ctx, &link, result.clone());
                 self.copy = Some(Copy {
@@ -420,6 +369,11 @@ impl Session {
             _ => {}
         }
         out
+    }
+
+    /// The share link of the running scenario with the view last seen.
+    pub fn link(&self, running: &Scenario) -> String {
+        view_link::link(&platform::page_url(), running, &self.seen_view)
     }
 
     /// The running scenario's preset title and description (empty for an unknown preset).
