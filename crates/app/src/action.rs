@@ -21,6 +21,9 @@ pub enum Why {
     /// The address bar changed under the app (back/forward, a typed link): the address bar is
     /// made canonical at once, without a new entry.
     Link,
+    /// Undo or redo (`history.rs`): the current history entry is replaced at once
+    /// (`replaceState`, no new entry), so *back* and the undo stack stay two histories.
+    Undo,
 }
 
 /// The files the app writes.
@@ -79,4 +82,12 @@ pub enum Action {
     Seek(f64),
     SetDark(bool),
     SetPresentation(bool),
+    /// Undo the last scenario change (`history.rs`).
+    Undo,
+    /// Redo the last undone scenario change.
+    Redo,
+    /// Pin the runs on screen as the reference (`reference.rs`).
+    PinReference,
+    /// Drop the pinned reference.
+    UnpinReference,
 }

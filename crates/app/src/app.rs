@@ -13,9 +13,11 @@
 //! Times are the frame time egui is given (`InputState::time`), so tests drive them.
 
 use crate::action::{Action, Why};
+use crate::history::History;
 use crate::hook::{Hook, Sources};
 use crate::platform::{self, now_ms};
 use crate::playback::{self, Playback};
+use crate::reference::Compare;
 use crate::runs::Runs;
 use crate::session::Session;
 use crate::ui::arm::ArmPanel;
@@ -59,6 +61,10 @@ pub struct TunerApp {
     was_narrow: bool,
     /// Share link, saved work, banner, import/export (`session/`).
     pub session: Session,
+    /// Undo/redo of the edited scenario (`history.rs`).
+    pub history: History,
+    /// The runs pinned as a reference (`reference.rs`).
+    pub compare: Compare,
 }
 
 impl TunerApp {
@@ -92,6 +98,8 @@ impl TunerApp {
             layout_init: false,
             was_narrow: false,
             session,
+            history: History::default(),
+            compare: Compare::default(),
         }
     }
 
@@ -125,7 +133,7 @@ impl TunerApp {
     fn apply(&mut self, actions: Vec<Action>, ctx: &egui::Context, now: f64) -> Why {
         let mut why = Why::Edit;
         let mut load = |app: &mut TunerApp, scenario: Scenario, w: Why| {
-            app.load(scenario, w);
+            app.load(scenario, w, now);
             if w != Why::Edit {
                 why = w;
             }
@@ -142,6 +150,22 @@ impl TunerApp {
                     self.view.presentation = on;
                     ctx.set_zoom_factor(if on { PRESENTATION_ZOOM } else { 1.0 });
                 }
+                Action::Undo => {
+                    if let Some(s) = self.history.undo(&self.edit) {
+                        load(self, s, Why::Undo);
+                    }
+                }
+                Action::Redo => {
+                    if let Some(s) = self.history.redo(&self.edit) {
+                        load(self, s, Why::Undo);
+                    }
+                }
+                Action::PinReference => {
+                    if let Err(e) = self.compare.pin(&self.runs) {
+                        self.compare.notice = Some(format!("Not pinned: {e}"));
+                    }
+                }
+                Action::UnpinReference => self.compare.unpin(),
                 other => {
                     let out = self.session.apply(other, &self.runs, ctx, now);
                     if let Some((scenario, why)) = out.load {
@@ -159,9 +183,10 @@ impl TunerApp {
         why
     }
 
-    /// Replaces the edited scenario; the gain panel forgets the text it showed for what was
-    /// replaced wholesale.
-    fn load(&mut self, scenario: Scenario, why: Why) {
+    /// Replaces the edited scenario (recording the change for undo, `now` in ms); the gain
+    /// panel forgets the text it showed for what was replaced wholesale.
+    fn load(&mut self, scenario: Scenario, why: Why, now: f64) {
+        self.history.record(&self.edit, &scenario, why, now);
         self.edit = scenario;
         match why {
             Why::Edit => {}
@@ -221,13 +246,14 @@ impl TunerApp {
                         actions.extend(self.plots.ui(
                             ui,
                             &self.runs,
+                            self.compare.shown(),
                             t,
                             5.0 * 170.0,
                             &mut self.widgets,
                         ));
                         if self.view.show_metrics {
                             ui.separator();
-                            ui::metrics::show(ui, &self.runs);
+                            ui::metrics::show(ui, &self.runs, &self.compare, false);
                         }
                     });
             });
@@ -256,7 +282,15 @@ impl TunerApp {
                 .size_range(300.0..=1400.0)
                 .show(ui, |ui| {
                     let h = ui.available_height();
-                    actions.extend(self.plots.ui(ui, &self.runs, t, h, &mut self.widgets));
+                    let reference = self.compare.shown();
+                    actions.extend(self.plots.ui(
+                        ui,
+                        &self.runs,
+                        reference,
+                        t,
+                        h,
+                        &mut self.widgets,
+                    ));
                 });
             egui::CentralPanel::default().show(ui, |ui| {
                 let avail = ui.available_size();
@@ -269,9 +303,8 @@ impl TunerApp {
                 arm_view = self.arm.ui(ui, &self.runs, t, size, &mut self.widgets);
                 if self.view.show_metrics {
                     ui.separator();
-                    egui::ScrollArea::vertical()
-                        .id_salt("metrics")
-                        .show(ui, |ui| ui::metrics::show(ui, &self.runs));
+                    // The table scrolls itself, under a header that stays.
+                    ui::metrics::show(ui, &self.runs, &self.compare, true);
                 }
             });
         }
@@ -300,6 +333,8 @@ impl TunerApp {
             set_theme(ui.ctx(), self.view.dark);
         }
         let input = self.session.input(ui.ctx(), now);
+        let (down, pressed) = ui.input(|i| (i.pointer.any_down(), i.pointer.any_pressed()));
+        self.history.frame(now, down, pressed);
 
         // (2) Panels.
         let mut actions = Vec::new();
@@ -318,6 +353,8 @@ impl TunerApp {
                 ui,
                 &self.session,
                 &self.runs,
+                &self.history,
+                &self.compare,
                 &mut self.presets.open,
                 now,
                 &mut self.widgets,
@@ -335,6 +372,7 @@ impl TunerApp {
         // (3) Actions, (4) runs, and the address bar and saved work follow them.
         let why = self.apply(actions, ui.ctx(), now);
         let sim_ms = self.recompute();
+        self.compare.follow(&self.runs.scenario);
         self.session.follow(ui.ctx(), &self.runs.scenario, why, now);
         if sim_ms.is_some() {
             ui.ctx().request_repaint();
@@ -357,6 +395,8 @@ impl TunerApp {
             parse_errors: &self.gains.parse_errors,
             widgets: &self.widgets,
             session: &self.session,
+            history: &self.history,
+            compare: &self.compare,
             presets_open: self.presets.open,
             arm_view,
             ui_ms: now_ms() - t0,

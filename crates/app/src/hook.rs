@@ -5,8 +5,11 @@
 //!
 //! The hook is filled in one place, [`Hook::fill`], from the app's state at the end of a frame.
 
+use crate::history::History;
+use crate::modified;
 use crate::platform;
 use crate::playback::Playback;
+use crate::reference::{Compare, Delta};
 use crate::runs::Runs;
 use crate::session::Session;
 use crate::ui::View;
@@ -45,6 +48,17 @@ pub struct ControllerHook {
     pub last_run_frames: u32,
     /// Bumped every time a new run of this controller lands.
     pub version: u64,
+    /// With a pinned reference: its E_j over [0, T], [0, 10 s], [0, 30 s], and the change of
+    /// the run on screen from it (now − reference; `delta_pct_e` in % of the reference).
+    pub ref_e: Option<[f64; 3]>,
+    pub ref_e10: Option<[f64; 3]>,
+    pub ref_e30: Option<[f64; 3]>,
+    pub delta_e: Option<[f64; 3]>,
+    pub delta_e10: Option<[f64; 3]>,
+    pub delta_e30: Option<[f64; 3]>,
+    pub delta_pct_e: Option<[Option<f64>; 3]>,
+    /// Whether Table 2 shows the paper's printed rows for this controller.
+    pub paper_rows: bool,
 }
 
 /// The whole hook.
@@ -89,6 +103,19 @@ pub struct Hook {
     pub widgets: BTreeMap<String, [f32; 4]>,
     /// 3D view: whether the wgpu arm view is active.
     pub arm_view: String,
+    /// Undo/redo (`history.rs`): whether each is possible and what it would undo/redo.
+    pub can_undo: bool,
+    pub can_redo: bool,
+    pub undo_what: Option<String>,
+    pub redo_what: Option<String>,
+    /// The running scenario left its preset; how (`key: preset value → current value`).
+    pub preset_modified: bool,
+    pub preset_changes: Vec<String>,
+    /// A reference is pinned (`reference.rs`), how many runs it holds, and the notice of why
+    /// the last one was dropped or refused.
+    pub reference_pinned: bool,
+    pub reference_runs: usize,
+    pub reference_notice: Option<String>,
     /// Share link, presets, saved work, import/export (`session/`), at the top level.
     #[serde(flatten)]
     pub work: WorkHook,
@@ -153,6 +180,8 @@ pub struct Sources<'a> {
     pub parse_errors: &'a HashMap<&'static str, String>,
     pub widgets: &'a Widgets,
     pub session: &'a Session,
+    pub history: &'a History,
+    pub compare: &'a Compare,
     /// Whether the presets window is open.
     pub presets_open: bool,
     /// Which arm view drew (`wgpu`, `painter`).
@@ -255,6 +284,24 @@ impl Hook {
             if enabled && slot.run.is_none() {
                 all_ready = false;
             }
+            ch.paper_rows = enabled && modified::paper_rows_differ(&runs.scenario, c).is_empty();
+            if let (Some(p), Some(m)) = (
+                s.compare.pinned.as_ref().and_then(|r| r.of(c)),
+                slot.summary.as_ref().filter(|_| enabled),
+            ) {
+                let sub = |a: Option<[f64; 3]>, b: Option<[f64; 3]>| {
+                    a.zip(b).map(|(a, b)| std::array::from_fn(|j| a[j] - b[j]))
+                };
+                ch.ref_e = Some(p.e);
+                ch.ref_e10 = p.e10;
+                ch.ref_e30 = p.e30;
+                ch.delta_e = sub(Some(m.mean_abs_error), Some(p.e));
+                ch.delta_e10 = sub(slot.e10, p.e10);
+                ch.delta_e30 = sub(slot.e30, p.e30);
+                ch.delta_pct_e = Some(std::array::from_fn(|j| {
+                    Delta::of(m.mean_abs_error[j], p.e[j]).pct
+                }));
+            }
             if let (Some(r), Some(m)) = (&slot.run, &slot.summary) {
                 ch.e = Some(m.mean_abs_error);
                 ch.e10 = slot.e10;
@@ -293,6 +340,16 @@ impl Hook {
             .collect();
         self.widgets = s.widgets.0.clone();
         self.arm_view = s.arm_view.to_string();
+        self.can_undo = s.history.undo_what().is_some();
+        self.can_redo = s.history.redo_what().is_some();
+        self.undo_what = s.history.undo_what().map(str::to_string);
+        self.redo_what = s.history.redo_what().map(str::to_string);
+        let changes = modified::from_preset(&runs.scenario);
+        self.preset_modified = !changes.is_empty();
+        self.preset_changes = modified::lines(&changes);
+        self.reference_pinned = s.compare.pinned.is_some();
+        self.reference_runs = s.compare.shown().len();
+        self.reference_notice = s.compare.notice.clone();
         self.work = work_hook(s.session, &runs.scenario, s.presets_open);
     }
 

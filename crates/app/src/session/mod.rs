@@ -302,7 +302,7 @@ impl Session {
                 _ if self.seen.is_none() => Change::Immediate,
                 Why::Edit if preset_changed => Change::Deliberate,
                 Why::Edit => Change::Edit,
-                Why::Link => Change::Immediate,
+                Why::Link | Why::Undo => Change::Immediate,
                 _ => Change::Deliberate,
             };
             let frag = smclab_core::share::encode(running);

@@ -1,118 +1,195 @@
-//! The metrics table: Table 2's E_j per controller (current horizon, 10 s, 30 s) beside the
-//! paper's printed values when the paper preset is loaded, then convergence time, steady-state
-//! max |e|, torque variation and peak torque; a diverged run is flagged with its time and reason.
-//! Long format (one row per controller and quantity, one column per joint) so it stays narrow.
+//! The metrics table: Table 2's E_j per controller (current horizon, 10 s, 30 s), with the
+//! change from a pinned reference (Δ and %, green when lower, red when higher, the reference's
+//! value on hover) and the paper's printed rows where they apply (`modified::paper_rows_differ`;
+//! a note says for which controllers they are not shown and why); then convergence time,
+//! steady-state max |e|, torque variation and peak torque; a diverged run is flagged with its
+//! time and reason.
+//!
+//! Long format (one row per controller and quantity, one column per joint) so it stays narrow:
+//! one `egui_extras` table whose joint columns are sized for the widest number form
+//! (`reference::fmt_e`, `fmt_delta`, `fmt_pct`, `format::fmt_sig`: at most 10 characters,
+//! monospace, right-aligned) and whose header stays while the rows scroll under it.
 
 use crate::colors;
 use crate::controllers;
 use crate::format::{drawable, fmt_sig};
+use crate::modified;
+use crate::reference::{fmt_delta, fmt_e, fmt_pct, Compare, Delta, Pinned, Verdict};
 use crate::runs::Runs;
-use egui::{RichText, Ui};
-use smclab_core::{paper, NJ};
+use egui::{Align, Color32, Layout, RichText, Ui};
+use egui_extras::{Column, TableBuilder};
+use smclab_core::{paper, ControllerId, NJ};
 
-fn cells(ui: &mut Ui, v: Option<[f64; NJ]>, weak: bool) {
-    for j in 0..NJ {
-        let s = v.map_or("—".to_string(), |v| fmt_sig(v[j]));
-        let t = RichText::new(s).monospace();
-        ui.label(if weak { t.weak().italics() } else { t });
+/// Characters the widest number of a joint column takes (`+1.20e-100`).
+pub const NUMBER_CHARS: usize = 10;
+
+/// One row of the table.
+enum Row {
+    /// A controller's name.
+    Heading(ControllerId),
+    /// A section title.
+    Section(&'static str, &'static str),
+    /// Table 2 values over a window; `weak` for the paper's printed rows.
+    Values {
+        label: String,
+        values: Option<[f64; NJ]>,
+        weak: bool,
+    },
+    /// The change of each value from the reference's.
+    Delta {
+        values: [f64; NJ],
+        reference: [f64; NJ],
+        pct: bool,
+    },
+    /// A behaviour quantity (already formatted).
+    Text {
+        label: &'static str,
+        tip: &'static str,
+        values: [String; NJ],
+    },
+    /// Nothing computed yet.
+    Computing,
+}
+
+/// The windows of Table 2 for a horizon `t_end`: `(label, seconds or None for [0, T])`.
+fn windows(t_end: f64) -> Vec<(String, Option<u32>)> {
+    let mut w = Vec::new();
+    if (t_end - 10.0).abs() > 1e-9 && (t_end - 30.0).abs() > 1e-9 {
+        w.push((format!("[0, {} s]", fmt_sig(t_end)), None));
+    }
+    w.push(("[0, 10 s]".into(), Some(10)));
+    w.push(("[0, 30 s]".into(), Some(30)));
+    w
+}
+
+/// The rows of Table 2 and of the behaviour section.
+fn rows(runs: &Runs, compare: &Compare) -> Vec<Row> {
+    let scn = &runs.scenario;
+    let mut out = Vec::new();
+    for &c in &scn.controllers {
+        let s = runs.slot(c);
+        out.push(Row::Heading(c));
+        let pinned: Option<&Pinned> = compare.pinned.as_ref().and_then(|r| r.of(c));
+        let paper_applies = modified::paper_rows_differ(scn, c).is_empty();
+        for (label, w) in windows(scn.t_end) {
+            let (value, reference, printed) = match w {
+                None => (
+                    s.summary.as_ref().map(|m| m.mean_abs_error),
+                    pinned.map(|p| p.e),
+                    None,
+                ),
+                Some(10) => (s.e10, pinned.and_then(|p| p.e10), paper::table2(c, 10)),
+                Some(w) => (s.e30, pinned.and_then(|p| p.e30), paper::table2(c, w)),
+            };
+            out.push(Row::Values {
+                label,
+                values: value,
+                weak: false,
+            });
+            if let (Some(v), Some(r)) = (value, reference) {
+                for pct in [false, true] {
+                    out.push(Row::Delta {
+                        values: v,
+                        reference: r,
+                        pct,
+                    });
+                }
+            }
+            if paper_applies && printed.is_some() {
+                out.push(Row::Values {
+                    label: format!("paper, {} s", w.unwrap_or(0)),
+                    values: printed,
+                    weak: true,
+                });
+            }
+        }
+    }
+    out.push(Row::Section(
+        "Behaviour",
+        "Over the whole run, from every integration step",
+    ));
+    for &c in &scn.controllers {
+        out.push(Row::Heading(c));
+        let Some(m) = &runs.slot(c).summary else {
+            out.push(Row::Computing);
+            continue;
+        };
+        out.push(Row::Text {
+            label: "convergence (s)",
+            tip: "Time after which |e_j| stays below 1e-3 rad for good",
+            values: m.settling_time.map(|t| t.map_or("never".into(), fmt_sig)),
+        });
+        out.push(Row::Text {
+            label: "steady max |e| (rad)",
+            tip: "max |e_j| over the steady-state window (the last 10 s for T ≥ 20 s, else the last third)",
+            values: m.steady_max_abs_error.map(fmt_sig),
+        });
+        out.push(Row::Text {
+            label: "Σ|Δτ| (N·m)",
+            tip: "Total variation of τ_j over the run: chattering shows here",
+            values: m.torque_total_variation.map(fmt_sig),
+        });
+        out.push(Row::Text {
+            label: "peak |τ| (N·m)",
+            tip: "max |τ_j| over the run",
+            values: m.peak_torque.map(fmt_sig),
+        });
+    }
+    out
+}
+
+/// The notes above the table: where the paper's rows are not shown and why, what Δ means.
+fn notes(ui: &mut Ui, runs: &Runs, compare: &Compare) {
+    let scn = &runs.scenario;
+    let (mut shown, mut hidden) = (Vec::new(), Vec::new());
+    for &c in &scn.controllers {
+        let keys = modified::paper_rows_differ(scn, c);
+        if keys.is_empty() {
+            shown.push(c.label());
+        } else {
+            let mut k = keys[..keys.len().min(3)].join(", ");
+            if keys.len() > 3 {
+                k.push_str(&format!(" and {} more", keys.len() - 3));
+            }
+            hidden.push(format!("{} ({k})", c.label()));
+        }
+    }
+    if !shown.is_empty() {
+        ui.weak(format!(
+            "Paper rows ({}): the values printed in Table 2; its unstated θ(0) accounts for most of the 5–14 % gap.",
+            shown.join(", ")
+        ));
+    }
+    if !hidden.is_empty() {
+        ui.weak(format!(
+            "Paper rows not shown for {}: the printed values are for Table 1's scenario, and these runs differ from it in the keys named.",
+            hidden.join("; ")
+        ));
+    }
+    if compare.pinned.is_some() {
+        ui.weak("Δ: change from the pinned reference (green: lower E, better; red: higher, worse). Hover a change for the reference's value.");
     }
 }
 
-pub fn show(ui: &mut Ui, runs: &Runs) {
+/// Colour of a change (lower is better).
+fn verdict_color(v: Verdict, dark: bool, weak: Color32) -> Color32 {
+    match v {
+        Verdict::Better => colors::ok(dark),
+        Verdict::Worse => colors::error(dark),
+        Verdict::Same => weak,
+    }
+}
+
+/// Draws the section: title, notes, then the table. `scroll`: the table scrolls by itself
+/// under its header, in the height left (else it takes the height of its rows, for a page that
+/// scrolls as a whole).
+pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool) {
     let dark = ui.visuals().dark_mode;
-    let scn = &runs.scenario;
-    let is_paper = scn.preset == "paper";
-    let t_end = scn.t_end;
+    let weak = ui.visuals().weak_text_color();
     ui.label(RichText::new("Table 2: E_j = mean |e_j| (rad)").strong())
         .on_hover_text("E_j = (1/N) Σ √(e_j²) over the logged samples of the window (EQUATIONS.md, Table 2 metric)");
-    egui::Grid::new("table2-grid")
-        .striped(true)
-        .num_columns(5)
-        .spacing([12.0, 3.0])
-        .show(ui, |ui| {
-            ui.strong("");
-            ui.strong("window");
-            for j in 1..=NJ {
-                ui.strong(format!("E{j}"));
-            }
-            ui.end_row();
-            for &c in &scn.controllers {
-                let s = runs.slot(c);
-                let name = RichText::new(c.label())
-                    .color(controllers::color(c))
-                    .strong();
-                let mut first = true;
-                let mut label = |ui: &mut Ui| {
-                    if std::mem::take(&mut first) {
-                        ui.label(name.clone());
-                    } else {
-                        ui.label("");
-                    }
-                };
-                if (t_end - 10.0).abs() > 1e-9 && (t_end - 30.0).abs() > 1e-9 {
-                    label(ui);
-                    ui.label(format!("[0, {} s]", fmt_sig(t_end)));
-                    cells(ui, s.summary.as_ref().map(|m| m.mean_abs_error), false);
-                    ui.end_row();
-                }
-                for (w, v, p) in [
-                    (10, s.e10, paper::table2(c, 10)),
-                    (30, s.e30, paper::table2(c, 30)),
-                ] {
-                    label(ui);
-                    ui.label(format!("[0, {w} s]"));
-                    cells(ui, v, false);
-                    ui.end_row();
-                    if is_paper {
-                        label(ui);
-                        ui.label(RichText::new(format!("paper, {w} s")).weak().italics());
-                        cells(ui, p, true);
-                        ui.end_row();
-                    }
-                }
-            }
-        });
-    if is_paper {
-        ui.weak("Paper rows: the values printed in Table 2; its unstated θ(0) accounts for most of the 5–14 % gap.");
-    }
-    ui.add_space(6.0);
-    ui.label(RichText::new("Behaviour").strong());
-    egui::Grid::new("behaviour-grid").striped(true).num_columns(5).spacing([12.0, 3.0]).show(ui, |ui| {
-        ui.strong("");
-        ui.strong("");
-        for j in 1..=NJ {
-            ui.strong(format!("joint {j}"));
-        }
-        ui.end_row();
-        for &c in &scn.controllers {
-            let s = runs.slot(c);
-            let Some(m) = &s.summary else {
-                ui.label(RichText::new(c.label()).color(controllers::color(c)).strong());
-                ui.label("computing…");
-                ui.end_row();
-                continue;
-            };
-            let rows: [(&str, &str, [String; NJ]); 4] = [
-                ("convergence (s)", "Time after which |e_j| stays below 1e-3 rad for good", m.settling_time.map(|t| t.map_or("never".into(), fmt_sig))),
-                ("steady max |e| (rad)", "max |e_j| over the steady-state window (the last 10 s for T ≥ 20 s, else the last third)", m.steady_max_abs_error.map(fmt_sig)),
-                ("Σ|Δτ| (N·m)", "Total variation of τ_j over the run: chattering shows here", m.torque_total_variation.map(fmt_sig)),
-                ("peak |τ| (N·m)", "max |τ_j| over the run", m.peak_torque.map(fmt_sig)),
-            ];
-            for (i, (what, tip, vals)) in rows.into_iter().enumerate() {
-                if i == 0 {
-                    ui.label(RichText::new(c.label()).color(controllers::color(c)).strong());
-                } else {
-                    ui.label("");
-                }
-                ui.label(what).on_hover_text(tip);
-                for v in vals {
-                    ui.monospace(v);
-                }
-                ui.end_row();
-            }
-        }
-    });
-    for &c in &scn.controllers {
+    notes(ui, runs, compare);
+    for &c in &runs.scenario.controllers {
         if let Some(run) = &runs.slot(c).run {
             if let Some((t, why)) = run.diverged() {
                 ui.colored_label(
@@ -125,4 +202,127 @@ pub fn show(ui: &mut Ui, runs: &Runs) {
             }
         }
     }
+    let mono = egui::TextStyle::Monospace.resolve(ui.style());
+    let digit = ui.fonts_mut(|f| f.glyph_width(&mono, '0'));
+    let col_w = (digit * NUMBER_CHARS as f32).ceil() + 4.0;
+    let row_h = ui.text_style_height(&egui::TextStyle::Body).max(mono.size) + 4.0;
+    let right = Layout::right_to_left(Align::Center);
+    let rows = rows(runs, compare);
+    TableBuilder::new(ui)
+        .id_salt("metrics-table")
+        .striped(true)
+        .vscroll(scroll)
+        .auto_shrink([false, true])
+        .max_scroll_height(f32::INFINITY)
+        .cell_layout(Layout::left_to_right(Align::Center))
+        .column(Column::auto().at_least(80.0))
+        .columns(Column::exact(col_w), NJ)
+        .header(row_h, |mut h| {
+            h.col(|_| {});
+            for j in 1..=NJ {
+                h.col(|ui| {
+                    ui.with_layout(right, |ui| ui.strong(format!("joint {j}")));
+                });
+            }
+        })
+        .body(|mut body| {
+            for r in &rows {
+                body.row(row_h, |mut row| match r {
+                    Row::Heading(c) => {
+                        row.col(|ui| {
+                            ui.label(
+                                RichText::new(c.label())
+                                    .color(controllers::color(*c))
+                                    .strong(),
+                            );
+                        });
+                        for _ in 0..NJ {
+                            row.col(|_| {});
+                        }
+                    }
+                    Row::Section(title, tip) => {
+                        row.col(|ui| {
+                            ui.label(RichText::new(*title).strong()).on_hover_text(*tip);
+                        });
+                        for _ in 0..NJ {
+                            row.col(|_| {});
+                        }
+                    }
+                    Row::Computing => {
+                        row.col(|ui| {
+                            ui.weak("computing…");
+                        });
+                        for _ in 0..NJ {
+                            row.col(|_| {});
+                        }
+                    }
+                    Row::Values {
+                        label,
+                        values,
+                        weak: w,
+                    } => {
+                        row.col(|ui| {
+                            let t = RichText::new(format!("  {label}"));
+                            ui.label(if *w { t.weak().italics() } else { t });
+                        });
+                        for j in 0..NJ {
+                            row.col(|ui| {
+                                let s = values.map_or("—".into(), |v| fmt_e(v[j]));
+                                let t = RichText::new(s).monospace();
+                                ui.with_layout(right, |ui| {
+                                    ui.label(if *w { t.weak().italics() } else { t })
+                                });
+                            });
+                        }
+                    }
+                    Row::Delta {
+                        values,
+                        reference,
+                        pct,
+                    } => {
+                        row.col(|ui| {
+                            ui.label(if *pct {
+                                "    Δ %"
+                            } else {
+                                "    Δ vs reference"
+                            })
+                            .on_hover_text(
+                                "The change from the pinned reference's value (lower E is better)",
+                            );
+                        });
+                        for j in 0..NJ {
+                            let d = Delta::of(values[j], reference[j]);
+                            row.col(|ui| {
+                                let s = if *pct {
+                                    fmt_pct(d.pct)
+                                } else {
+                                    fmt_delta(d.abs)
+                                };
+                                let color = verdict_color(d.verdict(), dark, weak);
+                                ui.with_layout(right, |ui| {
+                                    ui.label(RichText::new(s).monospace().color(color))
+                                        .on_hover_text(format!(
+                                            "reference {}, now {}: {} ({})",
+                                            fmt_e(reference[j]),
+                                            fmt_e(values[j]),
+                                            fmt_delta(d.abs),
+                                            fmt_pct(d.pct)
+                                        ))
+                                });
+                            });
+                        }
+                    }
+                    Row::Text { label, tip, values } => {
+                        row.col(|ui| {
+                            ui.label(format!("  {label}")).on_hover_text(*tip);
+                        });
+                        for v in values {
+                            row.col(|ui| {
+                                ui.with_layout(right, |ui| ui.monospace(v));
+                            });
+                        }
+                    }
+                });
+            }
+        });
 }

@@ -2,7 +2,7 @@
 //! `figures/`). Returns a time the user clicked on.
 
 use crate::action::Action;
-use crate::figures::{self, FigureCx, FigureId, TraceCache};
+use crate::figures::{self, FigureCx, FigureId, Shown, TraceCache};
 use crate::runs::Runs;
 use crate::widgets::Widgets;
 use egui::{Id, Ui};
@@ -63,15 +63,18 @@ impl PlotsPanel {
         });
     }
 
-    /// Controls and figures in `total_height` points.
+    /// Controls and figures in `total_height` points. `reference`: the runs pinned as a
+    /// reference (`reference.rs`), for the figures to draw faded (not drawn yet).
     pub fn ui(
         &mut self,
         ui: &mut Ui,
         runs: &Runs,
+        reference: &[Shown],
         t_play: f64,
         total_height: f32,
         widgets: &mut Widgets,
     ) -> Vec<Action> {
+        let _ = reference;
         self.controls(ui);
         let n = self.figures.len().max(1) as f32;
         let height = ((total_height - 34.0) / n - 24.0).max(110.0);

@@ -1,26 +1,57 @@
 //! The tool strip under the top bar: copy link (with its confirmation or fallback field), the
-//! running preset, the presets window toggle, export (CSV, JSON, PNG), import, the status line,
-//! the drop hint, and the banner.
+//! running preset ("— modified", with what differs, once the scenario left it), undo and redo
+//! (and their keys: Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y), pin as reference, the presets window
+//! toggle, export (CSV, JSON, PNG), import, the status line, the drop hint, and the banner.
 
 use crate::action::{Action, ExportFormat};
 use crate::colors;
 use crate::format::drawable;
+use crate::history::History;
+use crate::modified;
 use crate::platform;
+use crate::reference::Compare;
 use crate::runs::Runs;
 use crate::session::{Session, CONFIRM_MS};
 use crate::widgets::Widgets;
-use egui::{RichText, Ui};
+use egui::{Key, KeyboardShortcut, Modifiers, RichText, Ui};
+
+/// Undo and redo by keyboard: Ctrl+Z, Ctrl+Shift+Z and Ctrl+Y (⌘ on macOS). Not while a text
+/// field has the focus: there the keys undo the typing (egui's text edit), not the scenario.
+/// (A focused slider or button does not count: after a drag the slider keeps the focus, and
+/// Ctrl+Z must undo the drag.)
+pub fn keys(ctx: &egui::Context) -> Option<Action> {
+    if ctx.text_edit_focused() {
+        return None;
+    }
+    let redo = [
+        KeyboardShortcut::new(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z),
+        KeyboardShortcut::new(Modifiers::COMMAND, Key::Y),
+    ];
+    let undo = KeyboardShortcut::new(Modifiers::COMMAND, Key::Z);
+    ctx.input_mut(|i| {
+        // Ctrl+Shift+Z first: Ctrl+Z matches it too (shift is ignored when not asked for).
+        if redo.iter().any(|k| i.consume_shortcut(k)) {
+            Some(Action::Redo)
+        } else if i.consume_shortcut(&undo) {
+            Some(Action::Undo)
+        } else {
+            None
+        }
+    })
+}
 
 /// Draws the strip; `presets_open` is the presets window's toggle.
 pub fn ui(
     ui: &mut Ui,
     session: &Session,
     runs: &Runs,
+    history: &History,
+    compare: &Compare,
     presets_open: &mut bool,
     now: f64,
     widgets: &mut Widgets,
 ) -> Vec<Action> {
-    let mut actions = Vec::new();
+    let mut actions: Vec<Action> = keys(ui.ctx()).into_iter().collect();
     let dark = ui.visuals().dark_mode;
     let ok = colors::ok(dark);
     ui.horizontal_wrapped(|ui| {
@@ -58,8 +89,69 @@ pub fn ui(
         }
         ui.separator();
         let (title, desc) = Session::preset_text(&runs.scenario);
-        ui.label(RichText::new(format!("Preset: {}", drawable(&title))).strong())
-            .on_hover_text(drawable(&desc));
+        let changes = modified::from_preset(&runs.scenario);
+        let tip = if changes.is_empty() {
+            desc
+        } else {
+            format!(
+                "{desc}\n\nDiffers from the preset (preset value → current value):\n{}",
+                modified::lines(&changes).join("\n")
+            )
+        };
+        let l = ui
+            .label(RichText::new(drawable(&modified::label(&title, &changes))).strong())
+            .on_hover_text(drawable(&tip));
+        widgets.add(ui, "preset_label", l.rect);
+        for (name, what, act, keys) in [
+            ("Undo", history.undo_what(), Action::Undo, "Ctrl+Z"),
+            (
+                "Redo",
+                history.redo_what(),
+                Action::Redo,
+                "Ctrl+Shift+Z or Ctrl+Y",
+            ),
+        ] {
+            let b = ui
+                .add_enabled(what.is_some(), egui::Button::new(name))
+                .on_hover_text(format!("{name} the {} ({keys})", what.unwrap_or("")))
+                .on_disabled_hover_text(format!("Nothing to {}", name.to_lowercase()));
+            widgets.add(ui, &name.to_lowercase(), b.rect);
+            if b.clicked() {
+                actions.push(act);
+            }
+        }
+        ui.separator();
+        if compare.pinned.is_some() {
+            let b = ui.button("Unpin reference").on_hover_text(
+                "Stop comparing with the pinned runs (drawn faded, and Δ in Table 2)",
+            );
+            widgets.add(ui, "unpin_reference", b.rect);
+            if b.clicked() {
+                actions.push(Action::UnpinReference);
+            }
+        } else {
+            let b = ui
+                .add_enabled(!runs.busy(), egui::Button::new("Pin as reference"))
+                .on_hover_text(
+                    "Keep these runs to compare with: after a change they are drawn faded and \
+                     Table 2 shows each value's change (Δ and %)",
+                )
+                .on_disabled_hover_text("Wait for the runs to finish");
+            widgets.add(ui, "pin_reference", b.rect);
+            if b.clicked() {
+                actions.push(Action::PinReference);
+            }
+        }
+        if let Some(n) = &compare.notice {
+            ui.label(
+                RichText::new(drawable(n))
+                    .color(colors::error(dark))
+                    .small(),
+            );
+            if ui.small_button("×").on_hover_text("Dismiss").clicked() {
+                actions.push(Action::UnpinReference);
+            }
+        }
         let p = ui
             .toggle_value(presets_open, "Presets & files")
             .on_hover_text(
