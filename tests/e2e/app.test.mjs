@@ -6,7 +6,7 @@ import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { serveApp, openPage, hook, waitHook, centre, decodePng, countHue, distinctColours, meanLuminance } from "./lib.mjs";
+import { serveApp, openPage, hook, waitHook, centre, click, decodePng, countHue, distinctColours, meanLuminance } from "./lib.mjs";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const OUT = path.join(HERE, "out");
@@ -166,6 +166,104 @@ for (const mode of modes) {
       assert.notDeepEqual(h.controllers.ftsmc.e, e0);
       assert.ok(h.scenario_diff.some((k) => k.startsWith("ftsmc.mu1=")), `${h.scenario_diff}`);
       await shot(page, `${mode}-after-slider`);
+    });
+
+    test("a slider drag is one undo step: Ctrl+Z gives back the exact scenario, link and E_j", async () => {
+      await waitHook(page, (h) => h.ready && !h.busy && !h.fragment_pending, "the runs", 300_000);
+      let h = await settled(page);
+      const link0 = h.link, frag0 = h.fragment, diff0 = h.scenario_diff;
+      const e0 = Object.fromEntries(["smc", "nftsmc", "ftsmc"].map((c) => [c, h.controllers[c].e]));
+      const v0 = h.controllers.ftsmc.version;
+      const s = centre(h, "slider:ftsmc.gamma2");
+      const r = s.rect;
+      await page.mouse.move(r[0] + 8, s.y);
+      await page.mouse.down();
+      await page.mouse.move(r[0] + r[2] * 0.3, s.y, { steps: 4 });
+      await page.mouse.move(r[0] + r[2] * 0.6, s.y, { steps: 4 });
+      await page.mouse.up();
+      h = await waitHook(page, (h) => h.controllers.ftsmc.version > v0 && !h.busy && !h.fragment_pending, "the FTSMC re-run after the drag");
+      assert.notEqual(h.link, link0, "the drag changed the scenario");
+      assert.ok(h.can_undo, "undo possible");
+      assert.equal(h.undo_what, "edit of ftsmc.gamma2", "the whole drag is one step");
+      assert.ok(h.preset_modified && h.preset_changes.some((c) => c.startsWith("ftsmc.gamma2: ")), `${h.preset_changes}`);
+      assert.notDeepEqual(h.controllers.ftsmc.e, e0.ftsmc);
+      const pushes = h.history_pushes;
+      await page.keyboard.press("Control+Z");
+      h = await waitHook(page, (h) => h.link === link0 && !h.busy && !h.fragment_pending, "the undone scenario");
+      assert.equal(h.fragment, frag0, "the address bar follows the undo");
+      assert.equal(h.history_pushes, pushes, "undo replaces the history entry, it pushes none");
+      assert.deepEqual(h.scenario_diff, diff0);
+      for (const c of ["smc", "nftsmc", "ftsmc"]) assert.deepEqual(h.controllers[c].e, e0[c], `${c} E_j exactly as before`);
+      assert.ok(h.can_redo, "redo possible");
+      // Redo and undo again by the buttons.
+      await click(page, "redo");
+      h = await waitHook(page, (h) => h.link !== link0 && !h.busy, "redo");
+      await click(page, "undo");
+      h = await waitHook(page, (h) => h.link === link0 && !h.busy, "undo by the button");
+      for (const c of ["smc", "nftsmc", "ftsmc"]) assert.deepEqual(h.controllers[c].e, e0[c]);
+    });
+
+    test("a pinned reference: after an edit Table 2 shows the change, readable at 1280×720 and 1920×1080", async () => {
+      await waitHook(page, (h) => h.ready && !h.busy && !h.fragment_pending, "the runs", 300_000);
+      let h = await settled(page);
+      await click(page, "pin_reference");
+      h = await waitHook(page, (h) => h.reference_pinned, "the reference pinned");
+      assert.equal(h.reference_runs, 3);
+      const ref = h.controllers.ftsmc.e;
+      const v0 = h.controllers.ftsmc.version;
+      h = await settled(page);
+      const s = centre(h, "slider:ftsmc.sigma1");
+      await page.mouse.move(s.rect[0] + 8, s.y);
+      await page.mouse.down();
+      await page.mouse.move(s.rect[0] + s.rect[2] * 0.45, s.y, { steps: 5 });
+      await page.mouse.up();
+      h = await waitHook(page, (h) => h.controllers.ftsmc.version > v0 && !h.busy, "the FTSMC re-run");
+      const ft = h.controllers.ftsmc;
+      assert.deepEqual(ft.ref_e, ref, "the reference's E_j kept");
+      for (let j = 0; j < 3; j++) {
+        assert.equal(ft.delta_e[j], ft.e[j] - ref[j], `Δ of joint ${j + 1}`);
+        assert.ok(Math.abs(ft.delta_pct_e[j] - (100 * (ft.e[j] - ref[j])) / ref[j]) < 1e-9, `% of joint ${j + 1}`);
+      }
+      assert.ok(ft.delta_e.some((d) => d !== 0), "FTSMC changed");
+      assert.deepEqual(h.controllers.smc.delta_e, [0, 0, 0], "SMC did not re-run: no change");
+      for (const [w, hgt] of [[1280, 720], [1920, 1080]]) {
+        await page.setViewportSize({ width: w, height: hgt });
+        h = await waitHook(page, (h) => h.widgets["metrics_joint:3"] && h.widgets.metrics && h.widgets.metrics[2] > 0, "the metrics table");
+        h = await settled(page);
+        await shot(page, `${mode}-metrics-reference-${w}x${hgt}`);
+        const area = h.widgets.metrics;
+        // Scroll the table to FTSMC's rows: the header stays where it was.
+        const head0 = h.widgets["metrics_joint:1"];
+        await page.mouse.move(area[0] + area[2] / 2, Math.min(area[1] + area[3] - 20, hgt - 20));
+        await page.mouse.wheel(0, 400);
+        await page.waitForTimeout(400);
+        await page.mouse.wheel(0, 1);
+        h = await waitHook(page, (x) => x.frame >= h.frame + 2, "frames after the scroll");
+        await page.waitForTimeout(300);
+        await shot(page, `${mode}-metrics-reference-${w}x${hgt}-scrolled`);
+        h = await hook(page);
+        assert.deepEqual(h.widgets["metrics_joint:1"], head0, `${w}x${hgt}: the header stays while the rows scroll`);
+        for (let j = 1; j <= 3; j++) {
+          const c = h.widgets[`metrics_joint:${j}`];
+          assert.ok(c[0] >= area[0] - 0.5 && c[0] + c[2] <= area[0] + area[2] + 0.5, `${w}x${hgt}: joint ${j} column ${c} inside the metrics area ${area}`);
+          assert.ok(c[0] + c[2] <= w && c[1] >= 0 && c[1] + c[3] <= hgt, `${w}x${hgt}: joint ${j} header on screen`);
+        }
+      }
+      await page.setViewportSize({ width: 1280, height: 720 });
+      // A new horizon drops it, with a notice.
+      h = await settled(page);
+      const tEnd = centre(h, "text:t_end");
+      await page.mouse.click(tEnd.x, tEnd.y);
+      await page.keyboard.press("Control+A");
+      await page.keyboard.type("20");
+      await page.keyboard.press("Enter");
+      h = await waitHook(page, (h) => h.t_end === 20 && !h.reference_pinned, "the reference dropped");
+      assert.match(h.reference_notice, /horizon/);
+      // Undo the horizon (and the Σ1 drag) for the tests that follow.
+      await page.mouse.move(640, 715);
+      await page.keyboard.press("Control+Z");
+      await page.keyboard.press("Control+Z");
+      await waitHook(page, (h) => h.t_end === 30 && !h.busy && !h.fragment_pending, "back to 30 s");
     });
 
     test("keyboard playback: space plays, arrows step, and the arms move", async (t) => {

@@ -253,7 +253,13 @@ impl TunerApp {
                         ));
                         if self.view.show_metrics {
                             ui.separator();
-                            ui::metrics::show(ui, &self.runs, &self.compare, false);
+                            ui::metrics::show(
+                                ui,
+                                &self.runs,
+                                &self.compare,
+                                false,
+                                &mut self.widgets,
+                            );
                         }
                     });
             });
@@ -304,7 +310,7 @@ impl TunerApp {
                 if self.view.show_metrics {
                     ui.separator();
                     // The table scrolls itself, under a header that stays.
-                    ui::metrics::show(ui, &self.runs, &self.compare, true);
+                    ui::metrics::show(ui, &self.runs, &self.compare, true, &mut self.widgets);
                 }
             });
         }

@@ -108,6 +108,7 @@ fn a_slider_drag_is_one_step_and_ctrl_z_restores_the_exact_scenario_and_runs() {
         .is_some());
 
     // Ctrl+Z (the slider keeps the focus after the drag: it must not swallow the key).
+    let (pushes, _) = h.state().session.history_counts();
     h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
     h.step();
     assert_eq!(h.state().edit, before, "the exact scenario before the drag");
@@ -118,6 +119,11 @@ fn a_slider_drag_is_one_step_and_ctrl_z_restores_the_exact_scenario_and_runs() {
         h.state().session.fragment(),
         frag0,
         "the address bar follows at once"
+    );
+    assert_eq!(
+        h.state().session.history_counts().0,
+        pushes,
+        "undo replaces the entry, it pushes none"
     );
     assert_eq!(h.state().hook().preset_changes, vec!["t_end: 30 → 0.5"]);
     assert_eq!(h.state().history.lens(), (0, 1));
@@ -189,9 +195,23 @@ fn a_pinned_reference_shows_the_change_in_table_2_and_goes_with_the_horizon() {
         Some([0.0; 3]),
         "SMC did not re-run"
     );
+    // The joint columns fit the metrics area at 1280×720 (the joint-3 column was clipped).
+    let area = rect(&h, "metrics");
+    for j in 1..=3 {
+        let c = rect(&h, &format!("metrics_joint:{j}"));
+        assert!(
+            c[0] >= area[0] && c[0] + c[2] <= area[0] + area[2] + 0.5,
+            "joint {j} header {c:?} inside the metrics area {area:?}; {:?}",
+            (1..=3)
+                .map(|j| rect(&h, &format!("metrics_joint:{j}")))
+                .collect::<Vec<_>>()
+        );
+    }
     // Table 2 draws the Δ rows.
-    assert!(h.query_all_by_label("    Δ vs reference").count() >= 3);
-    assert!(h.query_all_by_label("    Δ %").count() >= 3);
+    // One window ([0, 0.5 s]): FTSMC changed (a Δ and a % row), SMC and NFTSMC did not (a Δ
+    // row of zeros each).
+    assert_eq!(h.query_all_by_label("    Δ").count(), 3);
+    assert_eq!(h.query_all_by_label("    Δ %").count(), 1);
     // A new horizon drops it, with a notice.
     h.state_mut().edit.t_end = 0.4;
     settle(&mut h);
@@ -202,7 +222,7 @@ fn a_pinned_reference_shows_the_change_in_table_2_and_goes_with_the_horizon() {
         .reference_notice
         .as_deref()
         .is_some_and(|n| n.contains("horizon")));
-    assert!(h.query_by_label("    Δ vs reference").is_none());
+    assert!(h.query_by_label("    Δ").is_none());
 }
 
 #[test]
@@ -225,11 +245,106 @@ fn the_papers_rows_show_only_where_they_apply_and_the_label_says_modified() {
     assert!(hook.controllers["smc"].paper_rows && hook.controllers["nftsmc"].paper_rows);
     assert_eq!(h.query_all_by_label("  paper, 10 s").count(), 2);
     assert!(h
-        .query_by_label_contains("Paper rows not shown for FTSMC (proposed) (ftsmc.alpha)")
+        .query_by_label_contains(
+            "Not shown for FTSMC (proposed) (ftsmc.alpha): differs from Table 1."
+        )
         .is_some());
     // Back at the preset, the label drops "modified".
     h.state_mut().edit = Scenario::paper();
     settle(&mut h);
     assert!(!h.state().hook().preset_modified);
     assert!(h.query_by_label("Preset: Paper (Table 1)").is_some());
+}
+
+/// A file dropped on the window.
+#[derive(Debug)]
+struct Dropped {
+    path: std::path::PathBuf,
+    bytes: Vec<u8>,
+}
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.path
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Ok(self.bytes.clone())
+    }
+}
+
+#[test]
+fn a_reset_a_preset_a_saved_preset_and_an_import_are_each_one_undo_step() {
+    let mut h = harness();
+    settle(&mut h);
+    let mut states = vec![h.state().edit.clone()];
+    // Reset all: back to the paper's 30 s.
+    h.get_by_label("Reset all").click();
+    h.step();
+    h.step();
+    assert_eq!(
+        h.state().hook().undo_what.as_deref(),
+        Some("reset of every key")
+    );
+    states.push(h.state().edit.clone());
+    // A preset from the presets window.
+    h.get_by_label("Presets & files").click();
+    h.step();
+    h.step();
+    h.get_by_label_contains("Chattering").click();
+    h.step();
+    h.step();
+    assert_eq!(h.state().edit.preset, "chattering");
+    assert!(h
+        .state()
+        .hook()
+        .undo_what
+        .as_deref()
+        .is_some_and(|w| w.starts_with("preset ")));
+    states.push(h.state().edit.clone());
+    // Save it as a preset, go to the paper's preset, then load the saved one.
+    h.get_by_label("Save current scenario").click();
+    h.step();
+    h.step();
+    assert_eq!(h.state().history.lens().0, 2, "saving is no change");
+    h.get_by_label("Paper (Table 1)").click();
+    h.step();
+    h.step();
+    assert_eq!(h.state().edit.preset, "paper");
+    states.push(h.state().edit.clone());
+    h.get_by_label("Load").click();
+    h.step();
+    h.step();
+    assert_eq!(h.state().edit, states[2]);
+    assert_eq!(
+        h.state().hook().undo_what.as_deref(),
+        Some("loading a saved preset")
+    );
+    states.push(h.state().edit.clone());
+    // A scenario file dropped on the window.
+    let mut file = Scenario::paper();
+    file.smc.xi = [0.02; 3];
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped {
+            path: "x.json".into(),
+            bytes: file.to_json_pretty().into_bytes(),
+        }));
+    h.step();
+    h.step();
+    assert_eq!(h.state().edit, file);
+    assert_eq!(h.state().hook().undo_what.as_deref(), Some("file import"));
+    states.push(h.state().edit.clone());
+    // Undo walks back through every state, exactly; redo forward again.
+    h.remove_cursor();
+    for want in states.iter().rev().skip(1) {
+        h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+        h.step();
+        assert_eq!(&h.state().edit, want);
+    }
+    assert!(!h.state().hook().can_undo);
+    for want in states.iter().skip(1) {
+        h.key_press_modifiers(Modifiers::COMMAND, Key::Y);
+        h.step();
+        assert_eq!(&h.state().edit, want);
+    }
 }

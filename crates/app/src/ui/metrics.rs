@@ -7,7 +7,7 @@
 //!
 //! Long format (one row per controller and quantity, one column per joint) so it stays narrow:
 //! one `egui_extras` table whose joint columns are sized for the widest number form
-//! (`reference::fmt_e`, `fmt_delta`, `fmt_pct`, `format::fmt_sig`: at most 10 characters,
+//! (`reference::fmt_e`, `fmt_delta`, `fmt_pct`, `format::fmt_sig`: at most 9 characters,
 //! monospace, right-aligned) and whose header stays while the rows scroll under it.
 
 use crate::colors;
@@ -16,12 +16,14 @@ use crate::format::{drawable, fmt_sig};
 use crate::modified;
 use crate::reference::{fmt_delta, fmt_e, fmt_pct, Compare, Delta, Pinned, Verdict};
 use crate::runs::Runs;
+use crate::widgets::Widgets;
 use egui::{Align, Color32, Layout, RichText, Ui};
 use egui_extras::{Column, TableBuilder};
 use smclab_core::{paper, ControllerId, NJ};
 
-/// Characters the widest number of a joint column takes (`+1.20e-100`).
-pub const NUMBER_CHARS: usize = 10;
+/// Characters the widest number of a joint column takes (`+1.20e-10`; a value whose exponent
+/// has three digits, below 1e-99, would take one more).
+pub const NUMBER_CHARS: usize = 9;
 
 /// One row of the table.
 enum Row {
@@ -87,7 +89,8 @@ fn rows(runs: &Runs, compare: &Compare) -> Vec<Row> {
                 weak: false,
             });
             if let (Some(v), Some(r)) = (value, reference) {
-                for pct in [false, true] {
+                // An unchanged value needs no % row (its Δ row reads 0).
+                for pct in [false, true].into_iter().take(if v == r { 1 } else { 2 }) {
                     out.push(Row::Delta {
                         values: v,
                         reference: r,
@@ -154,20 +157,28 @@ fn notes(ui: &mut Ui, runs: &Runs, compare: &Compare) {
             hidden.push(format!("{} ({k})", c.label()));
         }
     }
+    // One short line each (the table needs the height); the explanation on hover.
+    let mut text = Vec::new();
     if !shown.is_empty() {
-        ui.weak(format!(
-            "Paper rows ({}): the values printed in Table 2; its unstated θ(0) accounts for most of the 5–14 % gap.",
-            shown.join(", ")
-        ));
+        text.push(format!("Paper rows: {}.", shown.join(", ")));
     }
     if !hidden.is_empty() {
-        ui.weak(format!(
-            "Paper rows not shown for {}: the printed values are for Table 1's scenario, and these runs differ from it in the keys named.",
+        text.push(format!(
+            "Not shown for {}: differs from Table 1.",
             hidden.join("; ")
         ));
     }
+    if !text.is_empty() {
+        ui.weak(text.join(" ")).on_hover_text(
+            "Paper rows: the values printed in the paper's Table 2; its unstated θ(0) accounts \
+             for most of the 5–14 % gap. They are shown for a controller only while nothing its \
+             run depends on differs from the paper's Table 1 scenario (which controllers run and \
+             the horizon do not count); the keys that differ are named.",
+        );
+    }
     if compare.pinned.is_some() {
-        ui.weak("Δ: change from the pinned reference (green: lower E, better; red: higher, worse). Hover a change for the reference's value.");
+        ui.weak("Δ: change from the pinned reference; green lower (better), red higher.")
+            .on_hover_text("Hover a change for the reference's value");
     }
 }
 
@@ -182,8 +193,9 @@ fn verdict_color(v: Verdict, dark: bool, weak: Color32) -> Color32 {
 
 /// Draws the section: title, notes, then the table. `scroll`: the table scrolls by itself
 /// under its header, in the height left (else it takes the height of its rows, for a page that
-/// scrolls as a whole).
-pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool) {
+/// scrolls as a whole). Records `metrics` (the area the table may draw in) and
+/// `metrics_joint:<j>` (its header cells) for the hook.
+pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool, widgets: &mut Widgets) {
     let dark = ui.visuals().dark_mode;
     let weak = ui.visuals().weak_text_color();
     ui.label(RichText::new("Table 2: E_j = mean |e_j| (rad)").strong())
@@ -208,6 +220,9 @@ pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool) {
     let row_h = ui.text_style_height(&egui::TextStyle::Body).max(mono.size) + 4.0;
     let right = Layout::right_to_left(Align::Center);
     let rows = rows(runs, compare);
+    let area = ui.available_rect_before_wrap().intersect(ui.clip_rect());
+    widgets.add(ui, "metrics", area);
+    let zoom = ui.ctx().zoom_factor();
     TableBuilder::new(ui)
         .id_salt("metrics-table")
         .striped(true)
@@ -220,9 +235,10 @@ pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool) {
         .header(row_h, |mut h| {
             h.col(|_| {});
             for j in 1..=NJ {
-                h.col(|ui| {
+                let (drawn, _) = h.col(|ui| {
                     ui.with_layout(right, |ui| ui.strong(format!("joint {j}")));
                 });
+                widgets.add_zoomed(zoom, &format!("metrics_joint:{j}"), drawn);
             }
         })
         .body(|mut body| {
@@ -284,10 +300,10 @@ pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool) {
                             ui.label(if *pct {
                                 "    Δ %"
                             } else {
-                                "    Δ vs reference"
+                                "    Δ"
                             })
                             .on_hover_text(
-                                "The change from the pinned reference's value (lower E is better)",
+                                "Δ: the change from the pinned reference's value (lower E is better)",
                             );
                         });
                         for j in 0..NJ {

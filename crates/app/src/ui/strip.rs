@@ -19,25 +19,28 @@ use egui::{Key, KeyboardShortcut, Modifiers, RichText, Ui};
 /// field has the focus: there the keys undo the typing (egui's text edit), not the scenario.
 /// (A focused slider or button does not count: after a drag the slider keeps the focus, and
 /// Ctrl+Z must undo the drag.)
-pub fn keys(ctx: &egui::Context) -> Option<Action> {
+/// Every press in the frame counts (two quick presses can arrive in one frame).
+pub fn keys(ctx: &egui::Context) -> Vec<Action> {
     if ctx.text_edit_focused() {
-        return None;
+        return Vec::new();
     }
     let redo = [
         KeyboardShortcut::new(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z),
         KeyboardShortcut::new(Modifiers::COMMAND, Key::Y),
     ];
     let undo = KeyboardShortcut::new(Modifiers::COMMAND, Key::Z);
-    ctx.input_mut(|i| {
+    let mut out = Vec::new();
+    ctx.input_mut(|i| loop {
         // Ctrl+Shift+Z first: Ctrl+Z matches it too (shift is ignored when not asked for).
         if redo.iter().any(|k| i.consume_shortcut(k)) {
-            Some(Action::Redo)
+            out.push(Action::Redo);
         } else if i.consume_shortcut(&undo) {
-            Some(Action::Undo)
+            out.push(Action::Undo);
         } else {
-            None
+            break;
         }
-    })
+    });
+    out
 }
 
 /// Draws the strip; `presets_open` is the presets window's toggle.
@@ -51,7 +54,7 @@ pub fn ui(
     now: f64,
     widgets: &mut Widgets,
 ) -> Vec<Action> {
-    let mut actions: Vec<Action> = keys(ui.ctx()).into_iter().collect();
+    let mut actions = keys(ui.ctx());
     let dark = ui.visuals().dark_mode;
     let ok = colors::ok(dark);
     ui.horizontal_wrapped(|ui| {
