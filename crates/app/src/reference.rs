@@ -216,6 +216,7 @@ mod tests {
         );
         assert_eq!(same.verdict(), Verdict::Same);
         assert_eq!(fmt_pct(Delta::of(1.0, 0.0).pct), "—", "no % of zero");
+        assert_eq!(fmt_pct(Some(1.64)), "+1.6%", "a rise is signed");
         assert_eq!(fmt_pct(Some(123_456.0)), "+1.2e5%");
         assert_eq!(fmt_pct(Some(-99.96)), "-100%");
         assert_eq!(fmt_e(0.0077864), "7.79e-3");
