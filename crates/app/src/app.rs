@@ -13,9 +13,11 @@
 //! Times are the frame time egui is given (`InputState::time`), so tests drive them.
 
 use crate::action::{Action, Why};
+use crate::history::History;
 use crate::hook::{Hook, Sources};
 use crate::platform::{self, now_ms};
 use crate::playback::{self, Playback};
+use crate::reference::Compare;
 use crate::runs::Runs;
 use crate::session::Session;
 use crate::ui::arm::ArmPanel;
@@ -63,9 +65,10 @@ pub struct TunerApp {
     was_narrow: bool,
     /// Share link, saved work, banner, import/export (`session/`).
     pub session: Session,
-    /// Whether a reference run is pinned (core7's stand-in for the view link until the
-    /// reference feature lands).
-    pub pinned_reference: bool,
+    /// Undo/redo of the edited scenario (`history.rs`).
+    pub history: History,
+    /// The runs pinned as a reference (`reference.rs`).
+    pub compare: Compare,
 }
 
 impl TunerApp {
@@ -100,7 +103,8 @@ impl TunerApp {
             layout_init: false,
             was_narrow: false,
             session,
-            pinned_reference: false,
+            history: History::default(),
+            compare: Compare::default(),
         }
     }
 
@@ -134,7 +138,7 @@ impl TunerApp {
     fn apply(&mut self, actions: Vec<Action>, ctx: &egui::Context, now: f64) -> Why {
         let mut why = Why::Edit;
         let mut load = |app: &mut TunerApp, scenario: Scenario, w: Why| {
-            app.load(scenario, w);
+            app.load(scenario, w, now);
             if w != Why::Edit {
                 why = w;
             }
@@ -153,6 +157,22 @@ impl TunerApp {
                     ctx.set_zoom_factor(if on { PRESENTATION_ZOOM } else { 1.0 });
                 }
                 Action::ShowQr(on) => self.qr.open = on,
+                Action::Undo => {
+                    if let Some(s) = self.history.undo(&self.edit) {
+                        load(self, s, Why::Undo);
+                    }
+                }
+                Action::Redo => {
+                    if let Some(s) = self.history.redo(&self.edit) {
+                        load(self, s, Why::Undo);
+                    }
+                }
+                Action::PinReference => {
+                    if let Err(e) = self.compare.pin(&self.runs) {
+                        self.compare.notice = Some(format!("Not pinned: {e}"));
+                    }
+                }
+                Action::UnpinReference => self.compare.unpin(),
                 other => {
                     let out = self.session.apply(other, &self.runs, ctx, now);
                     if let Some((scenario, why)) = out.load {
@@ -170,11 +190,12 @@ impl TunerApp {
         why
     }
 
-    /// Replaces the edited scenario; the gain panel forgets the text it showed for what was
-    /// replaced wholesale.
-    fn load(&mut self, scenario: Scenario, why: Why) {
+    /// Replaces the edited scenario (recording the change for undo, `now` in ms); the gain
+    /// panel forgets the text it showed for what was replaced wholesale.
+    fn load(&mut self, scenario: Scenario, why: Why, now: f64) {
         // A scenario file still being read would overwrite this: it is cancelled.
         self.session.scenario_replaced(why);
+        self.history.record(&self.edit, &scenario, why, now);
         self.edit = scenario;
         match why {
             Why::Edit => {}
@@ -193,7 +214,7 @@ impl TunerApp {
             focus: self.plots.focus,
             zoom: self.plots.zoom,
             t: (!self.playback.playing).then_some(self.playback.t),
-            reference: self.pinned_reference,
+            reference: self.compare.is_on(),
         }
     }
 
@@ -205,7 +226,13 @@ impl TunerApp {
             Some(t) => self.playback.seek(t, self.edit.t_end),
             None => self.playback.playing = true,
         }
-        self.pinned_reference = v.reference;
+        if v.reference != self.compare.is_on() {
+            if v.reference {
+                self.compare.pin_when_ready = true;
+            } else {
+                self.compare.unpin();
+            }
+        }
     }
 
     /// Checks the edited scenario; when valid and different, re-runs what it affects. Returns
@@ -259,14 +286,20 @@ impl TunerApp {
                         actions.extend(self.plots.ui(
                             ui,
                             &self.runs,
-                            &[],
+                            self.compare.shown(),
                             t,
                             5.0 * 170.0,
                             &mut self.widgets,
                         ));
                         if self.view.show_metrics {
                             ui.separator();
-                            ui::metrics::show(ui, &self.runs);
+                            ui::metrics::show(
+                                ui,
+                                &self.runs,
+                                &self.compare,
+                                false,
+                                &mut self.widgets,
+                            );
                         }
                     });
             });
@@ -295,7 +328,15 @@ impl TunerApp {
                 .size_range(300.0..=1400.0)
                 .show(ui, |ui| {
                     let h = ui.available_height();
-                    actions.extend(self.plots.ui(ui, &self.runs, &[], t, h, &mut self.widgets));
+                    let reference = self.compare.shown();
+                    actions.extend(self.plots.ui(
+                        ui,
+                        &self.runs,
+                        reference,
+                        t,
+                        h,
+                        &mut self.widgets,
+                    ));
                 });
             egui::CentralPanel::default().show(ui, |ui| {
                 let avail = ui.available_size();
@@ -308,9 +349,8 @@ impl TunerApp {
                 arm_view = self.arm.ui(ui, &self.runs, t, size, &mut self.widgets);
                 if self.view.show_metrics {
                     ui.separator();
-                    egui::ScrollArea::vertical()
-                        .id_salt("metrics")
-                        .show(ui, |ui| ui::metrics::show(ui, &self.runs));
+                    // The table scrolls itself, under a header that stays.
+                    ui::metrics::show(ui, &self.runs, &self.compare, true, &mut self.widgets);
                 }
             });
         }
@@ -339,6 +379,8 @@ impl TunerApp {
             set_theme(ui.ctx(), self.view.dark);
         }
         let input = self.session.input(ui.ctx(), now);
+        let (down, pressed) = ui.input(|i| (i.pointer.any_down(), i.pointer.any_pressed()));
+        self.history.frame(now, down, pressed);
 
         // (2) Panels.
         let mut actions = Vec::new();
@@ -357,6 +399,8 @@ impl TunerApp {
                 ui,
                 &self.session,
                 &self.runs,
+                &self.history,
+                &self.compare,
                 &mut self.presets.open,
                 now,
                 &mut self.widgets,
@@ -376,6 +420,8 @@ impl TunerApp {
         // (3) Actions, (4) runs, and the address bar and saved work follow them.
         let why = self.apply(actions, ui.ctx(), now);
         let sim_ms = self.recompute();
+        self.compare.pin_if_asked(&self.runs);
+        self.compare.follow(&self.runs.scenario);
         let view_link = self.view_state().encode();
         let running = &self.runs.scenario;
         self.session.follow(ui.ctx(), running, &view_link, why, now);
@@ -402,6 +448,8 @@ impl TunerApp {
             widgets: &self.widgets,
             plots: &self.plots,
             session: &self.session,
+            history: &self.history,
+            compare: &self.compare,
             presets_open: self.presets.open,
             arm_view,
             ui_ms: now_ms() - t0,

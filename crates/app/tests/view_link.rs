@@ -51,7 +51,10 @@ fn a_link_with_view_keys_opens_with_that_view() {
     );
     assert_eq!(app.playback.t, 0.5);
     assert!(!app.playback.playing, "paused at the link's time");
-    assert!(app.pinned_reference);
+    assert!(
+        app.compare.pinned.is_some(),
+        "the link's runs pinned as the reference"
+    );
     assert_eq!(
         app.session.fragment(),
         format!("v=1&preset=paper&t_end=1&smc.c=3&{VIEW}")
