@@ -22,9 +22,9 @@ use crate::ui::arm::ArmPanel;
 use crate::ui::gains::GainPanel;
 use crate::ui::plots::PlotsPanel;
 use crate::ui::presets::PresetsWindow;
-use crate::ui::{self, View};
+use crate::ui::{self, layout, View};
 use crate::widgets::Widgets;
-use egui::{Ui, Vec2};
+use egui::Ui;
 use smclab_core::params::ParamError;
 use smclab_core::Scenario;
 
@@ -33,10 +33,6 @@ use smclab_core::Scenario;
 /// frame, within the 50 ms change-to-frame budget; a longer run is spread over frames with the
 /// progress bar, so no frame blocks for more than about this long (the tab never freezes).
 pub const SIM_BUDGET_MS: f64 = 40.0;
-/// Below this width (points) the side panels fold into one scrolling column.
-pub const NARROW: f32 = 900.0;
-/// Zoom factor of the presentation mode.
-pub const PRESENTATION_ZOOM: f32 = 1.45;
 
 pub struct TunerApp {
     /// The scenario as edited (may be invalid).
@@ -56,7 +52,8 @@ pub struct TunerApp {
     hook: Hook,
     frame: u64,
     layout_init: bool,
-    was_narrow: bool,
+    /// The layout of the last frame (its kind decides whether the gains start open).
+    layout: Option<layout::Kind>,
     /// Share link, saved work, banner, import/export (`session/`).
     pub session: Session,
 }
@@ -90,7 +87,7 @@ impl TunerApp {
             hook: Hook::default(),
             frame: 0,
             layout_init: false,
-            was_narrow: false,
+            layout: None,
             session,
         }
     }
@@ -138,10 +135,8 @@ impl TunerApp {
                     self.view.dark = dark;
                     set_theme(ctx, dark);
                 }
-                Action::SetPresentation(on) => {
-                    self.view.presentation = on;
-                    ctx.set_zoom_factor(if on { PRESENTATION_ZOOM } else { 1.0 });
-                }
+                // The layout picks the zoom for the mode in the next frame.
+                Action::SetPresentation(on) => self.view.presentation = on,
                 other => {
                     let out = self.session.apply(other, &self.runs, ctx, now);
                     if let Some((scenario, why)) = out.load {
@@ -193,91 +188,6 @@ impl TunerApp {
         })
     }
 
-    /// The panels of the wide layout (gains | arm and metrics | plots) or of the narrow one
-    /// (one scrolling column).
-    /// Returns the actions and which arm view drew.
-    fn panels(&mut self, ui: &mut Ui, narrow: bool) -> (Vec<Action>, &'static str) {
-        let mut actions = Vec::new();
-        let t = self.playback.t;
-        let mut arm_view = "painter";
-        if narrow {
-            egui::CentralPanel::default().show(ui, |ui| {
-                egui::ScrollArea::vertical()
-                    .id_salt("narrow")
-                    .show(ui, |ui| {
-                        if self.view.show_gains {
-                            egui::Frame::group(ui.style()).show(ui, |ui| {
-                                actions.extend(self.gains.ui(
-                                    ui,
-                                    &self.edit,
-                                    &self.errors,
-                                    &mut self.widgets,
-                                ));
-                            });
-                        }
-                        let w = ui.available_width();
-                        let size = Vec2::new(w, (w * 0.8).min(360.0));
-                        arm_view = self.arm.ui(ui, &self.runs, t, size, &mut self.widgets);
-                        actions.extend(self.plots.ui(
-                            ui,
-                            &self.runs,
-                            t,
-                            5.0 * 170.0,
-                            &mut self.widgets,
-                        ));
-                        if self.view.show_metrics {
-                            ui.separator();
-                            ui::metrics::show(ui, &self.runs);
-                        }
-                    });
-            });
-        } else {
-            egui::Panel::left("gains")
-                .resizable(true)
-                .default_size(340.0)
-                .size_range(240.0..=560.0)
-                .show_collapsible(ui, &mut self.view.show_gains, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("gains")
-                        .show(ui, |ui| {
-                            ui.heading("Gains and scenario");
-                            actions.extend(self.gains.ui(
-                                ui,
-                                &self.edit,
-                                &self.errors,
-                                &mut self.widgets,
-                            ));
-                        });
-                });
-            let plots_w = (ui.available_width() * 0.56).max(360.0);
-            egui::Panel::right("plots")
-                .resizable(true)
-                .default_size(plots_w)
-                .size_range(300.0..=1400.0)
-                .show(ui, |ui| {
-                    let h = ui.available_height();
-                    actions.extend(self.plots.ui(ui, &self.runs, t, h, &mut self.widgets));
-                });
-            egui::CentralPanel::default().show(ui, |ui| {
-                let avail = ui.available_size();
-                let arm_h = if self.view.show_metrics {
-                    (avail.y * 0.55).min(avail.x * 1.1).max(160.0)
-                } else {
-                    (avail.y - 30.0).max(160.0)
-                };
-                let size = Vec2::new(avail.x, arm_h);
-                arm_view = self.arm.ui(ui, &self.runs, t, size, &mut self.widgets);
-                if self.view.show_metrics {
-                    ui.separator();
-                    egui::ScrollArea::vertical()
-                        .id_salt("metrics")
-                        .show(ui, |ui| ui::metrics::show(ui, &self.runs));
-                }
-            });
-        }
-        (actions, arm_view)
-    }
-
     /// One frame of the whole UI (eframe calls this through [`eframe::App::ui`]).
     pub fn frame_ui(&mut self, ui: &mut Ui) {
         let t0 = now_ms();
@@ -289,15 +199,17 @@ impl TunerApp {
         let (t_end, dt) = (self.runs.scenario.t_end, self.runs.scenario.dt);
         self.playback.keys(ui, t_end, playback::step_size(dt));
         self.playback.advance(ui, t_end);
-        let narrow = ui.available_width() < NARROW;
-        if !self.layout_init || narrow != self.was_narrow {
-            // Wide: gains beside the plots; narrow (phones, presentation zoom): folded away.
-            self.view.show_gains = !narrow;
+        let lay = layout::apply(ui.ctx(), self.view.presentation);
+        if self.layout != Some(lay.kind) {
+            // Wide: gains beside the plots; Present and phones: folded away.
+            self.view.show_gains = lay.gains_open;
         }
-        self.was_narrow = narrow;
+        self.layout = Some(lay.kind);
+        let narrow = lay.kind == layout::Kind::Narrow;
         if !self.layout_init {
             self.layout_init = true;
             set_theme(ui.ctx(), self.view.dark);
+            crate::fonts::install(ui.ctx());
         }
         let input = self.session.input(ui.ctx(), now);
 
@@ -327,7 +239,18 @@ impl TunerApp {
             self.presets
                 .ui(ui.ctx(), &self.session, &self.runs, &mut self.widgets),
         );
-        let (panel_actions, arm_view) = self.panels(ui, narrow);
+        let (panel_actions, arm_view) = layout::Panels {
+            gains: &mut self.gains,
+            plots: &mut self.plots,
+            arm: &mut self.arm,
+            view: &mut self.view,
+            edit: &self.edit,
+            errors: &self.errors,
+            runs: &self.runs,
+            t: self.playback.t,
+            widgets: &mut self.widgets,
+        }
+        .show(ui, &lay);
         actions.extend(panel_actions);
         // Input last: a link or a file wins over an edit drawn from the old scenario.
         actions.extend(input);

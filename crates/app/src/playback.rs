@@ -82,8 +82,15 @@ impl Playback {
         ui.ctx().request_repaint();
     }
 
-    /// Play/pause, step back/forward, speed.
-    pub fn transport_ui(&mut self, ui: &mut Ui, t_end: f64, step: f64, widgets: &mut Widgets) {
+    /// Play/pause, step back/forward, and the speed when `with_speed`.
+    pub fn transport_ui(
+        &mut self,
+        ui: &mut Ui,
+        t_end: f64,
+        step: f64,
+        with_speed: bool,
+        widgets: &mut Widgets,
+    ) {
         let play = ui
             .button(if self.playing { "Pause" } else { "Play" })
             .on_hover_text("Play / pause (space)");
@@ -91,20 +98,27 @@ impl Playback {
         if play.clicked() {
             self.playing = !self.playing;
         }
-        if ui
+        let back = ui
             .small_button("−10 ms")
-            .on_hover_text("Step back (left arrow; shift: ×10; Home: start)")
-            .clicked()
-        {
+            .on_hover_text("Step back (left arrow; shift: ×10; Home: start)");
+        widgets.add(ui, "step_back", back.rect);
+        if back.clicked() {
             self.seek(self.t - step, t_end);
         }
-        if ui
+        let fwd = ui
             .small_button("+10 ms")
-            .on_hover_text("Step forward (right arrow; shift: ×10; End: end)")
-            .clicked()
-        {
+            .on_hover_text("Step forward (right arrow; shift: ×10; End: end)");
+        widgets.add(ui, "step_forward", fwd.rect);
+        if fwd.clicked() {
             self.seek(self.t + step, t_end);
         }
+        if with_speed {
+            self.speed_ui(ui, widgets);
+        }
+    }
+
+    /// The playback speed.
+    pub fn speed_ui(&mut self, ui: &mut Ui, widgets: &mut Widgets) {
         ui.spacing_mut().slider_width = 90.0;
         let sp = ui
             .add(
@@ -120,9 +134,11 @@ impl Playback {
     /// The time scrubber (dragging pauses).
     pub fn scrubber_ui(&mut self, ui: &mut Ui, t_end: f64, narrow: bool, widgets: &mut Widgets) {
         ui.spacing_mut().slider_width = if narrow {
-            (ui.available_width() - 90.0).max(80.0)
+            // The value box and the "t" after the slider take about 100 points.
+            (ui.available_width() - 104.0).max(80.0)
         } else {
-            (ui.available_width() - 620.0).clamp(100.0, 320.0)
+            // Room on the row for the progress bar and the view toggles after it.
+            (ui.available_width() - 700.0).clamp(80.0, 320.0)
         };
         let scrub = ui
             .add(

@@ -87,7 +87,10 @@ fn phone_width_renders_one_column() {
     let right = |r: [f32; 4]| r[0] + r[2];
     assert!((right(plot) - right(arm)).abs() < 20.0, "{arm:?} {plot:?}");
     assert!(right(arm) <= 390.0 && right(plot) <= 390.0);
-    // The toggle unfolds the panel into the column.
+    // The toggle (in the top bar's View menu on a phone) unfolds the panel into the column.
+    h.get_by_label("View").click();
+    h.step();
+    h.step();
     h.get_by_label("Gains").click();
     h.step();
     h.step();

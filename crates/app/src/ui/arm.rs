@@ -60,7 +60,8 @@ fn scene(runs: &Runs, t: f64, dark: bool) -> (Vec<ArmPose>, Vec<Trail>) {
 }
 
 impl ArmPanel {
-    /// Draws the arms in `size`; returns which view drew (`wgpu` or `painter`).
+    /// Draws the legend and, below it, the arms, all in `size`: the legend takes its rows first,
+    /// so it never covers the arm. Returns which view drew (`wgpu` or `painter`).
     pub fn ui(
         &mut self,
         ui: &mut Ui,
@@ -71,6 +72,25 @@ impl ArmPanel {
     ) -> &'static str {
         let dark = ui.visuals().dark_mode;
         let (arms, trails) = scene(runs, t, dark);
+        let top = ui.cursor().top();
+        let legend = ui.horizontal_wrapped(|ui| {
+            ui.set_max_width(size.x);
+            if self.arm3d.is_none() && ui.small_button("Reset view").clicked() {
+                self.painter_view.reset();
+            }
+            for &c in &runs.scenario.controllers {
+                ui.label(
+                    RichText::new(format!("— {}", c.label()))
+                        .color(controllers::color(c))
+                        .strong(),
+                );
+            }
+            ui.label(RichText::new("— desired").color(colors::desired(dark)));
+            ui.weak("drag: orbit · wheel/pinch: zoom");
+        });
+        widgets.add(ui, "arm_legend", legend.response.rect);
+        let used = ui.cursor().top() - top;
+        let size = Vec2::new(size.x, (size.y - used).max(100.0));
         let (resp, kind) = if let Some(view) = self.arm3d.as_mut() {
             // The wgpu view (crates/arm3d): depth-tested, lit, with its own reset button.
             let scene = smclab_arm3d::Scene {
@@ -98,20 +118,6 @@ impl ArmPanel {
             (self.painter_view.ui(ui, size, &arms, &trails), "painter")
         };
         widgets.add(ui, "arm", resp.rect);
-        ui.horizontal_wrapped(|ui| {
-            if self.arm3d.is_none() && ui.small_button("Reset view").clicked() {
-                self.painter_view.reset();
-            }
-            ui.weak("drag: orbit · wheel/pinch: zoom");
-            for &c in &runs.scenario.controllers {
-                ui.label(
-                    RichText::new(format!("— {}", c.label()))
-                        .color(controllers::color(c))
-                        .strong(),
-                );
-            }
-            ui.label(RichText::new("— desired").color(colors::desired(dark)));
-        });
         kind
     }
 }

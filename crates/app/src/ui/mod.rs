@@ -4,6 +4,7 @@
 pub mod arm;
 pub mod banner;
 pub mod gains;
+pub mod layout;
 pub mod metrics;
 pub mod plots;
 pub mod presets;
