@@ -3,6 +3,7 @@
 //! show. Widgets are listed in the hook only while visible in the window's scroll area.
 
 use crate::action::{Action, ExportFormat, Why};
+use crate::fonts;
 use crate::format::drawable;
 use crate::platform;
 use crate::runs::Runs;
@@ -62,11 +63,16 @@ impl PresetsWindow {
             return actions;
         }
         let mut open = true;
+        // At the right, over the arm and the metrics rather than the plots; on a phone the
+        // width of the screen. Constrained to the screen, so that no edge is cut off.
+        let screen = ctx.content_rect();
+        let width = (screen.width() - 24.0).min(400.0);
         let r = egui::Window::new("Presets and files")
             .open(&mut open)
-            .default_width(440.0)
-            .default_height((ctx.content_rect().height() - 140.0).max(240.0))
-            .default_pos([360.0, 90.0])
+            .default_width(width)
+            .default_height((screen.height() - 140.0).max(240.0))
+            .default_pos([(screen.right() - width - 28.0).max(4.0), 90.0])
+            .constrain(true)
             .vscroll(true)
             .show(ctx, |ui| {
                 self.contents(ui, session, runs, widgets, &mut actions)
@@ -146,9 +152,11 @@ impl PresetsWindow {
                         }
                         let l = ui.label(RichText::new(drawable(&p.name)).strong());
                         let diff = p.scenario.diff(&base_of(&p.scenario)).len();
+                        let base = presets::get(&p.scenario.preset)
+                            .map_or(p.scenario.preset.clone(), |b| b.title.clone());
                         l.on_hover_text(format!(
-                            "preset {} + {diff} changed value(s)",
-                            p.scenario.preset
+                            "{} with {diff} value(s) changed",
+                            drawable(&base)
                         ));
                         for (row, what, label) in Row::BUTTONS {
                             let b = ui.small_button(label);
@@ -205,21 +213,22 @@ impl PresetsWindow {
         }
         ui.separator();
         ui.heading("Built-in presets");
-        ui.weak("Each is a data file under assets/presets/, read by the app and by `smclab run --set preset=…`.");
+        ui.weak("Each shows one effect of the paper's laws. Choosing one replaces the running scenario; the browser's Back button returns to the one before.");
         for p in presets::all() {
-            ui.horizontal(|ui| {
-                let current = runs.scenario.preset == p.name;
-                let b = ui.selectable_label(current, RichText::new(drawable(&p.title)).strong());
-                widgets.add_visible(ui, &format!("preset:{}", p.name), b.rect);
-                if b.clicked() {
-                    actions.push(Action::Load {
-                        scenario: p.scenario(),
-                        why: Why::Preset,
-                    });
-                }
-                ui.weak(&p.name);
-            });
-            ui.label(drawable(&p.description));
+            let current = runs.scenario.preset == p.name;
+            // Titles and descriptions in the math font: M̂ and θ̇ keep their hat and dot.
+            let title = RichText::new(&p.title).family(fonts::math()).strong();
+            let b = ui.selectable_label(current, title);
+            widgets.add_visible(ui, &format!("preset:{}", p.name), b.rect);
+            if b.clicked() {
+                actions.push(Action::Load {
+                    scenario: p.scenario(),
+                    why: Why::Preset,
+                });
+                // A choice made: the window gets out of the way of the plots.
+                self.open = false;
+            }
+            ui.label(RichText::new(&p.description).family(fonts::math()));
             ui.add_space(4.0);
         }
     }
