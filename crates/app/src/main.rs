@@ -29,10 +29,15 @@ fn main() {
     }));
     eframe::WebLogger::init(log::LevelFilter::Info).ok();
 
-    let web_options = eframe::WebOptions {
+    let mut web_options = eframe::WebOptions {
         depth_buffer: smclab_app::DEPTH_BITS,
         ..Default::default()
     };
+    if smclab_app::platform::webgl2_requested() {
+        if let egui_wgpu::WgpuSetup::CreateNew(setup) = &mut web_options.wgpu_options.wgpu_setup {
+            setup.instance_descriptor.backends = egui_wgpu::wgpu::Backends::GL;
+        }
+    }
     wasm_bindgen_futures::spawn_local(async move {
         let Some(document) = web_sys::window().and_then(|w| w.document()) else {
             smclab_app::platform::report_error("no document", false);
@@ -61,10 +66,7 @@ fn main() {
                     el.remove();
                 }
             }
-            Err(e) => smclab_app::platform::report_error(
-                &format!("the renderer failed to start: {e:?}"),
-                false,
-            ),
+            Err(e) => smclab_app::platform::report_start_failure(&format!("{e:?}")),
         }
     });
 }

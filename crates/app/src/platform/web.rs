@@ -243,6 +243,54 @@ pub fn report_error(msg: &str, is_panic: bool) {
     }
 }
 
+/// Whether the page asked for WebGL2 (`?renderer=webgl2`).
+pub fn webgl2_requested() -> bool {
+    web_sys::window()
+        .and_then(|w| w.location().search().ok())
+        .is_some_and(|q| {
+            q.trim_start_matches('?')
+                .split('&')
+                .any(|p| p == super::WEBGL2_QUERY)
+        })
+}
+
+/// The renderer did not start: the page's error box says so in words, links the other
+/// renderer (keeping the scenario in the fragment) and ends with the technical detail.
+pub fn report_start_failure(detail: &str) {
+    let f = super::start_failure(webgl2_requested(), detail);
+    report_error(&format!("{} {}", f.headline, f.details), false);
+    let Some(doc) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    let Some(el) = doc.get_element_by_id("error_text") else {
+        return;
+    };
+    el.set_text_content(None);
+    let line = |tag: &str, text: &str| {
+        if let Ok(e) = doc.create_element(tag) {
+            e.set_text_content(Some(text));
+            let _ = el.append_child(&e);
+        }
+    };
+    line("strong", &f.headline);
+    line("p", &f.advice);
+    if let Ok(a) = doc.create_element("a") {
+        let hash = doc
+            .location()
+            .and_then(|l| l.hash().ok())
+            .unwrap_or_default();
+        let path = doc
+            .location()
+            .and_then(|l| l.pathname().ok())
+            .unwrap_or_default();
+        let _ = a.set_attribute("href", &format!("{path}{}{hash}", f.link_query));
+        let _ = a.set_attribute("id", "other_renderer");
+        a.set_text_content(Some(&f.link_text));
+        let _ = el.append_child(&a);
+    }
+    line("p", &f.details);
+}
+
 /// The browser's file picker: a hidden `<input type="file">`, made on first use; what it reads
 /// arrives in the inbox.
 #[derive(Default)]
