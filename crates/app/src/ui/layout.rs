@@ -31,7 +31,7 @@ pub const PRESENT_MIN: Vec2 = Vec2::new(1100.0, 620.0);
 /// The largest presentation zoom.
 pub const PRESENT_MAX_ZOOM: f32 = 1.6;
 /// The side column that shows Table 2 (a name, a window and three numbers) whole.
-pub const SIDE_TABLE: f32 = 440.0;
+pub const SIDE_TABLE: f32 = 460.0;
 /// The narrowest default side column (below 1200 points Table 2 scrolls sideways in it).
 pub const SIDE_MIN: f32 = 360.0;
 
