@@ -25,10 +25,10 @@ use crate::ui::gains::GainPanel;
 use crate::ui::plots::PlotsPanel;
 use crate::ui::presets::PresetsWindow;
 use crate::ui::qr_window::QrWindow;
-use crate::ui::{self, View};
+use crate::ui::{self, layout, View};
 use crate::view_link::ViewState;
 use crate::widgets::Widgets;
-use egui::{Ui, Vec2};
+use egui::Ui;
 use smclab_core::params::ParamError;
 use smclab_core::Scenario;
 
@@ -37,10 +37,6 @@ use smclab_core::Scenario;
 /// frame, within the 50 ms change-to-frame budget; a longer run is spread over frames with the
 /// progress bar, so no frame blocks for more than about this long (the tab never freezes).
 pub const SIM_BUDGET_MS: f64 = 40.0;
-/// Below this width (points) the side panels fold into one scrolling column.
-pub const NARROW: f32 = 900.0;
-/// Zoom factor of the presentation mode.
-pub const PRESENTATION_ZOOM: f32 = 1.45;
 
 pub struct TunerApp {
     /// The scenario as edited (may be invalid).
@@ -62,7 +58,8 @@ pub struct TunerApp {
     hook: Hook,
     frame: u64,
     layout_init: bool,
-    was_narrow: bool,
+    /// The layout of the last frame (its kind decides whether the gains start open).
+    layout: Option<layout::Kind>,
     /// Share link, saved work, banner, import/export (`session/`).
     pub session: Session,
     /// Undo/redo of the edited scenario (`history.rs`).
@@ -101,7 +98,7 @@ impl TunerApp {
             hook: Hook::default(),
             frame: 0,
             layout_init: false,
-            was_narrow: false,
+            layout: None,
             session,
             history: History::default(),
             compare: Compare::default(),
@@ -152,10 +149,8 @@ impl TunerApp {
                     set_theme(ctx, dark);
                 }
                 Action::ApplyView(v) => self.apply_view(v),
-                Action::SetPresentation(on) => {
-                    self.view.presentation = on;
-                    ctx.set_zoom_factor(if on { PRESENTATION_ZOOM } else { 1.0 });
-                }
+                // The layout picks the zoom for the mode in the next frame.
+                Action::SetPresentation(on) => self.view.presentation = on,
                 Action::ShowQr(on) => self.qr.open = on,
                 Action::Undo => {
                     if let Some(s) = self.history.undo(&self.edit) {
@@ -258,105 +253,6 @@ impl TunerApp {
         })
     }
 
-    /// The panels of the wide layout (gains | arm and metrics | plots) or of the narrow one
-    /// (one scrolling column).
-    /// Returns the actions and which arm view drew.
-    fn panels(&mut self, ui: &mut Ui, narrow: bool) -> (Vec<Action>, &'static str) {
-        let mut actions = Vec::new();
-        let t = self.playback.t;
-        let mut arm_view = "painter";
-        if narrow {
-            egui::CentralPanel::default().show(ui, |ui| {
-                egui::ScrollArea::vertical()
-                    .id_salt("narrow")
-                    .show(ui, |ui| {
-                        if self.view.show_gains {
-                            egui::Frame::group(ui.style()).show(ui, |ui| {
-                                actions.extend(self.gains.ui(
-                                    ui,
-                                    &self.edit,
-                                    &self.errors,
-                                    &mut self.widgets,
-                                ));
-                            });
-                        }
-                        let w = ui.available_width();
-                        let size = Vec2::new(w, (w * 0.8).min(360.0));
-                        arm_view = self.arm.ui(ui, &self.runs, t, size, &mut self.widgets);
-                        actions.extend(self.plots.ui(
-                            ui,
-                            &self.runs,
-                            self.compare.shown(),
-                            t,
-                            5.0 * 170.0,
-                            &mut self.widgets,
-                        ));
-                        if self.view.show_metrics {
-                            ui.separator();
-                            ui::metrics::show(
-                                ui,
-                                &self.runs,
-                                &self.compare,
-                                false,
-                                &mut self.widgets,
-                            );
-                        }
-                    });
-            });
-        } else {
-            egui::Panel::left("gains")
-                .resizable(true)
-                .default_size(340.0)
-                .size_range(240.0..=560.0)
-                .show_collapsible(ui, &mut self.view.show_gains, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("gains")
-                        .show(ui, |ui| {
-                            ui.heading("Gains and scenario");
-                            actions.extend(self.gains.ui(
-                                ui,
-                                &self.edit,
-                                &self.errors,
-                                &mut self.widgets,
-                            ));
-                        });
-                });
-            let plots_w = (ui.available_width() * 0.56).max(360.0);
-            egui::Panel::right("plots")
-                .resizable(true)
-                .default_size(plots_w)
-                .size_range(300.0..=1400.0)
-                .show(ui, |ui| {
-                    let h = ui.available_height();
-                    let reference = self.compare.shown();
-                    actions.extend(self.plots.ui(
-                        ui,
-                        &self.runs,
-                        reference,
-                        t,
-                        h,
-                        &mut self.widgets,
-                    ));
-                });
-            egui::CentralPanel::default().show(ui, |ui| {
-                let avail = ui.available_size();
-                let arm_h = if self.view.show_metrics {
-                    (avail.y * 0.55).min(avail.x * 1.1).max(160.0)
-                } else {
-                    (avail.y - 30.0).max(160.0)
-                };
-                let size = Vec2::new(avail.x, arm_h);
-                arm_view = self.arm.ui(ui, &self.runs, t, size, &mut self.widgets);
-                if self.view.show_metrics {
-                    ui.separator();
-                    // The table scrolls itself, under a header that stays.
-                    ui::metrics::show(ui, &self.runs, &self.compare, true, &mut self.widgets);
-                }
-            });
-        }
-        (actions, arm_view)
-    }
-
     /// One frame of the whole UI (eframe calls this through [`eframe::App::ui`]).
     pub fn frame_ui(&mut self, ui: &mut Ui) {
         let t0 = now_ms();
@@ -368,15 +264,17 @@ impl TunerApp {
         let (t_end, dt) = (self.runs.scenario.t_end, self.runs.scenario.dt);
         self.playback.keys(ui, t_end, playback::step_size(dt));
         self.playback.advance(ui, t_end);
-        let narrow = ui.available_width() < NARROW;
-        if !self.layout_init || narrow != self.was_narrow {
-            // Wide: gains beside the plots; narrow (phones, presentation zoom): folded away.
-            self.view.show_gains = !narrow;
+        let lay = layout::apply(ui.ctx(), self.view.presentation);
+        if self.layout != Some(lay.kind) {
+            // Wide: gains beside the plots; Present and phones: folded away.
+            self.view.show_gains = lay.gains_open;
         }
-        self.was_narrow = narrow;
+        self.layout = Some(lay.kind);
+        let narrow = lay.kind == layout::Kind::Narrow;
         if !self.layout_init {
             self.layout_init = true;
             set_theme(ui.ctx(), self.view.dark);
+            crate::fonts::install(ui.ctx());
         }
         let input = self.session.input(ui.ctx(), now);
         let (down, pressed) = ui.input(|i| (i.pointer.any_down(), i.pointer.any_pressed()));
@@ -412,7 +310,19 @@ impl TunerApp {
         );
         let link = smclab_core::share::link(&platform::page_url(), &self.runs.scenario);
         actions.extend(self.qr.ui(ui.ctx(), &link, &mut self.widgets));
-        let (panel_actions, arm_view) = self.panels(ui, narrow);
+        let (panel_actions, arm_view) = layout::Panels {
+            gains: &mut self.gains,
+            plots: &mut self.plots,
+            arm: &mut self.arm,
+            view: &mut self.view,
+            edit: &self.edit,
+            errors: &self.errors,
+            runs: &self.runs,
+            compare: &self.compare,
+            t: self.playback.t,
+            widgets: &mut self.widgets,
+        }
+        .show(ui, &lay);
         actions.extend(panel_actions);
         // Input last: a link or a file wins over an edit drawn from the old scenario.
         actions.extend(input);
