@@ -185,6 +185,8 @@ impl TimeSeries {
         let value = self.value;
         let desired = self.reference;
         let key = self.key;
+        // Thicker traces in presentation mode (the layout sets it; text grows with its zoom).
+        let lw = crate::present::Present::of(ui.ctx()).line;
         let resp = plot.show(ui, |pu| {
             let columns = pu.response().rect.width().max(50.0) as usize;
             let mut get = |trace: Trace, (_, r, v): &Shown| {
@@ -243,7 +245,7 @@ impl TimeSeries {
                     pu.line(
                         Line::new(format!("{} (reference)", c.label()), d.pts.to_vec())
                             .color(controllers::color(c).gamma_multiply(0.35))
-                            .width(1.0),
+                            .width(1.0 * lw),
                     );
                 }
             }
@@ -251,7 +253,7 @@ impl TimeSeries {
                 pu.line(
                     Line::new(name, d.pts.to_vec())
                         .color(colors::desired(dark))
-                        .width(1.5)
+                        .width(1.5 * lw)
                         .style(LineStyle::Dashed { length: 6.0 }),
                 );
             }
@@ -261,7 +263,7 @@ impl TimeSeries {
                     pu.line(
                         Line::new(c.label(), d.pts.to_vec())
                             .color(controllers::color(c))
-                            .width(1.4 + 1.0 * (n - 1 - layer) as f32),
+                            .width((1.4 + 1.0 * (n - 1 - layer) as f32) * lw),
                     );
                 }
             }
@@ -285,7 +287,11 @@ impl TimeSeries {
                     );
                 }
             }
-            pu.vline(VLine::new("", t_play).color(colors::error(dark)).width(1.5));
+            pu.vline(
+                VLine::new("", t_play)
+                    .color(colors::error(dark))
+                    .width(1.5 * lw),
+            );
             let names = faded
                 .iter()
                 .chain(runs.iter())
