@@ -126,7 +126,7 @@ fn bad_lessons_are_refused_naming_lesson_step_and_field() {
         (with_step(r#"{"title": "a", "text": "b", "scenario": {"smc.sigmaa": 1}}"#), "lesson 'bad', step 2, scenario.smc.sigmaa: unknown key"),
         (with_step(r#"{"title": "a", "text": "b", "scenario": {}, "view": {"view.colour": "red"}}"#), "lesson 'bad', step 2, view.view.colour: unknown view key"),
         (with_step(r#"{"title": "a", "text": "b", "scenario": {}, "view": {"view.t": -1}}"#), "lesson 'bad', step 2, view.view.t: expected a playback time"),
-        (with_step(r#"{"title": "a", "text": "b", "scenario": {}, "view": {"view.zoom": "3,1"}}"#), "lesson 'bad', step 2, view.view.zoom: expected a time window"),
+        (with_step(r#"{"title": "a", "text": "b", "scenario": {}, "view": {"view.zoom": "3:1"}}"#), "lesson 'bad', step 2, view.view.zoom: expected a time window"),
         (with_step(r#"{"title": "a", "text": "b", "scenario": {}, "try": {"text": "x"}}"#), "lesson 'bad', step 2, try.set: missing"),
         (with_step(r#"{"title": "a", "text": "b", "scenario": {}, "try": {"text": "x", "set": {"smc.c": -1}}}"#), "lesson 'bad', step 2, try.set.smc.c:"),
         (with_step(r#"{"title": "a", "text": "b", "scenario": {}, "checks": {}}"#), "lesson 'bad', step 2, checks: expected a list of claims"),

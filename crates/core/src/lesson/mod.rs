@@ -230,7 +230,8 @@ fn pairs(path: &str, v: &Value, errs: &mut Errors<'_>) -> Vec<(String, String)> 
         let text = match v {
             Value::String(s) => s.clone(),
             Value::Number(n) => n.to_string(),
-            Value::Bool(b) => b.to_string(),
+            // As a link writes a flag (`view.log_e=1`).
+            Value::Bool(b) => if *b { "1" } else { "0" }.to_string(),
             Value::Array(items) if items.iter().all(|i| i.is_number() || i.is_string()) => items
                 .iter()
                 .map(|i| i.as_str().map_or_else(|| i.to_string(), str::to_string))
@@ -264,14 +265,15 @@ fn view(v: &Value, errs: &mut Errors<'_>) -> Vec<(String, String)> {
                 errs.push(at, "expected a playback time ≥ 0 (s)")
             }
             "view.zoom" => {
-                let ends: Vec<Option<f64>> = val.split(',').map(num).collect();
+                // The link's form (the app's `view_link`): `t0:t1`.
+                let ends: Vec<Option<f64>> = val.split(':').map(num).collect();
                 match ends[..] {
                     [Some(a), Some(b)] if a >= 0.0 && b > a => {}
-                    _ => errs.push(at, "expected a time window t0,t1 with 0 ≤ t0 < t1 (s)"),
+                    _ => errs.push(at, "expected a time window t0:t1 with 0 ≤ t0 < t1 (s)"),
                 }
             }
-            "view.log_e" | "view.ref" if val != "true" && val != "false" => {
-                errs.push(at, "expected true or false")
+            "view.log_e" | "view.ref" if val != "1" && val != "0" => {
+                errs.push(at, "expected true or false (or 1 or 0)")
             }
             _ => {}
         }
