@@ -301,7 +301,11 @@ fn a_reset_a_preset_a_saved_preset_and_an_import_are_each_one_undo_step() {
         .as_deref()
         .is_some_and(|w| w.starts_with("preset ")));
     states.push(h.state().edit.clone());
-    // Save it as a preset, go to the paper's preset, then load the saved one.
+    // Save it as a preset, go to the paper's preset, then load the saved one (the window
+    // closes after a built-in preset is chosen: it is opened again each time).
+    h.get_by_label("Presets & files").click();
+    h.step();
+    h.step();
     h.get_by_label("Save current scenario").click();
     h.step();
     h.step();
@@ -311,6 +315,9 @@ fn a_reset_a_preset_a_saved_preset_and_an_import_are_each_one_undo_step() {
     h.step();
     assert_eq!(h.state().edit.preset, "paper");
     states.push(h.state().edit.clone());
+    h.get_by_label("Presets & files").click();
+    h.step();
+    h.step();
     h.get_by_label("Load").click();
     h.step();
     h.step();
@@ -329,8 +336,13 @@ fn a_reset_a_preset_a_saved_preset_and_an_import_are_each_one_undo_step() {
             path: "x.json".into(),
             bytes: file.to_json_pretty().into_bytes(),
         }));
-    h.step();
-    h.step();
+    // An import is read over a few frames (`session/import.rs`): it loads in its last one.
+    for _ in 0..30 {
+        h.step();
+        if h.state().edit == file {
+            break;
+        }
+    }
     assert_eq!(h.state().edit, file);
     assert_eq!(h.state().hook().undo_what.as_deref(), Some("file import"));
     states.push(h.state().edit.clone());

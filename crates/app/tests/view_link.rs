@@ -61,9 +61,19 @@ fn a_link_with_view_keys_opens_with_that_view() {
     );
     assert_eq!(app.session.history_counts(), (0, 1), "one replaceState");
     assert!(app.hook().work.link.ends_with(&format!("&smc.c=3&{VIEW}")));
-    // The figures shown are the link's: Fig. 3 (e) is not drawn, Figs. 2 and 5 are.
+    // The figures are the link's (θ and τ), and τ is focused: only Fig. 5 is drawn.
+    assert_eq!(
+        app.plots.figures,
+        vec![
+            smclab_app::figures::FigureId::Theta,
+            smclab_app::figures::FigureId::Tau
+        ]
+    );
     assert!(h.query_by_label_contains("(Fig. 5)").is_some());
-    assert!(h.query_by_label_contains("(Fig. 2)").is_some());
+    assert!(
+        h.query_by_label_contains("(Fig. 2)").is_none(),
+        "τ is focused"
+    );
     assert!(h.query_by_label_contains("(Fig. 3)").is_none());
 }
 

@@ -16,10 +16,15 @@ fn theory_json(args: &[&str]) -> serde_json::Value {
 fn eq23_is_reported_violated_on_the_eq23_violated_preset() {
     let doc = theory_json(&["--preset", "eq23-violated"]);
     let checks = doc["checks"].as_array().unwrap();
-    assert_eq!(checks.len(), 1, "the preset runs FTSMC only");
-    assert_eq!(checks[0]["controller"], "ftsmc");
+    // The preset runs the paper's SMC and NFTSMC beside FTSMC, as references.
+    let ids: Vec<&str> = checks
+        .iter()
+        .map(|c| c["controller"].as_str().unwrap())
+        .collect();
+    assert_eq!(ids, ["smc", "nftsmc", "ftsmc"]);
+    let ftsmc = &checks[2];
     for j in 0..3 {
-        let e = &checks[0]["joints"][j]["eq23"];
+        let e = &ftsmc["joints"][j]["eq23"];
         // Σ1 = 3, Σ2 = 2: K* = (−53 + √3385)/24 (the rearranged eq. 23, see core theory.rs)
         let k = e["k_admissible"].as_f64().unwrap();
         assert!((k - (-53.0 + 3385f64.sqrt()) / 24.0).abs() < 1e-12, "{k}");
