@@ -293,7 +293,10 @@ for (const name of engines) {
           await sleep(200);
         }
         t.diagnostic(`${name} without WebGL: "${text}"`);
-        assert.match(text, /renderer failed to start/, "the error box says what failed");
+        // The user-facing message (platform/web.rs): what happened, what to try, the detail last.
+        assert.match(text, /could not start its graphics/, "the error box says what failed");
+        assert.match(text, /Try the WebGL2 renderer/, "and offers the other renderer");
+        assert.match(text, /Details: .*webgl2 not available/, "with the technical detail last");
         await shot(b, `${name}-no-webgl`);
       } finally {
         await b.setPref("webgl.disabled", false);
