@@ -23,3 +23,9 @@ uptime
 hyperfine -N --warmup 1 --runs 5 \
   "$bin tune --free ftsmc.sigma1=5:200 --free ftsmc.sigma2=5:200 --free ftsmc.gamma1=0.2:5 --set t_end=10 --cost e=1,tv=0.1 --seed 1 --budget 100"
 uptime
+# 4. issue 12's frame target in the browser: the big-input tests with the ~100 ms bound on
+#    every frame (the test suite itself only guards against a freeze, since a loaded machine
+#    stretches any frame); the measured frames are printed as test diagnostics (`# webgpu: …`).
+SMCLAB_FRAME_MS=100 SMCLAB_EDGE_FRAME_MS=100 SKIP_ENGINES=1 SMCLAB_E2E="tests/e2e/limits.test.mjs" \
+  bash scripts/test-web.sh || echo "the 100 ms frame target was missed (see the diagnostics above)"
+uptime

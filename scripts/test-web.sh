@@ -4,7 +4,8 @@
 # by playwright-core), then the smoke suite in Firefox ESR and WebKitGTK under Xvfb
 # (tests/e2e/engines.smoke.mjs). SMCLAB_MODES=webgpu or webgl2 runs one Chromium mode;
 # SMCLAB_ENGINES=firefox or webkit one engine; SKIP_ENGINES=1 skips the Firefox/WebKit stage,
-# SKIP_CHROMIUM=1 the Chromium one (for local runs: CI runs both); SKIP_BUILD=1 reuses dist/.
+# SKIP_CHROMIUM=1 the Chromium one (for local runs: CI runs both); SKIP_BUILD=1 reuses dist/;
+# SMCLAB_E2E="tests/e2e/limits.test.mjs" runs only the Chromium files named.
 # The Chromium stage runs every tests/e2e/*.test.mjs: app, share, limits, and pwa (served under
 # /smclab/, offline, updated; in the first mode of SMCLAB_MODES only, ≈ 20 s).
 set -euo pipefail
@@ -21,7 +22,8 @@ bash scripts/build-web.sh
 cargo build --release --locked -p smclab-cli
 if [ "${SKIP_CHROMIUM:-0}" != "1" ]; then
   t0=$SECONDS
-  node --test --test-concurrency=1 tests/e2e/*.test.mjs
+  # shellcheck disable=SC2086 # SMCLAB_E2E: a list of test files (scripts/bench.sh runs one).
+  node --test --test-concurrency=1 ${SMCLAB_E2E:-tests/e2e/*.test.mjs}
   echo "Chromium stage: $((SECONDS - t0)) s"
 fi
 if [ "${SKIP_ENGINES:-0}" != "1" ]; then
