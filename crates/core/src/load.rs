@@ -2,49 +2,69 @@
 //! preset its `preset` key names (default `paper`). The layer above `scenario` (pure data) and
 //! `presets` (the built-in table): the only place that resolves a `preset` key of a file.
 //!
-//! [`Applying`] is the one path: it flattens the value once, resolves `preset` first, then
-//! applies the other keys in document order, as many at a time as the caller asks (the app
-//! spreads a file of 150 000 keys over frames; everything else runs it to the end at once).
+//! [`Applying`] is the one path: it resolves `preset` first, then walks the object and applies
+//! its other keys in the object's order, as many at a time as the caller asks (the app spreads
+//! a file of 150 000 keys over frames; everything else runs it to the end at once).
 
 use crate::params::ParamError;
 use crate::presets;
-use crate::scenario::{flatten_json, Scenario};
+use crate::scenario::{leaf_text, Scenario};
 use serde_json::Value;
 
 /// A JSON object's keys being applied on top of a scenario, a slice at a time.
 pub struct Applying {
     scn: Scenario,
-    pairs: std::vec::IntoIter<(String, String)>,
+    /// The objects being walked, innermost last: each one's dotted key and its entries left
+    /// (the value is consumed as it is applied: no list of every key is built up front).
+    stack: Vec<(String, serde_json::map::IntoIter)>,
+    done: usize,
     total: usize,
     errs: Vec<ParamError>,
 }
 
 impl Applying {
-    /// Flattens `value` (nested objects for dotted keys; numbers, per-joint arrays, strings)
-    /// and applies its `preset` key, if any: `base` becomes that preset and the other keys
-    /// (applied by [`Applying::step`]) override it.
+    /// [`Applying::from_value`] of a copy of `value`.
     pub fn new(base: Scenario, value: &Value) -> Applying {
+        Applying::from_value(base, value.clone())
+    }
+
+    /// Applies `value`'s `preset` key, if any: `base` becomes that preset and the other keys
+    /// (nested objects for dotted keys; numbers, per-joint arrays, strings), applied by
+    /// [`Applying::step`] in the object's order, override it.
+    pub fn from_value(base: Scenario, value: Value) -> Applying {
         let mut errs = Vec::new();
         let mut scn = base;
-        let mut pairs = flatten_json(value, &mut errs);
-        if let Some(pos) = pairs.iter().position(|(k, _)| k == "preset") {
-            let (_, name) = pairs.remove(pos);
-            match presets::base(&name) {
-                Some(s) => scn = s,
-                None => errs.push(ParamError::new(
-                    "preset",
-                    format!(
-                        "unknown preset '{}' (one of: {})",
-                        crate::params::clip(&name),
-                        presets::names().join(", ")
-                    ),
-                )),
+        let mut map = match value {
+            Value::Object(map) => map,
+            other => {
+                // Not an object: one value of no key (reported by `Scenario::set`).
+                let mut map = serde_json::Map::new();
+                map.insert(String::new(), other);
+                map
+            }
+        };
+        if map.get("preset").is_some_and(|p| !p.is_object()) {
+            let preset = map.remove("preset").unwrap_or(Value::Null);
+            match leaf_text("preset", &preset) {
+                Ok(name) => match presets::base(&name) {
+                    Some(s) => scn = s,
+                    None => errs.push(ParamError::new(
+                        "preset",
+                        format!(
+                            "unknown preset '{}' (one of: {})",
+                            crate::params::clip(&name),
+                            presets::names().join(", ")
+                        ),
+                    )),
+                },
+                Err(e) => errs.push(e),
             }
         }
-        let total = pairs.len();
+        let total = map.values().map(leaves).sum();
         Applying {
             scn,
-            pairs: pairs.into_iter(),
+            stack: vec![(String::new(), map.into_iter())],
+            done: 0,
             total,
             errs,
         }
@@ -52,23 +72,51 @@ impl Applying {
 
     /// Applies up to `n` more keys; true when every key has been applied.
     pub fn step(&mut self, n: usize) -> bool {
-        for (k, v) in self.pairs.by_ref().take(n) {
-            if let Err(e) = self.scn.set(&k, &v) {
+        let mut left = n;
+        while left > 0 {
+            let Some((prefix, entries)) = self.stack.last_mut() else {
+                break;
+            };
+            let Some((k, v)) = entries.next() else {
+                self.stack.pop();
+                continue;
+            };
+            let key = if prefix.is_empty() {
+                k
+            } else {
+                format!("{prefix}.{k}")
+            };
+            if let Value::Object(inner) = v {
+                self.stack.push((key, inner.into_iter()));
+                continue;
+            }
+            left -= 1;
+            self.done += 1;
+            let applied = leaf_text(&key, &v).and_then(|text| self.scn.set(&key, &text));
+            if let Err(e) = applied {
                 self.errs.push(e);
             }
         }
-        self.pairs.len() == 0
+        self.done == self.total
     }
 
     /// Keys applied so far, and in all (the `preset` key not counted).
     pub fn progress(&self) -> (usize, usize) {
-        (self.total - self.pairs.len(), self.total)
+        (self.done, self.total)
     }
 
     /// Applies what is left; the scenario (not yet validated) and everything rejected.
     pub fn finish(mut self) -> (Scenario, Vec<ParamError>) {
         self.step(usize::MAX);
         (self.scn, self.errs)
+    }
+}
+
+/// The keys a value holds once flattened (an object's leaves; any other value is one).
+fn leaves(v: &Value) -> usize {
+    match v {
+        Value::Object(m) => m.values().map(leaves).sum(),
+        _ => 1,
     }
 }
 

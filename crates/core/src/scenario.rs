@@ -432,10 +432,8 @@ fn flatten(
     out: &mut Vec<(String, String)>,
     errs: &mut Vec<ParamError>,
 ) {
-    use serde_json::Value as V;
-    let key = prefix.to_string();
     match v {
-        V::Object(map) => {
+        serde_json::Value::Object(map) => {
             for (k, v) in map {
                 let key = if prefix.is_empty() {
                     k.clone()
@@ -445,8 +443,20 @@ fn flatten(
                 flatten(&key, v, out, errs);
             }
         }
-        V::Number(n) => out.push((key, n.to_string())),
-        V::String(s) => out.push((key, s.clone())),
+        v => match leaf_text(prefix, v) {
+            Ok(text) => out.push((prefix.to_string(), text)),
+            Err(e) => errs.push(e),
+        },
+    }
+}
+
+/// The text of a value that is not an object, as a key's value: a number, a string, or an
+/// array of them joined by commas (per-joint values); anything else is an error keyed `key`.
+pub fn leaf_text(key: &str, v: &serde_json::Value) -> Result<String, ParamError> {
+    use serde_json::Value as V;
+    match v {
+        V::Number(n) => Ok(n.to_string()),
+        V::String(s) => Ok(s.clone()),
         V::Array(items) => {
             let mut parts = Vec::with_capacity(items.len());
             for it in items {
@@ -454,18 +464,17 @@ fn flatten(
                     V::Number(n) => parts.push(n.to_string()),
                     V::String(s) => parts.push(s.clone()),
                     _ => {
-                        errs.push(ParamError::new(
-                            clip(&key),
+                        return Err(ParamError::new(
+                            clip(key),
                             "array items must be numbers or strings",
-                        ));
-                        return;
+                        ))
                     }
                 }
             }
-            out.push((key, parts.join(",")));
+            Ok(parts.join(","))
         }
-        V::Bool(_) | V::Null => errs.push(ParamError::new(
-            clip(&key),
+        V::Bool(_) | V::Null | V::Object(_) => Err(ParamError::new(
+            clip(key),
             "expected a number, a list of numbers or a string",
         )),
     }
