@@ -336,7 +336,7 @@ fn a_reset_a_preset_a_saved_preset_and_an_import_are_each_one_undo_step() {
             path: "x.json".into(),
             bytes: file.to_json_pretty().into_bytes(),
         }));
-    // An import is read over a few frames (`session/import.rs`): it loads in its last one.
+    // An import is read over a few frames (`session/import/`): it loads in its last one.
     for _ in 0..30 {
         h.step();
         if h.state().edit == file {

@@ -1,5 +1,5 @@
 //! An import spread over frames (issue 12: "no frame spends more than ~100 ms of UI work on any
-//! input"): the file is parsed once, then worked through at most `UNITS_PER_FRAME` units a
+//! input"): the file is parsed, then applied or read, at most `UNITS_PER_FRAME` units a
 //! frame with its progress shown; the result is the one-shot import's, and it takes effect in
 //! the last frame only, all or nothing. Frame times are made up: no clock decides anything.
 
@@ -9,7 +9,7 @@ use egui_kittest::kittest::Queryable as _;
 use egui_kittest::Harness;
 use serde_json::json;
 use smclab_app::action::{Action, Why};
-use smclab_app::session::{Session, MAX_QUEUED, PRESET_UNITS, UNITS_PER_FRAME};
+use smclab_app::session::{Session, MAX_QUEUED, PARSE_BYTES, PRESET_UNITS, UNITS_PER_FRAME};
 use smclab_app::storage::{Backend, Memory, KEY};
 use smclab_app::TunerApp;
 use smclab_core::Scenario;
@@ -47,11 +47,12 @@ impl Shared {
     }
 }
 
-/// `{"k0": 1, …, "k<n-1>": 1, "smc": {"c": 3}, "ftsmc": {"alpha": "banana"}}`.
-fn unknown_keys(n: usize) -> String {
+/// `{"k0": 1, …, "k<n-1>": 1, "smc": {"c": 3}, "ftsmc": {"alpha": "banana"}}`, the keys
+/// padded to `width` characters.
+fn unknown_keys(n: usize, width: usize) -> String {
     let mut m = serde_json::Map::new();
     for i in 0..n {
-        m.insert(format!("k{i}"), json!(1));
+        m.insert(format!("k{i:0>width$}"), json!(1));
     }
     m.insert("smc".into(), json!({"c": 3}));
     m.insert("ftsmc".into(), json!({"alpha": "banana"}));
@@ -102,7 +103,10 @@ fn run_frames(
 #[test]
 fn a_scenario_file_is_applied_over_frames_with_progress_and_equals_the_one_shot_import() {
     let n = 3 * UNITS_PER_FRAME + 500;
-    let text = unknown_keys(n);
+    // Long keys, so that the parse takes several frames.
+    let text = unknown_keys(n, 40);
+    let bytes = UNITS_PER_FRAME * PARSE_BYTES;
+    assert!(text.len() > 3 * bytes, "{}", text.len());
     let mut s = Session::default();
     s.queue_import("big.json".into(), text.clone(), 0.0);
     assert!(s.import_progress().is_none(), "taken up at the next frame");
@@ -117,26 +121,39 @@ fn a_scenario_file_is_applied_over_frames_with_progress_and_equals_the_one_shot_
         assert!(s.banner.is_empty(), "nothing shown before the end");
         seen.push((p.what, p.done, p.total, status));
     });
-    // Frame 1 parses; then each frame applies UNITS_PER_FRAME keys, then folds as many banner
-    // lines (n unknown keys + the bad alpha), then the last slice loads it.
+    // Each frame works for UNITS_PER_FRAME units: the text parsed (PARSE_BYTES a unit, a token
+    // read whole), the keys applied (n unknown ones, smc.c and the bad alpha), the banner
+    // lines folded (n + 1); a stage that ends leaves the rest of its frame to the next one.
     let keys = n + 2;
     let lines = n + 1;
-    assert_eq!(frames, 1 + (keys + lines).div_ceil(UNITS_PER_FRAME));
+    let work = text.len().div_ceil(PARSE_BYTES) + keys + lines;
+    let least = work.div_ceil(UNITS_PER_FRAME);
+    assert!(
+        (least..=least + 2).contains(&frames),
+        "{frames} frames for {work} units"
+    );
+    let token = 64;
+    assert_eq!((seen[0].0, seen[0].2), ("bytes read", text.len()));
+    assert!((bytes..bytes + token).contains(&seen[0].1), "{:?}", seen[0]);
     assert_eq!(
-        seen[0],
-        (
-            "keys",
-            0,
-            keys,
-            format!("Importing big.json… 0 of {} keys", group(keys))
+        seen[0].3,
+        format!(
+            "Importing big.json… {} of {} bytes read",
+            group(seen[0].1),
+            group(text.len())
         )
     );
-    assert_eq!(seen[1].1, UNITS_PER_FRAME, "one slice");
+    let k = seen
+        .iter()
+        .position(|p| p.0 == "keys")
+        .expect("keys applied");
+    assert_eq!(seen[k + 1].0, "keys");
+    assert_eq!(seen[k + 1].1 - seen[k].1, UNITS_PER_FRAME, "one slice");
     assert_eq!(
-        seen[1].3,
+        seen[k + 1].3,
         format!(
             "Importing big.json… {} of {} keys",
-            group(UNITS_PER_FRAME),
+            group(seen[k + 1].1),
             group(keys)
         )
     );
@@ -144,12 +161,12 @@ fn a_scenario_file_is_applied_over_frames_with_progress_and_equals_the_one_shot_
         .iter()
         .any(|p| p.0 == "rejected entries" && p.1 > 0 && p.1 < lines));
     for w in seen.windows(2) {
-        let step = if w[0].0 == w[1].0 {
-            w[1].1 - w[0].1
-        } else {
-            w[1].1
+        let (step, most) = match (w[0].0 == w[1].0, w[1].0) {
+            (true, "bytes read") => (w[1].1 - w[0].1, bytes + token),
+            (true, _) => (w[1].1 - w[0].1, UNITS_PER_FRAME),
+            (false, _) => (w[1].1, UNITS_PER_FRAME),
         };
-        assert!(step <= UNITS_PER_FRAME, "{w:?}");
+        assert!(step <= most, "{w:?}");
     }
     // The result: what the one-shot import and the core's reader give.
     let Some(Action::Load { scenario, why }) = load else {
@@ -218,7 +235,14 @@ fn presets_are_read_over_frames_and_committed_once_at_the_end() {
         assert_eq!(store.stored(), before, "nothing written before the end");
     });
     assert!(load.is_none(), "a presets file loads no scenario");
-    assert_eq!(dones[..3], [0, per_frame, 2 * per_frame], "{dones:?}");
+    // After the parse, a frame reads UNITS_PER_FRAME / PRESET_UNITS presets (the first frame
+    // of the stage what its parse left).
+    assert!(dones.len() >= 4, "{dones:?}");
+    assert!(dones[0] <= per_frame, "{dones:?}");
+    assert!(
+        dones.windows(2).all(|w| w[1] - w[0] == per_frame),
+        "{dones:?}"
+    );
     assert!(frames > count / per_frame, "{frames} frames");
     assert_eq!(store.writes(), writes + 1, "one write, at the end");
     assert_eq!(s.presets().len(), count + 1);
@@ -384,7 +408,7 @@ fn drop_file(h: &mut Harness<'static, TunerApp>, name: &str, text: String) {
 fn choosing_a_preset_during_a_scenario_import_cancels_it_but_not_a_presets_import() {
     let mut h = harness();
     settle(&mut h);
-    drop_file(&mut h, "big.json", unknown_keys(8 * UNITS_PER_FRAME));
+    drop_file(&mut h, "big.json", unknown_keys(8 * UNITS_PER_FRAME, 1));
     for _ in 0..4 {
         h.step();
     }
@@ -437,4 +461,37 @@ fn choosing_a_preset_during_a_scenario_import_cancels_it_but_not_a_presets_impor
         .is_some(),
         "the status line in the strip"
     );
+}
+
+#[test]
+fn a_change_while_the_text_is_parsed_cancels_a_scenario_file_once_its_parse_ends() {
+    let bytes = UNITS_PER_FRAME * PARSE_BYTES;
+    let mut s = Session::default();
+    let text = unknown_keys(4 * UNITS_PER_FRAME, 40);
+    assert!(text.len() > 3 * bytes);
+    s.queue_import("big.json".into(), text, 0.0);
+    assert_eq!(s.import_frame(100.0), None);
+    assert_eq!(s.import_progress().expect("under way").what, "bytes read");
+    // The scenario changes while the parse is under way: what the file is, is not known yet.
+    s.scenario_replaced(Why::Preset);
+    assert!(s.import_progress().is_some(), "the parse goes on");
+    let (load, _) = run_frames(&mut s, 100, |_| {});
+    assert_eq!(load, None, "nothing of the file applied");
+    let items = banner_items(&s);
+    assert_eq!(items.len(), 1, "{:?}", &items[..items.len().min(3)]);
+    assert!(
+        items[0].starts_with("big.json: cancelled: the scenario was changed"),
+        "{items:?}"
+    );
+    // A presets file parsed meanwhile is not affected.
+    let names: Vec<String> = (0..bytes / 20).map(|i| format!("p{i}")).collect();
+    let text = presets_file(&names);
+    assert!(text.len() > 3 * bytes);
+    s.queue_import("presets.json".into(), text, 0.0);
+    s.import_frame(100.0);
+    assert_eq!(s.import_progress().expect("under way").what, "bytes read");
+    s.scenario_replaced(Why::Preset);
+    let (load, _) = run_frames(&mut s, 1000, |_| {});
+    assert_eq!(load, None);
+    assert_eq!(s.presets().len(), names.len());
 }

@@ -158,7 +158,9 @@ fn strip_window_and_banner_text_use_available_glyphs() {
     for src in [
         include_str!("../src/session/mod.rs"),
         include_str!("../src/session/banner.rs"),
-        include_str!("../src/session/import.rs"),
+        include_str!("../src/session/import/mod.rs"),
+        include_str!("../src/session/import/progress.rs"),
+        include_str!("../src/session/import/stages.rs"),
         include_str!("../src/session/exports.rs"),
         include_str!("../src/ui/strip.rs"),
         include_str!("../src/ui/banner.rs"),
@@ -167,6 +169,7 @@ fn strip_window_and_banner_text_use_available_glyphs() {
         include_str!("../src/storage/mod.rs"),
         include_str!("../src/storage/document.rs"),
         include_str!("../src/storage/backend.rs"),
+        include_str!("../src/storage/append.rs"),
         include_str!("../src/export.rs"),
     ] {
         for line in src

@@ -11,7 +11,7 @@ mod exports;
 mod import;
 mod input;
 
-pub use import::{ImportProgress, MAX_QUEUED, PRESET_UNITS, UNITS_PER_FRAME};
+pub use import::{ImportProgress, MAX_QUEUED, PARSE_BYTES, PRESET_UNITS, UNITS_PER_FRAME};
 
 use crate::action::{Action, Why};
 use crate::platform::{self, CopyResult, FilePicker, Inbox};
@@ -204,7 +204,7 @@ impl Session {
     /// Writes the running scenario with the saved presets (the debounced save).
     fn save_now(&mut self, last: &Scenario) {
         self.save_due = None;
-        match self.store.commit(self.store.with_last(last)) {
+        match self.store.save_last(last) {
             // While unreadable data is held, the banner already says why nothing is saved.
             Ok(()) | Err(SaveError::Held) => self.notify(Source::Saving, Vec::new()),
             Err(e) => self.notify(

@@ -89,22 +89,34 @@ pub fn to_stored(saved: &Saved) -> String {
 /// building that value for 14 000 presets cost several times writing them, and the store
 /// keeps the presets' texts from its last write, see `Store::commit`).
 pub fn stored_text(saved: &Saved, compact: &[String]) -> String {
+    let entries = saved.presets.iter().zip(compact);
+    stored_entries(
+        saved.last.as_ref(),
+        entries.map(|(p, c)| (p.name.as_str(), c.as_str())),
+    )
+}
+
+/// [`stored_text`] of the last scenario and the presets' (name, compact text) pairs.
+pub fn stored_entries<'a>(
+    last: Option<&Scenario>,
+    presets: impl ExactSizeIterator<Item = (&'a str, &'a str)>,
+) -> String {
     let name = |n: &str| serde_json::to_string(n).unwrap_or_default();
-    let mut out = String::with_capacity(64 + 56 * saved.presets.len());
+    let mut out = String::with_capacity(64 + 56 * presets.len());
     out.push_str(&format!(
         "{{\"schema\":{SCHEMA},\"app\":\"smclab\",\"last\":"
     ));
-    match &saved.last {
+    match last {
         Some(s) => out.push_str(&compact_text(s)),
         None => out.push_str("null"),
     }
     out.push_str(",\"presets\":[");
-    for (i, (p, c)) in saved.presets.iter().zip(compact).enumerate() {
+    for (i, (n, c)) in presets.enumerate() {
         if i > 0 {
             out.push(',');
         }
         out.push_str("{\"name\":");
-        out.push_str(&name(&p.name));
+        out.push_str(&name(n));
         out.push_str(",\"scenario\":");
         out.push_str(c);
         out.push('}');
@@ -126,13 +138,16 @@ pub fn is_document(v: &Value) -> bool {
 /// A JSON text parsed by the project's one reader (`smclab_core::json::parse`: a byte-order
 /// mark is skipped, a key given twice is refused by name), with a message for people.
 pub fn parse_json(text: &str) -> Result<Value, String> {
-    smclab_core::json::parse(text).map_err(|e| {
-        if e.key == "json" {
-            format!("not valid JSON ({})", e.message)
-        } else {
-            format!("the key '{}' is {}", e.key, e.message)
-        }
-    })
+    smclab_core::json::parse(text).map_err(json_message)
+}
+
+/// The message of a JSON text's error (`json::parse`'s, or a parse spread over frames).
+pub fn json_message(e: ParamError) -> String {
+    if e.key == "json" {
+        format!("not valid JSON ({})", e.message)
+    } else {
+        format!("the key '{}' is {}", e.key, e.message)
+    }
 }
 
 /// A scenario from its stored JSON value, leniently (a key this version no longer knows is

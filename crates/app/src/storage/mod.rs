@@ -18,13 +18,16 @@
 //! (format 0: see [`document::Reading`]). The same document shape is the presets
 //! export/import file.
 
+mod append;
 pub mod backend;
 pub mod document;
 pub mod names;
 
+pub use append::NamesAt;
 pub use backend::{Backend, Memory};
 pub use document::{
-    is_document, parse_document, parse_json, stored_text, to_document, to_stored, Reading,
+    is_document, json_message, parse_document, parse_json, stored_text, to_document, to_stored,
+    Reading,
 };
 pub use names::{unique_name, Namer};
 
@@ -113,6 +116,8 @@ pub struct Store {
     /// before the first write): a save reuses the text of every preset whose scenario did not
     /// change, so saving 14 000 presets does not re-derive 14 000 differences every time.
     compact: Vec<String>,
+    /// Counts the changes of the presets' names (see [`Store::append`]).
+    names_changed: u64,
 }
 
 fn note(msg: impl Into<String>) -> ParamError {
@@ -136,6 +141,7 @@ impl Store {
             saved: Saved::default(),
             held: None,
             compact: Vec::new(),
+            names_changed: 0,
         }
     }
 
@@ -189,6 +195,7 @@ impl Store {
                 saved,
                 held,
                 compact: Vec::new(),
+                names_changed: 0,
             },
             notes,
         )
@@ -217,9 +224,17 @@ impl Store {
 
     /// Replaces the saved work with `next` and writes it, or changes nothing and says why.
     pub fn commit(&mut self, next: Saved) -> Result<(), SaveError> {
+        self.commit_with(next, Vec::new())
+    }
+
+    /// [`Store::commit`], `tail[k]` being the compact text of preset `n + k` of `next` where the
+    /// saved work has `n` presets (computed by the caller, over frames for a big import).
+    fn commit_with(&mut self, next: Saved, tail: Vec<String>) -> Result<(), SaveError> {
         if self.held.is_some() {
             return Err(SaveError::Held);
         }
+        let n = self.saved.presets.len();
+        let mut tail = tail.into_iter();
         let compact: Vec<String> = next
             .presets
             .iter()
@@ -227,6 +242,9 @@ impl Store {
             .map(
                 |(i, p)| match (self.saved.presets.get(i), self.compact.get(i)) {
                     (Some(was), Some(text)) if was.scenario == p.scenario => text.clone(),
+                    _ if i >= n => tail
+                        .next()
+                        .unwrap_or_else(|| document::compact_text(&p.scenario)),
                     _ => document::compact_text(&p.scenario),
                 },
             )
@@ -236,6 +254,13 @@ impl Store {
             return Err(SaveError::TooLarge { bytes: doc.len() });
         }
         self.backend.set(KEY, &doc).map_err(SaveError::Store)?;
+        let renamed = next.presets.len() != self.saved.presets.len()
+            || next
+                .presets
+                .iter()
+                .zip(&self.saved.presets)
+                .any(|(a, b)| a.name != b.name);
+        self.names_changed += u64::from(renamed);
         self.saved = next;
         self.compact = compact;
         Ok(())
@@ -249,6 +274,16 @@ impl Store {
     /// Adds presets (names made unique against the ones there and each other), all or none.
     /// Returns the names given.
     pub fn add_presets(&mut self, incoming: Vec<UserPreset>) -> Result<Vec<String>, SaveError> {
+        self.add_compacted(incoming, Vec::new())
+    }
+
+    /// [`Store::add_presets`], `compact[i]` being [`document::compact_text`] of `incoming[i]`'s
+    /// scenario (computed by the caller, over frames for a big import).
+    pub fn add_compacted(
+        &mut self,
+        incoming: Vec<UserPreset>,
+        compact: Vec<String>,
+    ) -> Result<Vec<String>, SaveError> {
         let mut namer = Namer::new(self.saved.presets.iter().map(|p| p.name.as_str()));
         let mut next = self.saved.clone();
         let mut names = Vec::with_capacity(incoming.len());
@@ -260,7 +295,7 @@ impl Store {
                 scenario: p.scenario,
             });
         }
-        self.commit(next).map(|()| names)
+        self.commit_with(next, compact).map(|()| names)
     }
 
     /// Renames preset `i` (to a unique name); returns the name given.

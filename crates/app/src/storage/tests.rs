@@ -376,3 +376,6 @@ fn saved_work_with_a_key_given_twice_is_refused_by_name_and_kept() {
 
 /// The writer's own tests: the fast diff, the compact text, reused preset texts.
 mod writes;
+
+/// `Store::append` and `Store::save_last` (storage/append.rs).
+mod append;
