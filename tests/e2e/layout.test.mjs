@@ -1,7 +1,8 @@
 // The layouts (crates/app/src/ui/layout.rs) at a projector, a laptop, a small laptop and a
 // phone, in normal and Present mode, in WebGPU and WebGL2: nothing is clipped or overlaps.
 // The hook's widget rectangles (CSS px) must lie inside the viewport and not overlap each
-// other; Present must give the plots most of the screen; Table 2 must fit its column; the
+// other; the top bar and the strip are one row each; Present must give the plots most of the
+// screen with every figure whole on it; Table 2 must fit its column; the
 // presets window must fit the screen and close after a choice. One page load per layout.
 // Screenshots go to tests/e2e/out/layout-<mode>-<layout>.png (the README's come from here).
 import { test, describe, before, after } from "node:test";
@@ -107,6 +108,14 @@ for (const mode of modes) {
         const strip = ["copy_link", "presets_open", "export_csv", "export_json", "export_png", "import"];
         for (const n of [...top, ...strip]) assert.ok(inside(w[n], W, H), `${n} ${JSON.stringify(w[n])} inside ${W}×${H}`);
         assertDisjoint(h, [...top, ...strip], "top bar");
+        if (!phone) {
+          // The top bar is one row (it wrapped at 1280×720 and 1920×1080 in Present), and so is the strip.
+          for (const [what, names] of [["top bar", top], ["strip", strip]]) {
+            const lowestTop = Math.max(...names.map((n) => w[n][1]));
+            const highestBottom = Math.min(...names.map((n) => w[n][1] + w[n][3]));
+            assert.ok(lowestTop < highestBottom, `the ${what} is one row: ${names.map((n) => `${n} ${JSON.stringify(w[n])}`).join(", ")}`);
+          }
+        }
         const barBottom = Math.max(...[...top, ...strip].map((n) => w[n][1] + w[n][3]));
         if (phone) {
           // One scrolling column: everything within the width, below the bars.
@@ -142,6 +151,14 @@ for (const mode of modes) {
             assert.ok(area(w.plots) > 0.5 * work, `Present: the plots ${area(w.plots).toFixed(0)} px² of ${work} under the bars`);
             assert.ok(area(w.arm) < 0.4 * area(w.plots), "Present: the arm is an inset beside the plots");
             assert.ok(!w["grip:gains"], "Present: the gains folded away");
+            // Every figure whole on screen, title, plots and time axis (the fifth was below
+            // the fold at 1280×720), each plot tall enough for three labelled ticks.
+            for (const f of ["theta", "e", "de", "tau", "s"]) {
+              const b = w[`plot_box:${f}`], p = w.plots, r = w[`plot:${f}`];
+              assert.ok(b && inside(b, W, H), `Present: plot_box:${f} ${JSON.stringify(b)} inside ${W}×${H}`);
+              assert.ok(b[1] + b[3] <= p[1] + p[3] + TOL, `Present: plot_box:${f} ${JSON.stringify(b)} inside the plots area ${JSON.stringify(p)}`);
+              assert.ok(r[3] >= 60, `Present: plot:${f} ${JSON.stringify(r)} at least 60 px high`);
+            }
           }
         }
         if (L.presets) {

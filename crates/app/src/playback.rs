@@ -131,15 +131,17 @@ impl Playback {
         widgets.add(ui, "speed", sp.rect);
     }
 
-    /// The time scrubber (dragging pauses).
-    pub fn scrubber_ui(&mut self, ui: &mut Ui, t_end: f64, narrow: bool, widgets: &mut Widgets) {
-        ui.spacing_mut().slider_width = if narrow {
-            // The value box and the "t" after the slider take about 100 points.
-            (ui.available_width() - 104.0).max(80.0)
-        } else {
-            // Room on the row for the progress bar and the view toggles after it.
-            (ui.available_width() - 700.0).clamp(80.0, 320.0)
-        };
+    /// The time scrubber (dragging pauses) in `room` points of its row: the slider takes what
+    /// its value box and its "t" (about 100 points) leave, at least 50 and at most `max`.
+    pub fn scrubber_ui(
+        &mut self,
+        ui: &mut Ui,
+        t_end: f64,
+        room: f32,
+        max: f32,
+        widgets: &mut Widgets,
+    ) {
+        ui.spacing_mut().slider_width = (room - 104.0).clamp(50.0, max.max(50.0));
         let scrub = ui
             .add(
                 egui::Slider::new(&mut self.t, 0.0..=t_end)

@@ -80,8 +80,14 @@ pub struct FigureCx<'a> {
     pub joints: &'a [usize],
     /// The playback time (s).
     pub t_play: f64,
-    /// Height of one row (one joint) of a figure, axes included.
+    /// Height of one row (one joint) of a figure, axes included; with `shared_time_axis`, of
+    /// a row without the time axis (the row with it is taller by the axis).
     pub height: f32,
+    /// This figure's last row draws the time axis (tick labels and "t (s)").
+    pub time_axis: bool,
+    /// The stacked figures share the bottom one's time axis: rows without it draw no x labels
+    /// (presentation mode, where every figure must fit the screen).
+    pub shared_time_axis: bool,
     /// The visible time window [t0, t1] (s), the same for every figure.
     pub window: [f64; 2],
     /// The last input came from a touch screen: one finger pans only the active plot.

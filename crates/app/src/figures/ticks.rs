@@ -3,6 +3,7 @@
 //! default spacer uses powers of ten only, which leaves a single "0" label on a ±2429 N·m axis
 //! of 110 px), and labels with as many decimals as the step needs.
 
+use egui::{FontId, RichText};
 use egui_plot::{AxisHints, GridInput, GridMark};
 
 /// egui_plot's default `grid_spacing.min` (px): `GridInput::base_step_size` is this many
@@ -106,23 +107,55 @@ pub fn spacer(min_px: f64, floor_px: f64) -> impl Fn(GridInput) -> Vec<GridMark>
     }
 }
 
+/// The axis text: the tick labels' font (egui's body text times `scale`, the presentation
+/// mode's text factor, `present.rs`) and the factor itself, which also widens the spacing the
+/// labels need and the axes' thickness.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AxisText {
+    pub font: FontId,
+    pub scale: f32,
+}
+
+impl AxisText {
+    /// Body text times `scale`.
+    pub fn new(ui: &egui::Ui, scale: f32) -> AxisText {
+        let mut font = egui::TextStyle::Body.resolve(ui.style());
+        font.size *= scale;
+        AxisText { font, scale }
+    }
+
+    /// An axis name in this size.
+    fn name(&self, text: impl Into<String>) -> RichText {
+        RichText::new(text).size(self.font.size)
+    }
+}
+
+/// Thickness of the time axis (room for its tick labels, and for its name when `named`), from
+/// the first frame on (egui_plot grows an axis a frame late).
+pub fn x_thickness(named: bool, scale: f32) -> f32 {
+    scale * if named { 36.0 } else { 18.0 }
+}
+
 /// The x axis (time) with its label, or without it (`label` empty) on the upper rows of a
 /// figure whose rows share it.
-pub fn x_axis(label_text: &str) -> AxisHints<'static> {
+pub fn x_axis(label_text: &str, text: &AxisText) -> AxisHints<'static> {
+    let s = text.scale;
     AxisHints::new_x()
-        .label(label_text.to_string())
+        .label(text.name(label_text))
+        .tick_label_font(text.font.clone())
         .formatter(|m, _| label(m.value, m.step_size))
-        .label_spacing(40.0..=50.0)
-        // Room for the title from the first frame (egui_plot grows an axis a frame late).
-        .min_thickness(if label_text.is_empty() { 18.0 } else { 36.0 })
+        .label_spacing(40.0 * s..=50.0 * s)
+        .min_thickness(x_thickness(!label_text.is_empty(), s))
 }
 
 /// The y axis with its label; `log`: the values are log10 |y|, labelled as powers of ten.
-pub fn y_axis(label_text: String, log: bool) -> AxisHints<'static> {
+pub fn y_axis(label_text: String, log: bool, text: &AxisText) -> AxisHints<'static> {
+    let s = text.scale;
     let hints = AxisHints::new_y()
-        .label(label_text)
-        .label_spacing(14.0..=18.0)
-        .min_thickness(Y_AXIS_WIDTH);
+        .label(text.name(label_text))
+        .tick_label_font(text.font.clone())
+        .label_spacing(14.0 * s..=18.0 * s)
+        .min_thickness(Y_AXIS_WIDTH * s);
     if log {
         hints.formatter(|m, _| {
             if m.step_size >= 1.0 && (m.value - m.value.round()).abs() < 1e-9 {
@@ -136,7 +169,13 @@ pub fn y_axis(label_text: String, log: bool) -> AxisHints<'static> {
     }
 }
 
-/// Width of every y axis (labels and their title), so that stacked rows line up.
+/// The grid spacer of an axis whose labels aim at `px` (`X_PX` or `Y_PX`), scaled with the text.
+pub fn scaled_spacer(px: (f64, f64), text: &AxisText) -> impl Fn(GridInput) -> Vec<GridMark> {
+    let s = text.scale as f64;
+    spacer(px.0 * s, px.1 * s)
+}
+
+/// Width of every y axis (labels and their title) at text scale 1, so that stacked rows line up.
 pub const Y_AXIS_WIDTH: f32 = 64.0;
 
 /// Pixels between y labels the spacer aims at, and the least it accepts.

@@ -158,13 +158,29 @@ impl TimeSeries {
         let t_end = cx.runs.scenario.t_end;
         let [x0, x1] = cx.window;
         let active = !cx.touch || cx.active == Some((self.key, j));
+        // Larger axis text in presentation mode (the layout sets the factor).
+        let present = crate::present::Present::of(ui.ctx());
+        let text = ticks::AxisText::new(ui, present.text);
+        // The time axis under the last row; with `shared_time_axis` only the bottom figure
+        // has one (the rows above draw no x labels, their plots get the height instead).
+        let time_axis = last && cx.time_axis;
+        let x_labels = time_axis || !cx.shared_time_axis;
+        let height = if cx.shared_time_axis && time_axis {
+            cx.height + ticks::x_thickness(true, text.scale)
+        } else {
+            cx.height
+        };
         let plot = Plot::new(("fig", self.key, j))
-            .height(cx.height)
+            .height(height)
             .link_cursor(cx.link, [true, false])
-            .custom_x_axes(vec![ticks::x_axis(if last { "t (s)" } else { "" })])
-            .custom_y_axes(vec![ticks::y_axis(self.y_label(log), log)])
-            .x_grid_spacer(ticks::spacer(ticks::X_PX.0, ticks::X_PX.1))
-            .y_grid_spacer(ticks::spacer(ticks::Y_PX.0, ticks::Y_PX.1))
+            .show_axes([x_labels, true])
+            .custom_x_axes(vec![ticks::x_axis(
+                if time_axis { "t (s)" } else { "" },
+                &text,
+            )])
+            .custom_y_axes(vec![ticks::y_axis(self.y_label(log), log, &text)])
+            .x_grid_spacer(ticks::scaled_spacer(ticks::X_PX, &text))
+            .y_grid_spacer(ticks::scaled_spacer(ticks::Y_PX, &text))
             // Pan and zoom act on time only; y follows the data. With touch, one finger pans
             // only a plot tapped to activate it (else the page scrolls), two fingers zoom.
             .sense(if active {
@@ -185,8 +201,8 @@ impl TimeSeries {
         let value = self.value;
         let desired = self.reference;
         let key = self.key;
-        // Thicker traces in presentation mode (the layout sets it; text grows with its zoom).
-        let lw = crate::present::Present::of(ui.ctx()).line;
+        // Thicker traces in presentation mode.
+        let lw = present.line;
         let resp = plot.show(ui, |pu| {
             let columns = pu.response().rect.width().max(50.0) as usize;
             let mut get = |trace: Trace, (_, r, v): &Shown| {

@@ -25,6 +25,14 @@ use smclab_core::{paper, ControllerId, NJ};
 /// has three digits, below 1e-99, would take one more).
 pub const NUMBER_CHARS: usize = 9;
 
+/// How far an italic glyph's top leans right, per point of its height (epaint's
+/// `tessellate_glyphs` shifts the top by a quarter of the glyph's height).
+const ITALIC_SLANT: f32 = 0.25;
+
+/// Below this width (points) the table's text is set [`TIGHT_TEXT`] times smaller.
+const TIGHT_WIDTH: f32 = 420.0;
+const TIGHT_TEXT: f32 = 0.9;
+
 /// One row of the table.
 enum Row {
     /// A controller's name.
@@ -196,6 +204,15 @@ fn verdict_color(v: Verdict, dark: bool, weak: Color32) -> Color32 {
 /// scrolls as a whole). Records `metrics` (the area the table may draw in) and
 /// `metrics_joint:<j>` (its header cells) for the hook.
 pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool, widgets: &mut Widgets) {
+    if ui.available_width() < TIGHT_WIDTH {
+        // A phone: slightly smaller text and closer columns, so that the joint-3 column fits
+        // the screen instead of being cut at its edge.
+        let style = ui.style_mut();
+        for font in style.text_styles.values_mut() {
+            font.size *= TIGHT_TEXT;
+        }
+        style.spacing.item_spacing.x = 4.0;
+    }
     let dark = ui.visuals().dark_mode;
     let weak = ui.visuals().weak_text_color();
     ui.label(RichText::new("Table 2: E_j = mean |e_j| (rad)").strong())
@@ -216,9 +233,19 @@ pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool, widgets: 
     }
     let mono = egui::TextStyle::Monospace.resolve(ui.style());
     let digit = ui.fonts_mut(|f| f.glyph_width(&mono, '0'));
-    let col_w = (digit * NUMBER_CHARS as f32).ceil() + 4.0;
+    // Every number keeps `pad` points free at the right of its cell: an italic glyph leans
+    // right by a quarter of its height (epaint's slant), beyond the width it is laid out in,
+    // and an exact column clips what passes its edge (the paper's rows lost their last digit).
+    let pad = (ITALIC_SLANT * mono.size).ceil();
+    let col_w = (digit * NUMBER_CHARS as f32).ceil() + 4.0 + pad;
     let row_h = ui.text_style_height(&egui::TextStyle::Body).max(mono.size) + 4.0;
     let right = Layout::right_to_left(Align::Center);
+    let right_cell = |ui: &mut Ui, add: &mut dyn FnMut(&mut Ui)| {
+        ui.with_layout(right, |ui| {
+            ui.add_space(pad);
+            add(ui)
+        });
+    };
     let rows = rows(runs, compare);
     let area = ui.available_rect_before_wrap().intersect(ui.clip_rect());
     widgets.add(ui, "metrics", area);
@@ -236,7 +263,9 @@ pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool, widgets: 
             h.col(|_| {});
             for j in 1..=NJ {
                 let (drawn, _) = h.col(|ui| {
-                    ui.with_layout(right, |ui| ui.strong(format!("joint {j}")));
+                    right_cell(ui, &mut |ui| {
+                        ui.strong(format!("joint {j}"));
+                    });
                 });
                 widgets.add_zoomed(zoom, &format!("metrics_joint:{j}"), drawn);
             }
@@ -285,8 +314,9 @@ pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool, widgets: 
                             row.col(|ui| {
                                 let s = values.map_or("—".into(), |v| fmt_e(v[j]));
                                 let t = RichText::new(s).monospace();
-                                ui.with_layout(right, |ui| {
-                                    ui.label(if *w { t.weak().italics() } else { t })
+                                let t = if *w { t.weak().italics() } else { t };
+                                right_cell(ui, &mut |ui| {
+                                    ui.label(t.clone());
                                 });
                             });
                         }
@@ -315,15 +345,15 @@ pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool, widgets: 
                                     fmt_delta(d.abs)
                                 };
                                 let color = verdict_color(d.verdict(), dark, weak);
-                                ui.with_layout(right, |ui| {
-                                    ui.label(RichText::new(s).monospace().color(color))
+                                right_cell(ui, &mut |ui| {
+                                    ui.label(RichText::new(s.clone()).monospace().color(color))
                                         .on_hover_text(format!(
                                             "reference {}, now {}: {} ({})",
                                             fmt_e(reference[j]),
                                             fmt_e(values[j]),
                                             fmt_delta(d.abs),
                                             fmt_pct(d.pct)
-                                        ))
+                                        ));
                                 });
                             });
                         }
@@ -334,7 +364,9 @@ pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool, widgets: 
                         });
                         for v in values {
                             row.col(|ui| {
-                                ui.with_layout(right, |ui| ui.monospace(v));
+                                right_cell(ui, &mut |ui| {
+                                    ui.monospace(v);
+                                });
                             });
                         }
                     }

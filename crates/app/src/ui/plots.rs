@@ -5,7 +5,8 @@
 //! the user clicked on.
 
 use crate::action::Action;
-use crate::figures::{self, FigureCx, FigureId, Shown, TraceCache};
+use crate::figures::{self, ticks, FigureCx, FigureId, Shown, TraceCache};
+use crate::present::Present;
 use crate::runs::Runs;
 use crate::ui::legend;
 use crate::widgets::Widgets;
@@ -223,6 +224,7 @@ impl PlotsPanel {
     ) -> Vec<Action> {
         self.keys(ui);
         self.touch_input(ui);
+        let top = ui.cursor().top();
         self.controls(ui, widgets);
         let visible = |s: &Shown| !self.hidden.contains(&s.0);
         let shown: Vec<Shown> = figures::shown(runs).into_iter().filter(visible).collect();
@@ -243,12 +245,47 @@ impl PlotsPanel {
             widgets,
         );
         let joints: Vec<usize> = (0..3).filter(|&j| self.joints[j]).collect();
-        let rows = (drawn.len().max(1) * joints.len()) as f32;
-        let row_label = if joints.len() > 1 { 18.0 } else { 0.0 };
-        let titles = drawn.len().max(1) as f32 * 26.0;
-        let min = if joints.len() > 1 { 100.0 } else { 120.0 };
-        let height = ((total_height - 64.0 - titles) / rows - row_label).max(min);
+        // Presentation mode: the figures fill the height left under the controls and legend,
+        // sharing one time axis at the bottom of each column (see `fit_height`), in two
+        // columns where one would leave the plots too flat to read.
+        let shared_time_axis = Present::of(ui.ctx()).on;
+        let (columns, height) = if shared_time_axis {
+            let left = total_height - (ui.cursor().top() - top);
+            let one = fit_height(ui, left, drawn.len(), joints.len());
+            let two_fit = ui.available_width() >= 2.0 * COLUMN_MIN;
+            if drawn.len() >= 3 && one < TWO_COLUMNS_BELOW && two_fit {
+                (
+                    2,
+                    fit_height(ui, left, drawn.len().div_ceil(2), joints.len()),
+                )
+            } else {
+                (1, one)
+            }
+        } else {
+            let rows = (drawn.len().max(1) * joints.len()) as f32;
+            let row_label = if joints.len() > 1 { 18.0 } else { 0.0 };
+            let titles = drawn.len().max(1) as f32 * 26.0;
+            let min = if joints.len() > 1 { 100.0 } else { 120.0 };
+            (
+                1,
+                ((total_height - 64.0 - titles) / rows - row_label).max(min),
+            )
+        };
         let t_end = runs.scenario.t_end;
+        let common = Common {
+            runs,
+            shown: &shown,
+            reference: &reference,
+            joints: &joints,
+            t_play,
+            height,
+            shared_time_axis,
+            window: window(self.zoom, t_end),
+            touch: self.touch,
+            active: self.active.map(|(k, j, _)| (k, j)),
+            log_e: self.log_e,
+            dark: ui.visuals().dark_mode,
+        };
         let mut actions = Vec::new();
         self.drawn.clear();
         egui::ScrollArea::vertical()
@@ -264,79 +301,27 @@ impl PlotsPanel {
                 let Ok(mut cache) = cache.lock() else {
                     return;
                 };
-                for (k, id) in drawn.iter().enumerate() {
-                    let f = id.figure();
-                    let key_no = FigureId::ALL.iter().position(|x| x == id).unwrap_or(0) + 1;
-                    ui.horizontal(|ui| {
-                        let title = egui::RichText::new(f.title()).strong();
-                        if self.focus.is_some() {
-                            let back = ui
-                                .button("All figures")
-                                .on_hover_text("Show every figure again (Esc)");
-                            widgets.add(ui, "focus_back", back.rect);
-                            ui.label(title);
-                            if back.clicked() {
-                                self.focus = None;
-                            }
-                        } else {
-                            let t = ui.add(egui::Button::new(title).frame(false)).on_hover_text(
-                                format!(
-                                "Fill the plot area with this figure (key {key_no} with the pointer over the plots; Esc returns)"
-                            ),
-                            );
-                            widgets.add(ui, &format!("title:{}", f.key()), t.rect);
-                            if t.clicked() {
-                                self.focus = Some(*id);
-                            }
+                // The figures top to bottom, the first column first.
+                let split = drawn.len().div_ceil(columns);
+                let parts: Vec<&[FigureId]> = drawn.chunks(split.max(1)).collect();
+                let mut column = |ui: &mut Ui, part: &[FigureId]| {
+                    for (k, id) in part.iter().enumerate() {
+                        let last = k + 1 == part.len();
+                        let mut cx = common.cx(!shared_time_axis || last, &mut cache);
+                        self.figure(ui, *id, &mut cx, widgets, &mut actions);
+                        if !last {
+                            ui.add_space(4.0);
+                        }
+                    }
+                };
+                if parts.len() > 1 {
+                    ui.columns(parts.len(), |cols| {
+                        for (ui, part) in cols.iter_mut().zip(&parts) {
+                            column(ui, part);
                         }
                     });
-                    let mut cx = FigureCx {
-                        runs,
-                        shown: &shown,
-                        reference: &reference,
-                        joints: &joints,
-                        t_play,
-                        height,
-                        window: window(self.zoom, t_end),
-                        touch: self.touch,
-                        active: self.active.map(|(k, j, _)| (k, j)),
-                        log_e: self.log_e,
-                        link: Id::unique("smclab-plots"),
-                        dark: ui.visuals().dark_mode,
-                        cache: &mut cache,
-                    };
-                    let out = f.show(ui, &mut cx);
-                    widgets.add(ui, &format!("plot:{}", f.key()), out.rect);
-                    for r in &out.rows {
-                        widgets.add(ui, &format!("plot:{}:{}", f.key(), r.joint + 1), r.rect);
-                        self.drawn.insert(
-                            format!("{}:{}", f.key(), r.joint + 1),
-                            DrawnPlot {
-                                bounds: r.bounds,
-                                traces: r.traces.clone(),
-                                clipped: r.clipped.clone(),
-                            },
-                        );
-                    }
-                    if let Some(t) = out.seek {
-                        actions.push(Action::Seek(t));
-                    }
-                    if let Some(w) = out.window {
-                        let w = window(Some(w), t_end);
-                        self.zoom = (w != [0.0, t_end]).then_some(w);
-                    }
-                    if out.reset {
-                        self.zoom = None;
-                    }
-                    let tapped = out
-                        .activate
-                        .and_then(|j| out.rows.iter().find(|r| r.joint == j));
-                    if let Some(r) = tapped {
-                        self.active = Some((f.key(), r.joint, r.rect));
-                    }
-                    if k + 1 < drawn.len() {
-                        ui.add_space(4.0);
-                    }
+                } else {
+                    column(ui, &drawn);
                 }
                 if shown.is_empty() {
                     ui.weak(if runs.scenario.controllers.is_empty() {
@@ -350,6 +335,147 @@ impl PlotsPanel {
             });
         actions
     }
+
+    /// One figure: its title (click to focus) and its rows; records their rectangles and
+    /// takes what the user did in them (seek, pan/zoom, reset, touch activation).
+    fn figure(
+        &mut self,
+        ui: &mut Ui,
+        id: FigureId,
+        cx: &mut FigureCx<'_>,
+        widgets: &mut Widgets,
+        actions: &mut Vec<Action>,
+    ) {
+        let f = id.figure();
+        let t_end = cx.runs.scenario.t_end;
+        let key_no = FigureId::ALL.iter().position(|x| *x == id).unwrap_or(0) + 1;
+        let box_top = ui.cursor().top();
+        ui.horizontal(|ui| {
+            let title = egui::RichText::new(f.title()).strong();
+            if self.focus.is_some() {
+                let back = ui
+                    .button("All figures")
+                    .on_hover_text("Show every figure again (Esc)");
+                widgets.add(ui, "focus_back", back.rect);
+                ui.label(title);
+                if back.clicked() {
+                    self.focus = None;
+                }
+            } else {
+                let t = ui.add(egui::Button::new(title).frame(false)).on_hover_text(format!(
+                    "Fill the plot area with this figure (key {key_no} with the pointer over the plots; Esc returns)"
+                ));
+                widgets.add(ui, &format!("title:{}", f.key()), t.rect);
+                if t.clicked() {
+                    self.focus = Some(id);
+                }
+            }
+        });
+        let out = f.show(ui, cx);
+        widgets.add(ui, &format!("plot:{}", f.key()), out.rect);
+        // The whole figure: title, rows and their axes.
+        let whole =
+            egui::Rect::from_x_y_ranges(ui.max_rect().x_range(), box_top..=ui.min_rect().bottom());
+        widgets.add(ui, &format!("plot_box:{}", f.key()), whole);
+        for r in &out.rows {
+            widgets.add(ui, &format!("plot:{}:{}", f.key(), r.joint + 1), r.rect);
+            self.drawn.insert(
+                format!("{}:{}", f.key(), r.joint + 1),
+                DrawnPlot {
+                    bounds: r.bounds,
+                    traces: r.traces.clone(),
+                    clipped: r.clipped.clone(),
+                },
+            );
+        }
+        if let Some(t) = out.seek {
+            actions.push(Action::Seek(t));
+        }
+        if let Some(w) = out.window {
+            let w = window(Some(w), t_end);
+            self.zoom = (w != [0.0, t_end]).then_some(w);
+        }
+        if out.reset {
+            self.zoom = None;
+        }
+        let tapped = out
+            .activate
+            .and_then(|j| out.rows.iter().find(|r| r.joint == j));
+        if let Some(r) = tapped {
+            self.active = Some((f.key(), r.joint, r.rect));
+        }
+    }
+}
+
+/// What every figure of a frame draws from (a [`FigureCx`] without the trace cache).
+struct Common<'a> {
+    runs: &'a Runs,
+    shown: &'a [Shown],
+    reference: &'a [Shown],
+    joints: &'a [usize],
+    t_play: f64,
+    height: f32,
+    shared_time_axis: bool,
+    window: [f64; 2],
+    touch: bool,
+    active: Option<(&'static str, usize)>,
+    log_e: bool,
+    dark: bool,
+}
+
+impl Common<'_> {
+    fn cx<'b>(&'b self, time_axis: bool, cache: &'b mut TraceCache) -> FigureCx<'b> {
+        FigureCx {
+            runs: self.runs,
+            shown: self.shown,
+            reference: self.reference,
+            joints: self.joints,
+            t_play: self.t_play,
+            height: self.height,
+            time_axis,
+            shared_time_axis: self.shared_time_axis,
+            window: self.window,
+            touch: self.touch,
+            active: self.active,
+            log_e: self.log_e,
+            link: Id::unique("smclab-plots"),
+            dark: self.dark,
+            cache,
+        }
+    }
+}
+
+/// In presentation mode the figures go into two columns when one column would leave each row
+/// less than this many points high, where the panel is at least two [`COLUMN_MIN`] wide.
+pub const TWO_COLUMNS_BELOW: f32 = 100.0;
+/// The narrowest column of figures (points).
+pub const COLUMN_MIN: f32 = 280.0;
+
+/// The least height of a plot row in presentation mode: three labelled y ticks in the larger
+/// axis text. Below it (many joints on a small screen) the figures scroll.
+pub const FIT_MIN: f32 = 56.0;
+
+/// The height of each row (without its time axis) that makes `figures` figures of `joints`
+/// rows each, their titles and the one time axis at the bottom, fill `left` points: what the
+/// plots panel draws in presentation mode. At least [`FIT_MIN`].
+pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize) -> f32 {
+    let sp = ui.spacing().item_spacing.y;
+    let (n, rows) = (
+        figures.max(1) as f32,
+        (figures.max(1) * joints.max(1)) as f32,
+    );
+    // A title row (a button, at least the interaction height), the 4-point gap between
+    // figures, a "joint k" label per row when there are several joints, each followed by the
+    // item spacing; the time axis; a point of slack for rounding.
+    let title = ui.spacing().interact_size.y + sp;
+    let label = if joints > 1 {
+        ui.text_style_height(&egui::TextStyle::Small) + sp
+    } else {
+        0.0
+    };
+    let axis = ticks::x_thickness(true, Present::of(ui.ctx()).text);
+    let fixed = n * title + (n - 1.0) * 4.0 + rows * (label + sp) + axis + 2.0;
+    ((left - fixed) / rows).floor().max(FIT_MIN)
 }
 
 #[cfg(test)]

@@ -8,7 +8,7 @@ use crate::runs::Runs;
 use crate::widgets::Widgets;
 use egui::{RichText, Ui};
 
-/// Draws the bar: one wrapping row on a wide screen; on a phone (`narrow`) three rows that fit
+/// Draws the bar: one row on a wide screen (wrapping only where it cannot fit); on a phone (`narrow`) three rows that fit
 /// 390 px: title, transport and a "View" menu with the toggles; speed and progress; the
 /// scrubber across the width.
 pub fn ui(
@@ -45,23 +45,37 @@ pub fn ui(
                 widgets,
             );
         });
-        ui.horizontal(|ui| play.scrubber_ui(ui, t_end, true, widgets));
+        ui.horizontal(|ui| {
+            let room = ui.available_width();
+            play.scrubber_ui(ui, t_end, room, f32::INFINITY, widgets)
+        });
     } else {
+        // One row: the scrubber takes the room the pieces after it leave (measured in the
+        // last frame; egui lays a row out in one pass), so that the row does not wrap.
+        let id = egui::Id::unique("top-bar-trailing-width");
+        let trailing: f32 = ui.ctx().data(|d| d.get_temp(id)).unwrap_or(TRAILING_GUESS);
         ui.horizontal_wrapped(|ui| {
             title(ui, widgets);
             ui.separator();
             play.transport_ui(ui, t_end, step, true, widgets);
-            play.scrubber_ui(ui, t_end, false, widgets);
-            progress(ui, runs, 140.0, widgets);
-            ui.separator();
-            toggles(ui, view, widgets, &mut actions);
+            let room = ui.available_rect_before_wrap().width() - trailing - 8.0;
+            play.scrubber_ui(ui, t_end, room, 600.0, widgets);
+            let mut rects = vec![progress(ui, runs, 140.0, widgets), ui.separator().rect];
+            rects.extend(toggles(ui, view, widgets, &mut actions));
+            let gap = ui.spacing().item_spacing.x;
+            let w: f32 = rects.iter().map(|r| r.width() + gap).sum();
+            ui.ctx().data_mut(|d| d.insert_temp(id, w.ceil()));
         });
     }
     actions
 }
 
-/// Always the same size, so the layout never shifts when runs start or finish.
-fn progress(ui: &mut Ui, runs: &Runs, width: f32, widgets: &mut Widgets) {
+/// The width of the progress bar and the view toggles before they were first measured.
+const TRAILING_GUESS: f32 = 420.0;
+
+/// Always the same size, so the layout never shifts when runs start or finish. Returns its
+/// rectangle.
+fn progress(ui: &mut Ui, runs: &Runs, width: f32, widgets: &mut Widgets) -> egui::Rect {
     let (frac, text) = match runs.progress() {
         Some((p, ids)) => {
             let names: Vec<String> = ids.iter().map(|c| c.as_str().to_uppercase()).collect();
@@ -78,9 +92,16 @@ fn progress(ui: &mut Ui, runs: &Runs, width: f32, widgets: &mut Widgets) {
             "Re-simulation progress: the previous runs stay on screen until the new ones are complete",
         );
     widgets.add(ui, "progress", bar.rect);
+    bar.rect
 }
 
-fn toggles(ui: &mut Ui, view: &mut View, widgets: &mut Widgets, actions: &mut Vec<Action>) {
+/// The view toggles; returns their rectangles.
+fn toggles(
+    ui: &mut Ui,
+    view: &mut View,
+    widgets: &mut Widgets,
+    actions: &mut Vec<Action>,
+) -> [egui::Rect; 4] {
     let g = ui
         .toggle_value(&mut view.show_gains, "Gains")
         .on_hover_text("Show / hide the gain panel");
@@ -104,4 +125,5 @@ fn toggles(ui: &mut Ui, view: &mut View, widgets: &mut Widgets, actions: &mut Ve
     if pres.changed() {
         actions.push(Action::SetPresentation(presentation));
     }
+    [g.rect, m.rect, theme.rect, pres.rect]
 }

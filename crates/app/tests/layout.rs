@@ -1,0 +1,230 @@
+//! Native checks of the layouts at the browser layout test's screen sizes
+//! (`tests/e2e/layout.test.mjs` checks the same in the browser): in *Present* every figure is
+//! whole on screen and its axis text larger, the top bar is one row, and no number of Table 2
+//! is clipped at any layout (read from the painted text itself, italics included).
+
+mod common;
+use common::settle;
+use egui::{Pos2, Rect, Shape};
+use egui_kittest::kittest::Queryable as _;
+use egui_kittest::Harness;
+use smclab_app::TunerApp;
+use smclab_core::Scenario;
+
+const FIGURES: [&str; 5] = ["theta", "e", "de", "tau", "s"];
+const TOP: [&str; 11] = [
+    "title",
+    "play",
+    "step_back",
+    "step_forward",
+    "speed",
+    "scrubber",
+    "progress",
+    "gains_toggle",
+    "metrics_toggle",
+    "theme",
+    "presentation",
+];
+
+/// The app at `w`×`h` CSS pixels on a 5 s paper run (as the browser test), in *Present* mode
+/// or not, once its runs and its layout have settled.
+fn app(w: f32, h: f32, present: bool) -> Harness<'static, TunerApp> {
+    let mut scn = Scenario::paper();
+    scn.t_end = 5.0;
+    let app = TunerApp::with_scenario(scn, "test".into());
+    let mut hs = Harness::builder()
+        .with_size(egui::vec2(w, h))
+        .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app);
+    settle(&mut hs);
+    if present {
+        hs.get_by_label("Present").click();
+    }
+    // The zoom applies from the next frame, widths measured in one frame from the next.
+    for _ in 0..8 {
+        hs.step();
+    }
+    hs
+}
+
+fn rect(h: &Harness<'static, TunerApp>, name: &str) -> [f32; 4] {
+    *h.state()
+        .hook()
+        .widgets
+        .get(name)
+        .unwrap_or_else(|| panic!("{name} on screen"))
+}
+
+/// `r` lies inside `outer` (both `[x, y, w, h]`), to a pixel.
+fn within(r: [f32; 4], outer: [f32; 4]) -> bool {
+    r[0] >= outer[0] - 1.0
+        && r[1] >= outer[1] - 1.0
+        && r[0] + r[2] <= outer[0] + outer[2] + 1.0
+        && r[1] + r[3] <= outer[1] + outer[3] + 1.0
+}
+
+#[test]
+fn present_shows_every_figure_whole_on_screen() {
+    for (w, hgt) in [(1920.0, 1080.0), (1280.0, 720.0)] {
+        let h = app(w, hgt, true);
+        let screen = [0.0, 0.0, w, hgt];
+        let plots = rect(&h, "plots");
+        for f in FIGURES {
+            let b = rect(&h, &format!("plot_box:{f}"));
+            let what = format!("{w}×{hgt} Present: plot_box:{f} {b:?}");
+            assert!(within(b, screen), "{what} inside the screen");
+            assert!(within(b, plots), "{what} inside the plots area {plots:?}");
+            // Room for three labelled y ticks in the larger text.
+            let p = rect(&h, &format!("plot:{f}"));
+            assert!(p[3] >= 60.0, "{what}: the plot is {} px high", p[3]);
+        }
+    }
+}
+
+#[test]
+fn the_top_bar_is_one_row_on_wide_screens() {
+    for (w, hgt, present) in [
+        (1920.0, 1080.0, true),
+        (1280.0, 720.0, false),
+        (1280.0, 720.0, true),
+        (1024.0, 768.0, false),
+    ] {
+        let h = app(w, hgt, present);
+        let rects: Vec<[f32; 4]> = TOP.iter().map(|n| rect(&h, n)).collect();
+        let lowest_top = rects.iter().map(|r| r[1]).fold(f32::MIN, f32::max);
+        let highest_bottom = rects.iter().map(|r| r[1] + r[3]).fold(f32::MAX, f32::min);
+        assert!(
+            lowest_top < highest_bottom,
+            "{w}×{hgt} present={present}: the top bar wraps: {:?}",
+            TOP.iter().zip(&rects).collect::<Vec<_>>()
+        );
+        for (n, r) in TOP.iter().zip(&rects) {
+            assert!(within(*r, [0.0, 0.0, w, hgt]), "{n} {r:?} inside {w}×{hgt}");
+        }
+    }
+}
+
+/// A text painted in the last frame, in points.
+struct Painted {
+    text: String,
+    size: f32,
+    italics: bool,
+    /// Where its glyphs are painted (an italic glyph's slant included).
+    painted: Rect,
+    /// What it is clipped to.
+    clip: Rect,
+}
+
+/// Every text painted in the last frame.
+fn texts(h: &Harness<'static, TunerApp>) -> Vec<Painted> {
+    fn walk(shape: &Shape, clip: Rect, out: &mut Vec<Painted>) {
+        match shape {
+            Shape::Vec(v) => v.iter().for_each(|s| walk(s, clip, out)),
+            Shape::Text(t) => {
+                let mut painted = Rect::NOTHING;
+                for row in &t.galley.rows {
+                    let b = row.row.visuals.mesh_bounds;
+                    if b.is_positive() {
+                        painted = painted.union(b.translate(row.pos.to_vec2() + t.pos.to_vec2()));
+                    }
+                }
+                let format = t.galley.job.sections.first().map(|s| &s.format);
+                if painted.is_positive() {
+                    out.push(Painted {
+                        text: t.galley.text().to_string(),
+                        size: format.map_or(0.0, |f| f.font_id.size),
+                        italics: format.is_some_and(|f| f.italics),
+                        painted,
+                        clip,
+                    });
+                }
+            }
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    for s in &h.output().shapes {
+        walk(&s.shape, s.clip_rect, &mut out);
+    }
+    out
+}
+
+/// A hook rectangle (CSS px) in points.
+fn points(h: &Harness<'static, TunerApp>, r: [f32; 4]) -> Rect {
+    let z = h.ctx.zoom_factor();
+    Rect::from_min_size(
+        Pos2::new(r[0] / z, r[1] / z),
+        egui::vec2(r[2] / z, r[3] / z),
+    )
+}
+
+#[test]
+fn no_number_of_table_2_is_clipped_at_any_layout() {
+    for (w, hgt, present) in [
+        (1920.0, 1080.0, true),
+        (1280.0, 720.0, false),
+        (1280.0, 720.0, true),
+        (1024.0, 768.0, false),
+        // A phone's page scrolls; one tall enough shows the table without scrolling.
+        (390.0, 2400.0, false),
+    ] {
+        let h = app(w, hgt, present);
+        let table = points(&h, rect(&h, "metrics"));
+        let mut numbers = 0;
+        let mut italic_paper = 0;
+        for Painted {
+            text,
+            italics,
+            painted,
+            clip,
+            ..
+        } in texts(&h)
+        {
+            if !table.contains(clip.center()) || !text.chars().any(|c| c.is_ascii_digit()) {
+                continue;
+            }
+            // Rows scrolled under the header are cut at the top or bottom on purpose; no
+            // number may lose anything sideways, nor be shortened to "…".
+            let what = format!("{w}×{hgt} present={present}: {text:?} painted {painted:?}");
+            assert!(!text.contains('…'), "{what}: truncated");
+            if clip.y_range().intersection(painted.y_range()).span() <= 0.0 {
+                continue;
+            }
+            assert!(
+                painted.left() >= clip.left() - 0.5 && painted.right() <= clip.right() + 0.5,
+                "{what} is clipped by {clip:?}"
+            );
+            numbers += 1;
+            italic_paper += italics as usize;
+        }
+        assert!(
+            numbers >= 12,
+            "{w}×{hgt}: only {numbers} numbers seen in Table 2"
+        );
+        assert!(
+            italic_paper > 0,
+            "{w}×{hgt}: the paper's italic rows on screen"
+        );
+    }
+}
+
+#[test]
+fn present_draws_larger_axis_text() {
+    // The tick labels and the name of the θ figure's y axis (left of its plot).
+    let size = |present: bool| {
+        let h = app(1280.0, 720.0, present);
+        let p = points(&h, rect(&h, "plot:theta"));
+        let axis = Rect::from_min_max(Pos2::new(0.0, p.top()), Pos2::new(p.left(), p.bottom()));
+        let sizes: Vec<f32> = texts(&h)
+            .into_iter()
+            .filter(|t| axis.contains(t.painted.center()))
+            .map(|t| t.size)
+            .collect();
+        assert!(sizes.len() >= 3, "present={present}: y labels {sizes:?}");
+        sizes.iter().copied().fold(f32::MAX, f32::min)
+    };
+    let (normal, present) = (size(false), size(true));
+    assert!(
+        present >= 1.2 * normal,
+        "Present's axis text {present} pt, normal {normal} pt"
+    );
+}
