@@ -308,7 +308,8 @@ impl TunerApp {
             self.presets
                 .ui(ui.ctx(), &self.session, &self.runs, &mut self.widgets),
         );
-        let link = smclab_core::share::link(&platform::page_url(), &self.runs.scenario);
+        // The same link as the address bar and Copy link: the scenario and the view.
+        let link = self.session.link(&self.runs.scenario);
         actions.extend(self.qr.ui(ui.ctx(), &link, &mut self.widgets));
         let (panel_actions, arm_view) = layout::Panels {
             gains: &mut self.gains,

@@ -5,8 +5,12 @@
 #![allow(clippy::unwrap_used)]
 use egui::epaint::{ClippedShape, Shape};
 use egui::{Color32, Context, Pos2, RawInput, Rect, Vec2};
+mod common;
+use egui_kittest::kittest::Queryable as _;
 use smclab_app::qr::QrMatrix;
+use smclab_app::session::Session;
 use smclab_app::ui::qr_window::qr_widget;
+use smclab_app::TunerApp;
 
 const SIDE: usize = 900;
 
@@ -36,35 +40,52 @@ fn draw(text: &str, size: f32, dark: bool) -> (Rect, Vec<ClippedShape>) {
 /// Paints the filled rectangles of `shapes` (in order) into a grey image of SIDE² pixels
 /// (1 point = 1 pixel): what a renderer draws of the widget, which paints nothing else.
 fn raster(shapes: &[ClippedShape]) -> Vec<u8> {
-    fn paint(s: &Shape, clip: Rect, px: &mut [u8], rects: &mut usize) {
+    let square = Rect::from_min_size(Pos2::ZERO, Vec2::splat(SIDE as f32));
+    raster_region(shapes, square)
+}
+
+/// The filled rectangles of `shapes` (in order) within `region` (1 point = 1 pixel), into a
+/// grey image of `region`'s size: the region's pixels as a renderer paints them, text aside.
+fn raster_region(shapes: &[ClippedShape], region: Rect) -> Vec<u8> {
+    let (w, h) = (region.width() as usize, region.height() as usize);
+    fn paint(s: &Shape, clip: Rect, region: Rect, w: usize, px: &mut [u8], rects: &mut usize) {
         match s {
-            Shape::Vec(v) => v.iter().for_each(|s| paint(s, clip, px, rects)),
+            Shape::Vec(v) => v.iter().for_each(|s| paint(s, clip, region, w, px, rects)),
             Shape::Rect(r) if r.fill != Color32::TRANSPARENT => {
+                let area = r.rect.intersect(clip).intersect(region);
+                if !area.is_positive() {
+                    return;
+                }
                 *rects += 1;
                 let r8 = r.fill.to_array();
                 let luma =
                     ((r8[0] as u32 * 299 + r8[1] as u32 * 587 + r8[2] as u32 * 114) / 1000) as u8;
-                let area = r.rect.intersect(clip);
-                for y in area.min.y.round() as usize..(area.max.y.round() as usize).min(SIDE) {
-                    for x in area.min.x.round() as usize..(area.max.x.round() as usize).min(SIDE) {
-                        px[y * SIDE + x] = luma;
+                let area = area.translate(-region.min.to_vec2());
+                let h = px.len() / w;
+                for y in area.min.y.round() as usize..(area.max.y.round() as usize).min(h) {
+                    for x in area.min.x.round() as usize..(area.max.x.round() as usize).min(w) {
+                        px[y * w + x] = luma;
                     }
                 }
             }
             _ => {}
         }
     }
-    let mut px = vec![128u8; SIDE * SIDE];
+    let mut px = vec![128u8; w * h];
     let mut rects = 0;
     for c in shapes {
-        paint(&c.shape, c.clip_rect, &mut px, &mut rects);
+        paint(&c.shape, c.clip_rect, region, w, &mut px, &mut rects);
     }
     assert!(rects > 20, "the widget paints rectangles ({rects})");
     px
 }
 
 fn decode(px: &[u8]) -> Vec<String> {
-    let mut img = rqrr::PreparedImage::prepare_from_greyscale(SIDE, SIDE, |x, y| px[y * SIDE + x]);
+    decode_image(px, SIDE, SIDE)
+}
+
+fn decode_image(px: &[u8], w: usize, h: usize) -> Vec<String> {
+    let mut img = rqrr::PreparedImage::prepare_from_greyscale(w, h, |x, y| px[y * w + x]);
     img.detect_grids()
         .iter()
         .map(|g| g.decode().map(|(_, text)| text).unwrap())
@@ -158,4 +179,35 @@ fn a_link_too_long_shows_why_instead_of_a_code() {
             .any(|t| t.contains("no QR code for this link") && t.contains("6000 bytes")),
         "{text:?}"
     );
+}
+
+#[test]
+fn the_share_window_encodes_the_link_with_its_view_as_copy_link_gives_it() {
+    // A link with view keys: the code in "Share to the room" carries them, as the address bar
+    // and Copy link do (it carried only the scenario).
+    let fragment = "v=1&preset=chattering&t_end=1&view.focus=tau&view.log_e=1";
+    let (mut session, scn) =
+        Session::startup(Box::new(smclab_app::storage::Memory::default()), fragment);
+    session.set_browser(true);
+    let mut h = common::harness_for(TunerApp::with_session(scn, session, "test".into()));
+    common::settle(&mut h);
+    h.get_by_label("QR").click();
+    for _ in 0..4 {
+        h.step(); // the click, then the new window's sizing pass
+    }
+    let link = h.state().hook().work.link.clone();
+    assert!(
+        link.contains("#v=1&preset=chattering&t_end=1&")
+            && link.contains("view.focus=tau")
+            && link.contains("view.log_e=1"),
+        "{link}"
+    );
+    let r = h.state().hook().widgets["qr_code"];
+    let z = h.ctx.zoom_factor();
+    let region = Rect::from_min_size(Pos2::new(r[0], r[1]) / z, Vec2::new(r[2], r[3]) / z)
+        .expand(8.0)
+        .round();
+    let px = raster_region(&h.output().shapes, region);
+    let (w, hgt) = (region.width() as usize, region.height() as usize);
+    assert_eq!(decode_image(&px, w, hgt), vec![link]);
 }

@@ -1,6 +1,7 @@
-//! "Share to the room": a window with the running scenario's link and a large QR code of it,
-//! for students to open the projected scenario on their phones; and [`qr_widget`], the QR code
-//! painter (also for other panels). Opened and closed by `Action::ShowQr`.
+//! "Share to the room": a window with the share link (the running scenario and the view, as
+//! Copy link gives it) and a large QR code of it, for students to open the projected scenario
+//! on their phones; and [`qr_widget`], the QR code painter (also for other panels). Opened and
+//! closed by `Action::ShowQr`.
 
 use crate::action::Action;
 use crate::format::drawable;
