@@ -201,8 +201,9 @@ impl TimeSeries {
         let value = self.value;
         let desired = self.reference;
         let key = self.key;
-        // Thicker traces in presentation mode.
+        // Thicker traces in presentation mode, and larger clipped-value labels.
         let lw = present.line;
+        let mark_size = egui::TextStyle::Small.resolve(ui.style()).size * present.text;
         let resp = plot.show(ui, |pu| {
             let columns = pu.response().rect.width().max(50.0) as usize;
             let mut get = |trace: Trace, (_, r, v): &Shown| {
@@ -283,7 +284,7 @@ impl TimeSeries {
                     );
                 }
             }
-            clipped_marks(pu, &runs, &lim, dark, self.unit, log);
+            clipped_marks(pu, &runs, &lim, dark, (self.unit, log), mark_size);
             for (c, r, _) in shown {
                 if let Some((t, _)) = r.diverged() {
                     pu.vline(
@@ -368,8 +369,8 @@ fn clipped_marks(
     runs: &[Drawn],
     lim: &YLimits,
     dark: bool,
-    unit: &str,
-    log: bool,
+    (unit, log): (&str, bool),
+    text_size: f32,
 ) {
     for (value, edge, up) in [(lim.above, lim.hi, true), (lim.below, lim.lo, false)] {
         let Some(v) = value else { continue };
@@ -411,13 +412,17 @@ fn clipped_marks(
         let shown = if log { 10f64.powf(v) } else { v };
         let text = format!("{} {unit}", crate::format::fmt_sig(shown));
         pu.text(
-            Text::new("clipped value", PlotPoint::new(t, y), text)
-                .color(color)
-                .anchor(if up {
-                    egui::Align2::LEFT_TOP
-                } else {
-                    egui::Align2::LEFT_BOTTOM
-                }),
+            Text::new(
+                "clipped value",
+                PlotPoint::new(t, y),
+                egui::RichText::new(text).size(text_size),
+            )
+            .color(color)
+            .anchor(if up {
+                egui::Align2::LEFT_TOP
+            } else {
+                egui::Align2::LEFT_BOTTOM
+            }),
         );
     }
 }
