@@ -348,6 +348,8 @@ impl PlotsPanel {
     ) {
         let f = id.figure();
         let t_end = cx.runs.scenario.t_end;
+        // A pan or zoom in a figure above moves this one in the same frame.
+        cx.window = window(self.zoom, t_end);
         let key_no = FigureId::ALL.iter().position(|x| *x == id).unwrap_or(0) + 1;
         let box_top = ui.cursor().top();
         ui.horizontal(|ui| {
@@ -416,6 +418,7 @@ struct Common<'a> {
     t_play: f64,
     height: f32,
     shared_time_axis: bool,
+    /// The time window at the start of the frame (`figure` takes the latest).
     window: [f64; 2],
     touch: bool,
     active: Option<(&'static str, usize)>,

@@ -8,9 +8,9 @@ use crate::runs::Runs;
 use crate::widgets::Widgets;
 use egui::{RichText, Ui};
 
-/// Draws the bar: one row on a wide screen (wrapping only where it cannot fit); on a phone (`narrow`) three rows that fit
-/// 390 px: title, transport and a "View" menu with the toggles; speed and progress; the
-/// scrubber across the width.
+/// Draws the bar: one row on a wide screen (wrapping only where even the shortest scrubber
+/// leaves no room); on a phone (`narrow`) three rows that fit 390 px: title, transport and a
+/// "View" menu with the toggles; speed and progress; the scrubber across the width.
 pub fn ui(
     ui: &mut Ui,
     view: &mut View,
@@ -63,8 +63,13 @@ pub fn ui(
             let mut rects = vec![progress(ui, runs, 140.0, widgets), ui.separator().rect];
             rects.extend(toggles(ui, view, widgets, &mut actions));
             let gap = ui.spacing().item_spacing.x;
-            let w: f32 = rects.iter().map(|r| r.width() + gap).sum();
-            ui.ctx().data_mut(|d| d.insert_temp(id, w.ceil()));
+            let w: f32 = rects.iter().map(|r| r.width() + gap).sum::<f32>().ceil();
+            if w != trailing {
+                // Lay the row out again with the width measured (the first frame, a toggle
+                // whose label changed), rather than wait for the next input.
+                ui.ctx().data_mut(|d| d.insert_temp(id, w));
+                ui.ctx().request_repaint();
+            }
         });
     }
     actions
