@@ -10,6 +10,7 @@ pub mod metrics;
 pub mod plots;
 pub mod presets;
 pub mod qr_window;
+pub mod stack;
 pub mod strip;
 pub mod top;
 

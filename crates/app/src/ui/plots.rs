@@ -5,10 +5,10 @@
 //! the user clicked on.
 
 use crate::action::Action;
-use crate::figures::{self, ticks, FigureCx, FigureId, Shown, TraceCache};
+use crate::figures::{self, FigureCx, FigureId, Shown, TraceCache};
 use crate::present::Present;
 use crate::runs::Runs;
-use crate::ui::legend;
+use crate::ui::{legend, stack};
 use crate::widgets::Widgets;
 use egui::{Id, Key, Modifiers, Ui};
 use serde::Serialize;
@@ -246,21 +246,12 @@ impl PlotsPanel {
         );
         let joints: Vec<usize> = (0..3).filter(|&j| self.joints[j]).collect();
         // Presentation mode: the figures fill the height left under the controls and legend,
-        // sharing one time axis at the bottom of each column (see `fit_height`), in two
-        // columns where one would leave the plots too flat to read.
+        // sharing one time axis at the bottom of each column, in two columns where one would
+        // leave the plots too flat to read (`stack.rs`).
         let shared_time_axis = Present::of(ui.ctx()).on;
         let (columns, height) = if shared_time_axis {
             let left = total_height - (ui.cursor().top() - top);
-            let one = fit_height(ui, left, drawn.len(), joints.len());
-            let two_fit = ui.available_width() >= 2.0 * COLUMN_MIN;
-            if drawn.len() >= 3 && one < TWO_COLUMNS_BELOW && two_fit {
-                (
-                    2,
-                    fit_height(ui, left, drawn.len().div_ceil(2), joints.len()),
-                )
-            } else {
-                (1, one)
-            }
+            stack::arrange(ui, left, drawn.len(), joints.len())
         } else {
             let rows = (drawn.len().max(1) * joints.len()) as f32;
             let row_label = if joints.len() > 1 { 18.0 } else { 0.0 };
@@ -272,7 +263,7 @@ impl PlotsPanel {
             )
         };
         let t_end = runs.scenario.t_end;
-        let common = Common {
+        let common = stack::Common {
             runs,
             shown: &shown,
             reference: &reference,
@@ -407,78 +398,6 @@ impl PlotsPanel {
             self.active = Some((f.key(), r.joint, r.rect));
         }
     }
-}
-
-/// What every figure of a frame draws from (a [`FigureCx`] without the trace cache).
-struct Common<'a> {
-    runs: &'a Runs,
-    shown: &'a [Shown],
-    reference: &'a [Shown],
-    joints: &'a [usize],
-    t_play: f64,
-    height: f32,
-    shared_time_axis: bool,
-    /// The time window at the start of the frame (`figure` takes the latest).
-    window: [f64; 2],
-    touch: bool,
-    active: Option<(&'static str, usize)>,
-    log_e: bool,
-    dark: bool,
-}
-
-impl Common<'_> {
-    fn cx<'b>(&'b self, time_axis: bool, cache: &'b mut TraceCache) -> FigureCx<'b> {
-        FigureCx {
-            runs: self.runs,
-            shown: self.shown,
-            reference: self.reference,
-            joints: self.joints,
-            t_play: self.t_play,
-            height: self.height,
-            time_axis,
-            shared_time_axis: self.shared_time_axis,
-            window: self.window,
-            touch: self.touch,
-            active: self.active,
-            log_e: self.log_e,
-            link: Id::unique("smclab-plots"),
-            dark: self.dark,
-            cache,
-        }
-    }
-}
-
-/// In presentation mode the figures go into two columns when one column would leave each row
-/// less than this many points high, where the panel is at least two [`COLUMN_MIN`] wide.
-pub const TWO_COLUMNS_BELOW: f32 = 100.0;
-/// The narrowest column of figures (points).
-pub const COLUMN_MIN: f32 = 280.0;
-
-/// The least height of a plot row in presentation mode: three labelled y ticks in the larger
-/// axis text. Below it (many joints on a small screen) the figures scroll.
-pub const FIT_MIN: f32 = 56.0;
-
-/// The height of each row (without its time axis) that makes `figures` figures of `joints`
-/// rows each, their titles and the one time axis at the bottom, fill `left` points: what the
-/// plots panel draws in presentation mode. At least [`FIT_MIN`].
-pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize) -> f32 {
-    let sp = ui.spacing().item_spacing.y;
-    let (n, rows) = (
-        figures.max(1) as f32,
-        (figures.max(1) * joints.max(1)) as f32,
-    );
-    // A title row (a button, at least the interaction height), the 4-point gap between
-    // figures, a "joint k" label per row when there are several joints, each followed by the
-    // item spacing; the time axis; a point of slack for rounding.
-    let title = ui.spacing().interact_size.y + sp;
-    let label = if joints > 1 {
-        ui.text_style_height(&egui::TextStyle::Small) + sp
-    } else {
-        0.0
-    };
-    let axis = ticks::x_thickness(true, Present::of(ui.ctx()).text);
-    let fixed = n * title + (n - 1.0) * 4.0 + rows * (label + sp) + axis + 2.0;
-    ((left - fixed) / rows).floor().max(FIT_MIN)
 }
 
 #[cfg(test)]
