@@ -158,13 +158,29 @@ impl TimeSeries {
         let t_end = cx.runs.scenario.t_end;
         let [x0, x1] = cx.window;
         let active = !cx.touch || cx.active == Some((self.key, j));
+        // Larger axis text in presentation mode (the layout sets the factor).
+        let present = crate::present::Present::of(ui.ctx());
+        let text = ticks::AxisText::new(ui, present.text);
+        // The time axis under the last row; with `shared_time_axis` only the bottom figure
+        // has one (the rows above draw no x labels, their plots get the height instead).
+        let time_axis = last && cx.time_axis;
+        let x_labels = time_axis || !cx.shared_time_axis;
+        let height = if cx.shared_time_axis && time_axis {
+            cx.height + ticks::x_thickness(true, text.scale)
+        } else {
+            cx.height
+        };
         let plot = Plot::new(("fig", self.key, j))
-            .height(cx.height)
+            .height(height)
             .link_cursor(cx.link, [true, false])
-            .custom_x_axes(vec![ticks::x_axis(if last { "t (s)" } else { "" })])
-            .custom_y_axes(vec![ticks::y_axis(self.y_label(log), log)])
-            .x_grid_spacer(ticks::spacer(ticks::X_PX.0, ticks::X_PX.1))
-            .y_grid_spacer(ticks::spacer(ticks::Y_PX.0, ticks::Y_PX.1))
+            .show_axes([x_labels, true])
+            .custom_x_axes(vec![ticks::x_axis(
+                if time_axis { "t (s)" } else { "" },
+                &text,
+            )])
+            .custom_y_axes(vec![ticks::y_axis(self.y_label(log), log, &text)])
+            .x_grid_spacer(ticks::scaled_spacer(ticks::X_PX, &text))
+            .y_grid_spacer(ticks::scaled_spacer(ticks::Y_PX, &text))
             // Pan and zoom act on time only; y follows the data. With touch, one finger pans
             // only a plot tapped to activate it (else the page scrolls), two fingers zoom.
             .sense(if active {
@@ -185,8 +201,9 @@ impl TimeSeries {
         let value = self.value;
         let desired = self.reference;
         let key = self.key;
-        // Thicker traces in presentation mode (the layout sets it; text grows with its zoom).
-        let lw = crate::present::Present::of(ui.ctx()).line;
+        // Thicker traces in presentation mode, and larger clipped-value labels.
+        let lw = present.line;
+        let mark_size = egui::TextStyle::Small.resolve(ui.style()).size * present.text;
         let resp = plot.show(ui, |pu| {
             let columns = pu.response().rect.width().max(50.0) as usize;
             let mut get = |trace: Trace, (_, r, v): &Shown| {
@@ -267,7 +284,7 @@ impl TimeSeries {
                     );
                 }
             }
-            clipped_marks(pu, &runs, &lim, dark, self.unit, log);
+            clipped_marks(pu, &runs, &lim, dark, (self.unit, log), mark_size);
             for (c, r, _) in shown {
                 if let Some((t, _)) = r.diverged() {
                     pu.vline(
@@ -352,8 +369,8 @@ fn clipped_marks(
     runs: &[Drawn],
     lim: &YLimits,
     dark: bool,
-    unit: &str,
-    log: bool,
+    (unit, log): (&str, bool),
+    text_size: f32,
 ) {
     for (value, edge, up) in [(lim.above, lim.hi, true), (lim.below, lim.lo, false)] {
         let Some(v) = value else { continue };
@@ -395,13 +412,17 @@ fn clipped_marks(
         let shown = if log { 10f64.powf(v) } else { v };
         let text = format!("{} {unit}", crate::format::fmt_sig(shown));
         pu.text(
-            Text::new("clipped value", PlotPoint::new(t, y), text)
-                .color(color)
-                .anchor(if up {
-                    egui::Align2::LEFT_TOP
-                } else {
-                    egui::Align2::LEFT_BOTTOM
-                }),
+            Text::new(
+                "clipped value",
+                PlotPoint::new(t, y),
+                egui::RichText::new(text).size(text_size),
+            )
+            .color(color)
+            .anchor(if up {
+                egui::Align2::LEFT_TOP
+            } else {
+                egui::Align2::LEFT_BOTTOM
+            }),
         );
     }
 }
