@@ -3,8 +3,9 @@
 //! trailing commas, missing colons, repeated keys, cut or altered bytes):
 //! * accepted by `json::parse` ⇔ accepted by serde_json with no key repeated in an object, and
 //!   then the same `Value`;
-//! * a repeated key is reported (keyed by its dotted path) only when serde_json accepts the
-//!   text or fails later than that key;
+//! * a repeated key is reported (keyed by its dotted path) when serde_json accepts the text
+//!   and an object of it repeats a key (checked apart, on serde_json's tokens), or when
+//!   serde_json fails later than that key;
 //! * parsing in steps of any byte budget gives the same result as one call.
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::unwrap_used)]
@@ -164,14 +165,62 @@ fn theirs(text: &str) -> Result<Value, serde_json::Error> {
     serde_json::from_str(text.strip_prefix('\u{FEFF}').unwrap_or(text))
 }
 
-/// Whether some object of `v` holds `key` (a dotted path's last part)...: a repeated key is
-/// kept once by serde_json, so this only checks the key exists where it was named.
-fn has_key(v: &Value, last: &str) -> bool {
-    match v {
-        Value::Object(m) => m.contains_key(last) || m.values().any(|x| has_key(x, last)),
-        Value::Array(a) => a.iter().any(|x| has_key(x, last)),
-        _ => false,
+/// Whether an object of the text repeats a key (read by serde_json's tokenizer, the keys
+/// compared here): an oracle for the duplicate check that does not share its code.
+fn repeats_a_key(text: &str) -> bool {
+    use serde::de::{DeserializeSeed, Deserializer, MapAccess, SeqAccess, Visitor};
+    use std::cell::Cell;
+    #[derive(Clone, Copy)]
+    struct Seen<'a>(&'a Cell<bool>);
+    impl<'de> DeserializeSeed<'de> for Seen<'_> {
+        type Value = ();
+        fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+            d.deserialize_any(self)
+        }
     }
+    impl<'de> Visitor<'de> for Seen<'_> {
+        type Value = ();
+        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            f.write_str("JSON")
+        }
+        fn visit_bool<E>(self, _: bool) -> Result<(), E> {
+            Ok(())
+        }
+        fn visit_i64<E>(self, _: i64) -> Result<(), E> {
+            Ok(())
+        }
+        fn visit_u64<E>(self, _: u64) -> Result<(), E> {
+            Ok(())
+        }
+        fn visit_f64<E>(self, _: f64) -> Result<(), E> {
+            Ok(())
+        }
+        fn visit_str<E>(self, _: &str) -> Result<(), E> {
+            Ok(())
+        }
+        fn visit_unit<E>(self) -> Result<(), E> {
+            Ok(())
+        }
+        fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
+            while seq.next_element_seed(self)?.is_some() {}
+            Ok(())
+        }
+        fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<(), A::Error> {
+            let mut keys = std::collections::HashSet::new();
+            while let Some(k) = map.next_key::<String>()? {
+                if !keys.insert(k) {
+                    self.0.set(true);
+                }
+                map.next_value_seed(self)?;
+            }
+            Ok(())
+        }
+    }
+    let found = Cell::new(false);
+    let text = text.strip_prefix('\u{FEFF}').unwrap_or(text);
+    let mut de = serde_json::Deserializer::from_str(text);
+    let _ = Seen(&found).deserialize(&mut de);
+    found.get()
 }
 
 fn stepped(text: &str, budget: usize) -> Result<Value, smclab_core::params::ParamError> {
@@ -187,20 +236,26 @@ fn stepped(text: &str, budget: usize) -> Result<Value, smclab_core::params::Para
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 4000, ..ProptestConfig::default() })]
+    // 4 000 texts a run (PROPTEST_CASES=… for more); they are random, so each run tries new ones.
+    #![proptest_config(ProptestConfig {
+        cases: std::env::var("PROPTEST_CASES").ok().and_then(|n| n.parse().ok()).unwrap_or(4000),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn reads_what_serde_json_reads(text in altered()) {
         let mine = json::parse(&text);
         match (&mine, theirs(&text)) {
-            (Ok(a), Ok(b)) => prop_assert_eq!(a, &b, "{:?}", text),
+            (Ok(a), Ok(b)) => {
+                prop_assert_eq!(a, &b, "{:?}", text);
+                prop_assert!(!repeats_a_key(&text), "{:?}: a repeated key accepted", text);
+            }
             (Ok(a), Err(e)) => prop_assert!(false, "{:?}: accepted as {} but serde_json says {}", text, a, e),
             (Err(e), Ok(v)) => {
                 // Only a repeated key, which serde_json keeps silently.
                 prop_assert!(e.key != "json", "{:?}: {} but serde_json reads {}", text, e, v);
                 prop_assert!(e.message.contains("more than once"), "{}", e);
-                let last = e.key.rsplit('.').next().unwrap();
-                prop_assert!(has_key(&v, last), "{:?}: {} not in {}", text, e, v);
+                prop_assert!(repeats_a_key(&text), "{:?}: {} but no key repeats", text, e);
             }
             (Err(e), Err(_)) => {
                 prop_assert!(e.key == "json" || e.message.contains("more than once"), "{}", e);
@@ -237,6 +292,10 @@ fn errors_say_where() {
     let e = json::parse("{\"a\": {\"b\": 1, \"b\": 2}}").unwrap_err();
     assert_eq!(e.key, "a.b");
     assert!(e.message.contains("(line 1, column 16)"), "{e}");
+    // The first repeat in the text is named, though serde_json's value has neither: a later
+    // "a" (the same key as "\u0061") replaces the object holding the repeated "".
+    let e = json::parse(r#"{"\u0061":{"":[],"":0},"a":0}"#).unwrap_err();
+    assert_eq!(e.key, "a.");
 }
 
 #[test]
