@@ -10,6 +10,7 @@
 
 pub mod checks;
 pub mod controller;
+pub mod flat;
 pub mod ftsmc;
 pub mod gauss;
 pub mod hardware;

@@ -6,9 +6,10 @@
 //! its other keys in the object's order, as many at a time as the caller asks (the app spreads
 //! a file of 150 000 keys over frames; everything else runs it to the end at once).
 
+use crate::flat::leaf_text;
 use crate::params::ParamError;
 use crate::presets;
-use crate::scenario::{leaf_text, Scenario};
+use crate::scenario::Scenario;
 use serde_json::Value;
 
 /// A JSON object's keys being applied on top of a scenario, a slice at a time.

@@ -7,9 +7,10 @@
 //! is resolved against the presets loaded before it, so a file copied from another (or naming
 //! itself) cannot re-enter the table's initialisation.
 
+use crate::flat::flatten_json;
 use crate::params::{join_errors, ParamError};
 use crate::preset_files::FILES;
-use crate::scenario::{flatten_json, Scenario};
+use crate::scenario::Scenario;
 use serde::Deserialize;
 use std::sync::OnceLock;
 
