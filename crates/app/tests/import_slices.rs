@@ -4,48 +4,14 @@
 //! the last frame only, all or nothing. Frame times are made up: no clock decides anything.
 
 mod common;
-use common::settle;
+use common::{drop_file, settle, Shared};
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::Harness;
 use serde_json::json;
 use smclab_app::action::{Action, Why};
 use smclab_app::session::{Session, MAX_QUEUED, PARSE_BYTES, PRESET_UNITS, UNITS_PER_FRAME};
-use smclab_app::storage::{Backend, Memory, KEY};
 use smclab_app::TunerApp;
 use smclab_core::Scenario;
-use std::path::{Path, PathBuf};
-use std::sync::{Arc, Mutex};
-
-/// A store shared by the session and the test (to see what was written, and when).
-#[derive(Clone, Default)]
-struct Shared(Arc<Mutex<Memory>>, Arc<Mutex<u32>>);
-
-impl Backend for Shared {
-    fn get(&self, key: &str) -> Result<Option<String>, String> {
-        self.0.lock().map_err(|e| e.to_string())?.get(key)
-    }
-    fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
-        *self.1.lock().map_err(|e| e.to_string())? += 1;
-        self.0.lock().map_err(|e| e.to_string())?.set(key, value)
-    }
-    fn remove(&mut self, key: &str) {
-        if let Ok(mut m) = self.0.lock() {
-            m.remove(key);
-        }
-    }
-    fn describe(&self) -> String {
-        "shared memory".into()
-    }
-}
-
-impl Shared {
-    fn stored(&self) -> Option<String> {
-        self.get(KEY).expect("readable")
-    }
-    fn writes(&self) -> u32 {
-        *self.1.lock().expect("lock")
-    }
-}
 
 /// `{"k0": 1, …, "k<n-1>": 1, "smc": {"c": 3}, "ftsmc": {"alpha": "banana"}}`, the keys
 /// padded to `width` characters.
@@ -371,22 +337,6 @@ fn a_file_arriving_during_an_import_waits_its_turn_and_too_many_are_refused() {
     assert_eq!(loads[0].smc.c, [4.0; 3]);
 }
 
-/// A file dropped on the window.
-#[derive(Debug)]
-struct Dropped {
-    path: PathBuf,
-    bytes: Vec<u8>,
-}
-
-impl egui::DroppedFile for Dropped {
-    fn path(&self) -> &Path {
-        &self.path
-    }
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        Ok(self.bytes.clone())
-    }
-}
-
 fn harness() -> Harness<'static, TunerApp> {
     let mut scn = Scenario::paper();
     scn.t_end = 1.0;
@@ -395,13 +345,6 @@ fn harness() -> Harness<'static, TunerApp> {
         .with_size(egui::vec2(1280.0, 720.0))
         .with_step_dt(0.1)
         .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app)
-}
-
-fn drop_file(h: &mut Harness<'static, TunerApp>, name: &str, text: String) {
-    h.input_mut().dropped_files.push(Arc::new(Dropped {
-        path: name.into(),
-        bytes: text.into_bytes(),
-    }));
 }
 
 #[test]

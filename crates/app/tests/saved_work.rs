@@ -1,34 +1,10 @@
 //! Saved work through the app's session (`Session`): what a user imports survives a reload, and
 //! nothing the app does overwrites data it could not read (issue 12, item 1).
 
+mod common;
+use common::Shared;
 use smclab_app::session::Session;
 use smclab_app::storage::{Backend, Memory, KEY};
-use std::sync::{Arc, Mutex};
-
-/// One store seen by successive "page loads".
-#[derive(Clone)]
-struct Shared(Arc<Mutex<Memory>>);
-
-impl Backend for Shared {
-    fn get(&self, key: &str) -> Result<Option<String>, String> {
-        self.0.lock().map_err(|e| e.to_string())?.get(key)
-    }
-    fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
-        self.0.lock().map_err(|e| e.to_string())?.set(key, value)
-    }
-    fn remove(&mut self, key: &str) {
-        if let Ok(mut m) = self.0.lock() {
-            m.remove(key);
-        }
-    }
-    fn describe(&self) -> String {
-        "shared memory".into()
-    }
-}
-
-fn stored(s: &Shared) -> Option<String> {
-    s.get(KEY).expect("readable")
-}
 
 fn presets_file(names: &[String]) -> String {
     serde_json::json!({
@@ -41,12 +17,12 @@ fn presets_file(names: &[String]) -> String {
 #[test]
 fn imported_presets_survive_a_reload_in_a_browser_sized_quota() {
     // Chromium's localStorage holds about 5 M characters per origin.
-    let store = Shared(Arc::new(Mutex::new(Memory::with_quota(5_000_000))));
+    let store = Shared::new(Memory::with_quota(5_000_000));
     let (mut w, _) = Session::startup(Box::new(store.clone()), "");
     let names: Vec<String> = (0..2800).map(|i| format!("p{i}")).collect();
     assert_eq!(w.import_text("many.json", &presets_file(&names), 0.0), None);
     assert_eq!(w.store.saved().presets.len(), 2800);
-    let doc = stored(&store).expect("written");
+    let doc = store.stored().expect("written");
     assert!(doc.len() < 250_000, "{} bytes", doc.len());
     // Reload.
     let (w2, _) = Session::startup(Box::new(store.clone()), "");
@@ -58,13 +34,13 @@ fn imported_presets_survive_a_reload_in_a_browser_sized_quota() {
 
 #[test]
 fn an_import_that_would_not_fit_is_refused_whole_and_the_old_presets_kept() {
-    let store = Shared(Arc::new(Mutex::new(Memory::default())));
+    let store = Shared::new(Memory::default());
     let (mut w, _) = Session::startup(Box::new(store.clone()), "");
     assert_eq!(
         w.import_text("one.json", &presets_file(&["mine".into()]), 0.0),
         None
     );
-    let before = stored(&store);
+    let before = store.stored();
     // 17 000 distinct 80-character names: a file under the 2 MB import limit whose presets
     // would take more than the 2 MB document limit once stored (each also names its preset).
     let names: Vec<String> = (0..17_000).map(|i| format!("{i:0>80}")).collect();
@@ -76,7 +52,7 @@ fn an_import_that_would_not_fit_is_refused_whole_and_the_old_presets_kept() {
     );
     w.import_text("big.json", &file, 0.0);
     assert_eq!(w.store.saved().presets.len(), 1, "nothing imported");
-    assert_eq!(stored(&store), before, "the stored document unchanged");
+    assert_eq!(store.stored(), before, "the stored document unchanged");
     assert!(
         w.banner
             .iter()
@@ -92,7 +68,7 @@ fn data_that_cannot_be_read_nor_backed_up_is_never_overwritten() {
     let junk = "x".repeat(4_500_000);
     let mut m = Memory::with_quota(5_000_000);
     m.set(KEY, &junk).expect("set");
-    let store = Shared(Arc::new(Mutex::new(m)));
+    let store = Shared::new(m);
     let (mut w, _) = Session::startup(Box::new(store.clone()), "");
     assert!(w.store.held().is_some());
     assert!(
@@ -108,6 +84,6 @@ fn data_that_cannot_be_read_nor_backed_up_is_never_overwritten() {
     w.import_text("one.json", &presets_file(&["mine".into()]), 0.0);
     assert!(w.store.saved().presets.is_empty(), "refused while held");
     let (w2, _) = Session::startup(Box::new(store.clone()), "");
-    assert_eq!(stored(&store).map(|t| t.len()), Some(junk.len()));
+    assert_eq!(store.stored().map(|t| t.len()), Some(junk.len()));
     assert!(w2.store.held().is_some(), "still held on the next load");
 }

@@ -4,14 +4,12 @@
 //! [`STEP_S`] long, whatever the real clock does.
 
 mod common;
-use common::settle;
+use common::{drop_file, settle};
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::Harness;
 use smclab_app::session::Session;
 use smclab_app::TunerApp;
 use smclab_core::Scenario;
-use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 /// Frame time per step (s).
 const STEP_S: f32 = 0.1;
@@ -26,22 +24,6 @@ fn harness(fragment: &str) -> Harness<'static, TunerApp> {
         .with_size(egui::vec2(1280.0, 720.0))
         .with_step_dt(STEP_S)
         .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app)
-}
-
-/// A file dropped on the window.
-#[derive(Debug)]
-struct Dropped {
-    path: PathBuf,
-    bytes: Vec<u8>,
-}
-
-impl egui::DroppedFile for Dropped {
-    fn path(&self) -> &Path {
-        &self.path
-    }
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        Ok(self.bytes.clone())
-    }
 }
 
 #[test]
@@ -132,10 +114,7 @@ fn saving_a_named_preset_and_a_banner_from_an_import() {
         .replace("\"sigma2\": 50.0", "\"sigma2\": \"banana\"");
     assert!(text.contains("banana"));
     assert!(h.state().session.banner.is_empty());
-    h.input_mut().dropped_files.push(Arc::new(Dropped {
-        path: "x.json".into(),
-        bytes: text.into_bytes(),
-    }));
+    drop_file(&mut h, "x.json", text);
     // The file arrives, is taken up (parsed) in the next frame, and its one slice applies it.
     for _ in 0..4 {
         h.step();

@@ -2,7 +2,10 @@
 #![allow(dead_code)]
 
 use egui_kittest::Harness;
+use smclab_app::storage::{Backend, Memory, KEY};
 use smclab_app::TunerApp;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
 
 /// A 1280×720 harness around an app.
 pub fn harness_for(app: TunerApp) -> Harness<'static, TunerApp> {
@@ -37,4 +40,64 @@ pub fn missing_glyphs(text: &str) -> Vec<char> {
     missing.sort_unstable();
     missing.dedup();
     missing
+}
+
+/// A store shared by the session and the test (one store seen by successive "page loads"),
+/// counting its writes.
+#[derive(Clone, Default)]
+pub struct Shared(Arc<Mutex<Memory>>, Arc<Mutex<u32>>);
+
+impl Shared {
+    pub fn new(m: Memory) -> Shared {
+        Shared(Arc::new(Mutex::new(m)), Arc::default())
+    }
+    /// The saved-work document as stored now.
+    pub fn stored(&self) -> Option<String> {
+        self.get(KEY).expect("readable")
+    }
+    pub fn writes(&self) -> u32 {
+        *self.1.lock().expect("lock")
+    }
+}
+
+impl Backend for Shared {
+    fn get(&self, key: &str) -> Result<Option<String>, String> {
+        self.0.lock().map_err(|e| e.to_string())?.get(key)
+    }
+    fn set(&mut self, key: &str, value: &str) -> Result<(), String> {
+        *self.1.lock().map_err(|e| e.to_string())? += 1;
+        self.0.lock().map_err(|e| e.to_string())?.set(key, value)
+    }
+    fn remove(&mut self, key: &str) {
+        if let Ok(mut m) = self.0.lock() {
+            m.remove(key);
+        }
+    }
+    fn describe(&self) -> String {
+        "shared memory".into()
+    }
+}
+
+/// A file dropped on the window.
+#[derive(Debug)]
+struct Dropped {
+    path: PathBuf,
+    bytes: Vec<u8>,
+}
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &Path {
+        &self.path
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Ok(self.bytes.clone())
+    }
+}
+
+/// Drops a file named `name` holding `text` on the window.
+pub fn drop_file(h: &mut Harness<'static, TunerApp>, name: &str, text: String) {
+    h.input_mut().dropped_files.push(Arc::new(Dropped {
+        path: name.into(),
+        bytes: text.into_bytes(),
+    }));
 }
