@@ -357,12 +357,10 @@ for (const mode of modes) {
         return settled(page);
       };
       let h = await settled(page);
-      // The first touch of a page is a tap (egui's scroll areas take touch drags once they have
-      // seen a touch screen): on the legend's "Show:" label, which does nothing.
-      const lg = h.widgets.legend;
-      await touch("touchStart", lg[0] + 10, lg[1] + 10);
-      await touch("touchEnd");
-      await page.waitForTimeout(500);
+      // A phone has no mouse: the one the tests before used leaves the page (eframe's
+      // PointerGone). The swipe is then the page's first touch.
+      await page.dispatchEvent("canvas", "mouseleave");
+      await page.waitForTimeout(300);
       h = await settled(page);
       const r0 = h.widgets["plot:e"];
       assert.ok(r0 && r0[1] + r0[3] < 844 && r0[1] > 0, `Fig. 3 on screen: ${r0}`);
@@ -378,9 +376,20 @@ for (const mode of modes) {
       const r2 = h.widgets["plot:e"];
       t.diagnostic(`swipe over the y axis moved the page ${r2[1] - r1[1]} px`);
       assert.deepEqual(h.plots.drawn["e:1"].bounds, b0, "the y axis did not rescale");
-      // Tap to activate, then pan/pinch: covered natively (crates/app/tests/plots.rs); in
-      // Chromium a CDP tap did not activate the plot yet (to investigate).
+      // A tap activates the plot (outlined; the legend says how to release it), a tap
+      // elsewhere releases it. Its one-finger pan and pinch: crates/app/tests/plots.rs.
+      const tap = async (x, y) => {
+        await touch("touchStart", x, y);
+        await page.waitForTimeout(60);
+        await touch("touchEnd");
+        await page.waitForTimeout(400);
+      };
+      await tap(r2[0] + r2[2] / 2, r2[1] + r2[3] / 2);
+      h = await waitHook(page, (x) => x.plots.active === "e:1", "a tap activates Fig. 3", 20_000);
       await shot(page, `${mode}-phone-touch`);
+      const lg = h.widgets.legend;
+      await tap(lg[0] + 10, lg[1] + 10);
+      h = await waitHook(page, (x) => x.plots.active == null, "a tap elsewhere releases it", 20_000);
       await cdp.send("Emulation.setTouchEmulationEnabled", { enabled: false });
       await cdp.detach();
       assert.deepEqual(problems, []);

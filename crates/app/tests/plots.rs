@@ -306,14 +306,8 @@ fn a_spike_is_clipped_and_marked_with_its_value() {
 #[test]
 fn on_a_phone_a_swipe_over_a_plot_scrolls_and_only_a_tapped_plot_pans() {
     let mut h = phone(2.0);
-    // egui's scroll areas take touch drags once a touch screen has been seen: the first touch
-    // of a page is a tap (here on the legend's "Show:" label, which does nothing).
-    let legend = rect(&h, "legend");
-    let show = Pos2::new(legend.left() + 10.0, legend.top() + 10.0);
-    touch(&mut h, show, TouchPhase::Start);
-    touch(&mut h, show, TouchPhase::End);
-    steps(&mut h, 2);
-    assert!(h.state().plots.hidden.is_empty());
+    // The page's first touch is the swipe (egui's scroll areas wait for a touch screen to be
+    // seen before they take a drag; the phone column does not).
     let r = rect(&h, "plot:e");
     let b0 = bounds(&h, "e:1");
     // A one-finger swipe up over the plot: the page scrolls, the axes stay.
@@ -350,4 +344,46 @@ fn on_a_phone_a_swipe_over_a_plot_scrolls_and_only_a_tapped_plot_pans() {
         (rect(&h, "plot:e").top() - r3.top()).abs() < 1.0,
         "no page scroll while active"
     );
+    // A mouse moving over the phone layout (a narrow window, a laptop with a touch screen)
+    // leaves the touch rules on: the plots still leave one-finger drags to the page.
+    mouse(&mut h, Pos2::new(20.0, 300.0), None);
+    for _ in 0..90 {
+        mouse(&mut h, Pos2::new(21.0, 301.0), None);
+    }
+    assert!(
+        h.state().plots.hook().touch,
+        "touch rules kept after a mouse move"
+    );
+}
+
+#[test]
+fn on_a_phone_table_2_keeps_its_header_in_sight_while_its_rows_scroll() {
+    let mut h = phone(30.0);
+    // Scroll the page to its end with swipes over the plots (above the table).
+    for _ in 0..6 {
+        let on_screen =
+            |k: &&&str| (250.0..800.0).contains(&rect(&h, &format!("plot:{k}")).center().y);
+        let Some(k) = ["theta", "e", "de", "tau", "s"].iter().find(on_screen) else {
+            break;
+        };
+        let from = rect(&h, &format!("plot:{k}")).center();
+        swipe(&mut h, from, from - egui::vec2(0.0, 200.0));
+        steps(&mut h, 30);
+    }
+    let screen = 844.0;
+    let head = rect(&h, "metrics_joint:1");
+    let table = rect(&h, "metrics_table");
+    assert!(
+        head.top() >= 0.0 && head.bottom() <= screen,
+        "the header on screen at the page's end: {head:?}"
+    );
+    assert!(
+        table.bottom() <= screen + 1.0 && table.height() < 0.75 * screen,
+        "the table fits the screen with its header: {table:?}"
+    );
+    // A swipe over its rows scrolls them under the header, which stays.
+    let from = Pos2::new(200.0, (head.bottom() + 80.0).min(table.bottom() - 10.0));
+    swipe(&mut h, from, from - egui::vec2(0.0, 150.0));
+    steps(&mut h, 30);
+    assert_eq!(rect(&h, "metrics_joint:1"), head, "the header stayed");
 }

@@ -33,6 +33,9 @@ pub const PRESENT_MIN: Vec2 = Vec2::new(1100.0, 620.0);
 pub const PRESENT_MAX_ZOOM: f32 = 1.6;
 /// The side column that shows Table 2 (a name, a window and three numbers) whole.
 pub const SIDE_TABLE: f32 = 460.0;
+/// On a phone, the share of the screen's height Table 2's rows scroll in (under its header).
+const PHONE_TABLE_ROWS: f32 = 0.5;
+
 /// The narrowest default side column (below 1200 points Table 2 scrolls sideways in it).
 pub const SIDE_MIN: f32 = 360.0;
 
@@ -160,9 +163,9 @@ pub fn grip(ui: &Ui, rect: Rect, right_edge: bool, name: &str, widgets: &mut Wid
 
 /// The metrics table, its whole size recorded as `metrics_table` (the scroll area around it is
 /// `metrics`: a table wider than that is cut or scrolls).
-fn table(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool, widgets: &mut Widgets) {
+fn table(ui: &mut Ui, runs: &Runs, compare: &Compare, rows_height: f32, widgets: &mut Widgets) {
     let r = ui
-        .scope(|ui| super::metrics::show(ui, runs, compare, scroll, widgets))
+        .scope(|ui| super::metrics::show(ui, runs, compare, rows_height, widgets))
         .response
         .rect;
     widgets.add(ui, "metrics_table", r);
@@ -198,8 +201,11 @@ impl Panels<'_> {
         let mut actions = Vec::new();
         let mut arm_view = "painter";
         egui::CentralPanel::default().show(ui, |ui| {
+            // Drag to scroll from the first frame: egui's default waits for a touch screen to
+            // be seen, so a phone's first swipe (its first touch) would not scroll the page.
             egui::ScrollArea::vertical()
                 .id_salt("narrow")
+                .scroll_source(egui::containers::scroll_area::ScrollSource::ALL)
                 .show(ui, |ui| {
                     if self.view.show_gains {
                         egui::Frame::group(ui.style()).show(ui, |ui| {
@@ -210,6 +216,7 @@ impl Panels<'_> {
                     let w = ui.available_width();
                     let size = Vec2::new(w, (w * 0.75).min(320.0));
                     arm_view = self.arm.ui(ui, self.runs, self.t, size, self.widgets);
+                    self.plots.phone = true;
                     let p = self.plots.ui(
                         ui,
                         self.runs,
@@ -221,11 +228,14 @@ impl Panels<'_> {
                     actions.extend(p);
                     if self.view.show_metrics {
                         ui.separator();
-                        // Sideways scrolling where the phone is narrower than Table 2.
+                        // Its rows scroll under the header in a box shorter than the screen
+                        // (the page scrolls past it); sideways where the phone is narrower
+                        // than Table 2.
+                        let rows = PHONE_TABLE_ROWS * ui.ctx().content_rect().height();
                         let m = egui::ScrollArea::horizontal()
                             .id_salt("metrics-narrow")
                             .show(ui, |ui| {
-                                table(ui, self.runs, self.compare, false, self.widgets)
+                                table(ui, self.runs, self.compare, rows, self.widgets)
                             });
                         self.widgets.add(ui, "metrics", m.inner_rect);
                     }
@@ -236,6 +246,7 @@ impl Panels<'_> {
 
     /// Gains | plots | arm over metrics.
     fn columns(self, ui: &mut Ui, layout: &Layout) -> (Vec<Action>, &'static str) {
+        self.plots.phone = false;
         let mut actions = Vec::new();
         let mut arm_view = "painter";
         // Each kind of layout remembers its own panel widths (and starts from its defaults).
@@ -274,7 +285,7 @@ impl Panels<'_> {
                     ui.separator();
                     // The table scrolls itself, under a header that stays (`metrics` is the
                     // area it may draw in).
-                    table(ui, self.runs, self.compare, true, self.widgets);
+                    table(ui, self.runs, self.compare, f32::INFINITY, self.widgets);
                 }
             });
         grip(ui, side.response.rect, false, "grip:side", self.widgets);

@@ -199,11 +199,12 @@ fn verdict_color(v: Verdict, dark: bool, weak: Color32) -> Color32 {
     }
 }
 
-/// Draws the section: title, notes, then the table. `scroll`: the table scrolls by itself
-/// under its header, in the height left (else it takes the height of its rows, for a page that
-/// scrolls as a whole). Records `metrics` (the area the table may draw in) and
+/// Draws the section: title, notes, then the table, whose rows scroll under its header in at
+/// most `rows_height` points (`f32::INFINITY`: the height left; a phone's page, which scrolls
+/// as a whole, gives a box shorter than the screen, so that the header stays in sight while
+/// the rows scroll). Records `metrics` (the area the table may draw in) and
 /// `metrics_joint:<j>` (its header cells) for the hook.
-pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool, widgets: &mut Widgets) {
+pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, rows_height: f32, widgets: &mut Widgets) {
     if ui.available_width() < TIGHT_WIDTH {
         // A phone: slightly smaller text and closer columns, so that the joint-3 column fits
         // the screen instead of being cut at its edge.
@@ -253,9 +254,9 @@ pub fn show(ui: &mut Ui, runs: &Runs, compare: &Compare, scroll: bool, widgets: 
     TableBuilder::new(ui)
         .id_salt("metrics-table")
         .striped(true)
-        .vscroll(scroll)
+        .vscroll(true)
         .auto_shrink([false, true])
-        .max_scroll_height(f32::INFINITY)
+        .max_scroll_height(rows_height)
         .cell_layout(Layout::left_to_right(Align::Center))
         .column(Column::auto().at_least(80.0))
         .columns(Column::exact(col_w), NJ)

@@ -38,6 +38,10 @@ pub struct PlotsPanel {
     touch: bool,
     /// Input time of the last touch event (s).
     last_touch: f64,
+    /// The phone layout draws the plots: touch rules whatever the last input was, so that the
+    /// plots never claim a one-finger drag the page should scroll by (set by the layout each
+    /// frame, before `ui`).
+    pub phone: bool,
     /// The plot activated for one-finger touch gestures, and its rectangle.
     active: Option<(&'static str, usize, egui::Rect)>,
 }
@@ -54,6 +58,7 @@ impl Default for PlotsPanel {
             drawn: BTreeMap::new(),
             touch: true,
             last_touch: f64::NEG_INFINITY,
+            phone: false,
             active: None,
         }
     }
@@ -180,8 +185,13 @@ impl PlotsPanel {
         if touched {
             self.touch = true;
             self.last_touch = now;
-        } else if moved && now - self.last_touch > 1.0 {
+        } else if moved && now - self.last_touch > 1.0 && !self.phone {
             self.touch = false;
+        }
+        // egui decides who gets a drag from the widgets of the frame before: a plot drawn for a
+        // mouse senses drags, and would take a phone's first swipe from the page.
+        if self.phone {
+            self.touch = true;
         }
         if let (Some(p), Some((_, _, rect))) = (pressed, self.active) {
             if !rect.contains(p) {
@@ -279,51 +289,57 @@ impl PlotsPanel {
         };
         let mut actions = Vec::new();
         self.drawn.clear();
-        egui::ScrollArea::vertical()
-            .id_salt("plots")
-            .show(ui, |ui| {
-                let cache: Arc<Mutex<TraceCache>> = ui.ctx().memory_mut(|m| {
-                    m.data
-                        .get_temp_mut_or_default::<Arc<Mutex<TraceCache>>>(Id::unique(
-                            "smclab-trace-cache",
-                        ))
-                        .clone()
-                });
-                let Ok(mut cache) = cache.lock() else {
-                    return;
-                };
-                // The figures top to bottom, the first column first.
-                let split = drawn.len().div_ceil(columns);
-                let parts: Vec<&[FigureId]> = drawn.chunks(split.max(1)).collect();
-                let mut column = |ui: &mut Ui, part: &[FigureId]| {
-                    for (k, id) in part.iter().enumerate() {
-                        let last = k + 1 == part.len();
-                        let mut cx = common.cx(!shared_time_axis || last, &mut cache);
-                        self.figure(ui, *id, &mut cx, widgets, &mut actions);
-                        if !last {
-                            ui.add_space(4.0);
-                        }
-                    }
-                };
-                if parts.len() > 1 {
-                    ui.columns(parts.len(), |cols| {
-                        for (ui, part) in cols.iter_mut().zip(&parts) {
-                            column(ui, part);
-                        }
-                    });
-                } else {
-                    column(ui, &drawn);
-                }
-                if shown.is_empty() {
-                    ui.weak(if runs.scenario.controllers.is_empty() {
-                        "No controller to show."
-                    } else if figures::shown(runs).is_empty() {
-                        "Computing the first runs…"
-                    } else {
-                        "Every controller is hidden: tick one in the legend above."
-                    });
-                }
+        let phone = self.phone;
+        let mut body = |ui: &mut Ui| {
+            let cache: Arc<Mutex<TraceCache>> = ui.ctx().memory_mut(|m| {
+                m.data
+                    .get_temp_mut_or_default::<Arc<Mutex<TraceCache>>>(Id::unique(
+                        "smclab-trace-cache",
+                    ))
+                    .clone()
             });
+            let Ok(mut cache) = cache.lock() else {
+                return;
+            };
+            // The figures top to bottom, the first column first.
+            let split = drawn.len().div_ceil(columns);
+            let parts: Vec<&[FigureId]> = drawn.chunks(split.max(1)).collect();
+            let mut column = |ui: &mut Ui, part: &[FigureId]| {
+                for (k, id) in part.iter().enumerate() {
+                    let last = k + 1 == part.len();
+                    let mut cx = common.cx(!shared_time_axis || last, &mut cache);
+                    self.figure(ui, *id, &mut cx, widgets, &mut actions);
+                    if !last {
+                        ui.add_space(4.0);
+                    }
+                }
+            };
+            if parts.len() > 1 {
+                ui.columns(parts.len(), |cols| {
+                    for (ui, part) in cols.iter_mut().zip(&parts) {
+                        column(ui, part);
+                    }
+                });
+            } else {
+                column(ui, &drawn);
+            }
+            if shown.is_empty() {
+                ui.weak(if runs.scenario.controllers.is_empty() {
+                    "No controller to show."
+                } else if figures::shown(runs).is_empty() {
+                    "Computing the first runs…"
+                } else {
+                    "Every controller is hidden: tick one in the legend above."
+                });
+            }
+        };
+        // On a phone the page scrolls, not the figures inside it: a scroll area of their own
+        // would take (and rubber-band) the swipes that start on a figure.
+        if phone {
+            body(ui);
+        } else {
+            egui::ScrollArea::vertical().id_salt("plots").show(ui, body);
+        }
         actions
     }
 
