@@ -23,6 +23,8 @@ const LAYOUTS = [
   { name: "1920x1080-present", width: 1920, height: 1080, present: true },
   { name: "1280x720", width: 1280, height: 720, present: false, presets: true },
   { name: "1280x720-present", width: 1280, height: 720, present: true },
+  // Three joints: side by side under one header, every figure still whole on screen.
+  { name: "1280x720-present-3-joints", width: 1280, height: 720, present: true, joints: [1, 2, 3] },
   { name: "1024x768", width: 1024, height: 768, present: false },
   { name: "390x844", width: 390, height: 844, present: false, presets: true },
 ];
@@ -89,7 +91,8 @@ for (const mode of modes) {
         // A short horizon: the layout, not the simulation, is under test. A fresh document
         // (only the fragment changing would keep the last layout's Present mode).
         await page.goto("about:blank");
-        await page.goto(`${app.url}#v=1&preset=paper&t_end=5`, { waitUntil: "load" });
+        const joints = L.joints ? `&view.joints=${L.joints.join(",")}` : "";
+        await page.goto(`${app.url}#v=1&preset=paper&t_end=5${joints}`, { waitUntil: "load" });
         let h = await settled(page, (h) => h.t_end === 5, "the runs");
         if (L.present) {
           await click(page, "presentation");
@@ -158,6 +161,10 @@ for (const mode of modes) {
               assert.ok(b && inside(b, W, H), `Present: plot_box:${f} ${JSON.stringify(b)} inside ${W}×${H}`);
               assert.ok(b[1] + b[3] <= p[1] + p[3] + TOL, `Present: plot_box:${f} ${JSON.stringify(b)} inside the plots area ${JSON.stringify(p)}`);
               assert.ok(r[3] >= 60, `Present: plot:${f} ${JSON.stringify(r)} at least 60 px high`);
+              for (const j of L.joints ?? []) {
+                const rj = w[`plot:${f}:${j}`];
+                assert.ok(rj && rj[3] >= 48 && inside(rj, W, H), `Present: plot:${f}:${j} ${JSON.stringify(rj)} on screen, at least 48 px high`);
+              }
             }
           }
         }

@@ -148,7 +148,12 @@ impl TunerApp {
                     self.view.dark = dark;
                     set_theme(ctx, dark);
                 }
-                Action::ApplyView(v) => self.apply_view(v),
+                Action::ApplyView(v) => {
+                    self.apply_view(v);
+                    // The panels of this pass drew the old view: draw the frame again, so
+                    // that what is shown and the hook's rectangles are the new view's.
+                    ctx.request_discard("a view applied");
+                }
                 // The layout picks the zoom for the mode in the next frame.
                 Action::SetPresentation(on) => self.view.presentation = on,
                 Action::ShowQr(on) => self.qr.open = on,

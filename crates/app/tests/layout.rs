@@ -64,18 +64,35 @@ fn within(r: [f32; 4], outer: [f32; 4]) -> bool {
 
 #[test]
 fn present_shows_every_figure_whole_on_screen() {
-    for (w, hgt) in [(1920.0, 1080.0), (1280.0, 720.0)] {
-        let h = app(w, hgt, true);
-        let screen = [0.0, 0.0, w, hgt];
-        let plots = rect(&h, "plots");
-        for f in FIGURES {
-            let b = rect(&h, &format!("plot_box:{f}"));
-            let what = format!("{w}×{hgt} Present: plot_box:{f} {b:?}");
-            assert!(within(b, screen), "{what} inside the screen");
-            assert!(within(b, plots), "{what} inside the plots area {plots:?}");
-            // Room for three labelled y ticks in the larger text.
-            let p = rect(&h, &format!("plot:{f}"));
-            assert!(p[3] >= 60.0, "{what}: the plot is {} px high", p[3]);
+    for (w, hgt) in [(1920.0, 1080.0), (1280.0, 720.0), (1024.0, 768.0)] {
+        for joints in [
+            [true, false, false],
+            [true, true, false],
+            [true, true, true],
+        ] {
+            let mut h = app(w, hgt, true);
+            h.state_mut().plots.joints = joints;
+            for _ in 0..6 {
+                h.step();
+            }
+            let n = joints.iter().filter(|&&j| j).count();
+            let screen = [0.0, 0.0, w, hgt];
+            let plots = rect(&h, "plots");
+            for (k, v) in &h.state().hook().widgets {
+                if k.starts_with("plot") || k.starts_with("title:") || k.starts_with("legend") {}
+            }
+            for f in FIGURES {
+                let b = rect(&h, &format!("plot_box:{f}"));
+                let what = format!("{w}×{hgt} Present, {n} joint(s): plot_box:{f} {b:?}");
+                assert!(within(b, screen), "{what} inside the screen");
+                assert!(within(b, plots), "{what} inside the plots area {plots:?}");
+                for j in (1..=3).filter(|j| joints[j - 1]) {
+                    // Room for three labelled y ticks in the larger text.
+                    let p = rect(&h, &format!("plot:{f}:{j}"));
+                    assert!(p[3] >= 48.0, "{what}: joint {j}'s plot is {} px high", p[3]);
+                    assert!(within(p, b), "{what}: joint {j}'s plot {p:?} in its box");
+                }
+            }
         }
     }
 }

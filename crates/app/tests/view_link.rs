@@ -142,3 +142,23 @@ fn bad_view_keys_are_named_in_the_banner_and_the_rest_applies() {
     assert_eq!(app.hook().view_link, "view.log_e=1&view.t=1");
     assert_eq!(app.playback.t, 1.0);
 }
+
+#[test]
+fn the_hook_shows_a_view_in_the_frame_that_applies_it() {
+    let mut h = harness("v=1&preset=paper&t_end=1");
+    settle(&mut h);
+    // A view arriving while the tuner runs (a link opened in the same tab, a lesson step).
+    let (_, _, view) =
+        smclab_app::view_link::decode_link("v=1&preset=paper&t_end=1&view.joints=1,2,3");
+    h.state_mut().session.show_view(view);
+    h.step();
+    let hook = h.state().hook();
+    assert_eq!(hook.plots.joints, [1, 2, 3], "the view applied");
+    for name in ["plot:theta:3", "plot:s:2"] {
+        assert!(
+            hook.widgets.contains_key(name),
+            "the frame applying the view drew it: no {name} in {:?}",
+            hook.widgets.keys().collect::<Vec<_>>()
+        );
+    }
+}

@@ -88,6 +88,9 @@ pub struct FigureCx<'a> {
     /// The stacked figures share the bottom one's time axis: rows without it draw no x labels
     /// (presentation mode, where every figure must fit the screen).
     pub shared_time_axis: bool,
+    /// The joints side by side, one column each (the panel draws their "joint k" header):
+    /// each figure is one row of plots (presentation mode with several joints).
+    pub joints_across: bool,
     /// The visible time window [t0, t1] (s), the same for every figure.
     pub window: [f64; 2],
     /// The last input came from a touch screen: one finger pans only the active plot.

@@ -128,6 +128,14 @@ impl Figure for TimeSeries {
             activate: None,
         };
         let joints = cx.joints.to_vec();
+        if cx.joints_across && joints.len() > 1 {
+            ui.columns(joints.len(), |cols| {
+                for (ui, &j) in cols.iter_mut().zip(&joints) {
+                    self.row(ui, cx, j, true, &mut out);
+                }
+            });
+            return out;
+        }
         for (i, &j) in joints.iter().enumerate() {
             if joints.len() > 1 {
                 ui.label(

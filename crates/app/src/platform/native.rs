@@ -189,6 +189,7 @@ mod tests {
         assert_eq!(f.get(KEY), Ok(None));
         let saved = Saved {
             last: Some(gains(0.8)),
+            view: "view.joints=1,2".into(),
             presets: vec![],
         };
         let (mut store, _) = Store::open(Box::new(Files(dir.clone())));

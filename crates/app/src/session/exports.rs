@@ -97,8 +97,8 @@ impl Session {
                     },
                 };
                 let doc = storage::to_document(&Saved {
-                    last: None,
                     presets,
+                    ..Saved::default()
                 });
                 self.export(&name, "application/json", doc.as_bytes(), now);
             }

@@ -134,19 +134,36 @@ impl Session {
         }
     }
 
-    /// Loads the saved work and picks the first scenario: a link in the address bar wins over
-    /// the stored last scenario, which wins over the paper's. Rejections go to the banner.
+    /// Loads the saved work and picks the first scenario and view: a link in the address bar
+    /// wins over the stored last scenario and its view, which win over the paper's. Rejections
+    /// go to the banner.
     pub fn startup(backend: Box<dyn Backend>, fragment: &str) -> (Session, Scenario) {
-        let (store, notes) = Store::open(backend);
+        let (store, mut notes) = Store::open(backend);
         let mut s = Session::with_store(store, fragment);
-        let scenario = if !fragment.trim().is_empty() {
-            let (scenario, rejected, view) = view_link::decode_link(fragment);
-            s.notify(Source::Link, rejected);
-            s.view_in = Some(view);
-            scenario
-        } else {
-            s.store.saved().last.clone().unwrap_or_else(Scenario::paper)
-        };
+        let scenario =
+            if !fragment.trim().is_empty() {
+                let (scenario, rejected, view) = view_link::decode_link(fragment);
+                s.notify(Source::Link, rejected);
+                s.view_in = Some(view);
+                scenario
+            } else {
+                match &s.store.saved().last {
+                    Some(last) => {
+                        // The saved view is read as a link's (same keys, same rejections).
+                        let view = &s.store.saved().view;
+                        if !view.is_empty() {
+                            let frag = view_link::fragment(last, view);
+                            let (_, rejected, view) = view_link::decode_link(&frag);
+                            notes.extend(rejected.into_iter().map(|e| {
+                                ParamError::new(format!("saved view: {}", e.key), e.message)
+                            }));
+                            s.view_in = Some(view);
+                        }
+                        last.clone()
+                    }
+                    None => Scenario::paper(),
+                }
+            };
         s.notify(Source::SavedWork, notes);
         (s, scenario)
     }
@@ -154,6 +171,12 @@ impl Session {
     /// The session of this platform: its storage and the address bar's link.
     pub fn for_platform() -> (Session, Scenario) {
         Session::startup(platform::default_backend(), &platform::read_fragment())
+    }
+
+    /// A view to show from the next frame, after any scenario loaded in it (a link's view; a
+    /// lesson step's).
+    pub fn show_view(&mut self, view: ViewState) {
+        self.view_in = Some(view);
     }
 
     /// The fragment the address bar holds (without `#`) and the history writes so far
@@ -204,7 +227,7 @@ impl Session {
     /// Writes the running scenario with the saved presets (the debounced save).
     fn save_now(&mut self, last: &Scenario) {
         self.save_due = None;
-        match self.store.save_last(last) {
+        match self.store.save_last(last, &self.seen_view) {
             // While unreadable data is held, the banner already says why nothing is saved.
             Ok(()) | Err(SaveError::Held) => self.notify(Source::Saving, Vec::new()),
             Err(e) => self.notify(
@@ -259,6 +282,8 @@ impl Session {
             let frag = view_link::fragment(running, view);
             let navs = self.sync.change(&frag, now, Change::Edit);
             self.write(navs);
+            // The saved work keeps the view too (debounced as an edit).
+            self.save_due.get_or_insert(now + share::DEBOUNCE_MS);
         }
         if self.seen.as_ref() != Some(running) {
             self.seen_view = view.to_string();

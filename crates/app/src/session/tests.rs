@@ -14,6 +14,7 @@ fn a_link_wins_over_the_saved_scenario() {
     saved.smc.c = [4.0; 3];
     let doc = storage::to_document(&Saved {
         last: Some(saved.clone()),
+        view: String::new(),
         presets: vec![],
     });
     let (w, scn) = Session::startup(
@@ -94,6 +95,7 @@ fn importing_a_scenario_or_a_presets_file() {
         .expect("saved");
     let doc = storage::to_document(&Saved {
         last: None,
+        view: String::new(),
         presets: vec![UserPreset {
             name: "mine".into(),
             scenario: s.clone(),

@@ -56,7 +56,8 @@ impl Store {
             .map(|p| p.name.as_str());
         let texts = self.compact.iter().chain(&compact).map(String::as_str);
         let pairs: Vec<(&str, &str)> = names.zip(texts).collect();
-        let doc = document::stored_entries(self.saved.last.as_ref(), pairs.into_iter());
+        let (last, view) = (self.saved.last.as_ref(), self.saved.view.as_str());
+        let doc = document::stored_entries(last, view, pairs.into_iter());
         if doc.len() > MAX_SAVE_BYTES {
             return Err(SaveError::TooLarge { bytes: doc.len() });
         }
@@ -70,17 +71,19 @@ impl Store {
 }
 
 impl Store {
-    /// Saves `last` as the running scenario: what [`Store::commit`] of [`Store::with_last`]
-    /// writes, without copying the presets when their stored texts are kept.
-    pub fn save_last(&mut self, last: &Scenario) -> Result<(), SaveError> {
+    /// Saves `last` as the running scenario and `view` as the view shown with it: what
+    /// [`Store::commit`] of [`Store::with_last`] writes, without copying the presets when their
+    /// stored texts are kept.
+    pub fn save_last(&mut self, last: &Scenario, view: &str) -> Result<(), SaveError> {
         if self.compact.len() != self.saved.presets.len() {
-            return self.commit(self.with_last(last));
+            return self.commit(self.with_last(last, view));
         }
         if self.held.is_some() {
             return Err(SaveError::Held);
         }
-        self.write(Some(last), &[], &[])?;
+        self.write(Some((last, view)), &[], &[])?;
         self.saved.last = Some(last.clone());
+        self.saved.view = view.to_string();
         Ok(())
     }
 
@@ -88,7 +91,7 @@ impl Store {
     /// writes nothing and says why.
     fn write(
         &mut self,
-        last: Option<&Scenario>,
+        last: Option<(&Scenario, &str)>,
         more: &[UserPreset],
         texts: &[String],
     ) -> Result<(), SaveError> {
@@ -100,7 +103,8 @@ impl Store {
             .map(|p| p.name.as_str());
         let kept = self.compact.iter().chain(texts).map(String::as_str);
         let pairs: Vec<(&str, &str)> = names.zip(kept).collect();
-        let doc = document::stored_entries(last, pairs.into_iter());
+        let (last, view) = last.map_or((None, ""), |(s, v)| (Some(s), v));
+        let doc = document::stored_entries(last, view, pairs.into_iter());
         if doc.len() > MAX_SAVE_BYTES {
             return Err(SaveError::TooLarge { bytes: doc.len() });
         }

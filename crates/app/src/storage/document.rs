@@ -92,13 +92,16 @@ pub fn stored_text(saved: &Saved, compact: &[String]) -> String {
     let entries = saved.presets.iter().zip(compact);
     stored_entries(
         saved.last.as_ref(),
+        &saved.view,
         entries.map(|(p, c)| (p.name.as_str(), c.as_str())),
     )
 }
 
-/// [`stored_text`] of the last scenario and the presets' (name, compact text) pairs.
+/// [`stored_text`] of the last scenario, its view (written when not the default one) and the
+/// presets' (name, compact text) pairs.
 pub fn stored_entries<'a>(
     last: Option<&Scenario>,
+    view: &str,
     presets: impl ExactSizeIterator<Item = (&'a str, &'a str)>,
 ) -> String {
     let name = |n: &str| serde_json::to_string(n).unwrap_or_default();
@@ -109,6 +112,10 @@ pub fn stored_entries<'a>(
     match last {
         Some(s) => out.push_str(&compact_text(s)),
         None => out.push_str("null"),
+    }
+    if !view.is_empty() {
+        out.push_str(",\"view\":");
+        out.push_str(&name(view));
     }
     out.push_str(",\"presets\":[");
     for (i, (n, c)) in presets.enumerate() {
@@ -181,10 +188,14 @@ enum Items {
     V0(std::vec::IntoIter<(String, Value)>),
 }
 
+/// The longest saved view read (bytes): every view key at its longest is far shorter.
+const MAX_VIEW_BYTES: usize = 4096;
+
 /// A parsed document being read a slice of presets at a time (an import of 10 000 presets is
 /// spread over frames); [`parse_document`] reads it to the end at once, so both are one path.
 pub struct Reading {
     last: Option<Scenario>,
+    view: String,
     items: Items,
     total: usize,
     done: usize,
@@ -216,17 +227,22 @@ impl Reading {
                             None
                         }
                     };
+                    let view = match map.get("view") {
+                        None | Some(Value::Null) => String::new(),
+                        Some(Value::String(v)) if v.len() <= MAX_VIEW_BYTES => v.clone(),
+                        Some(_) => {
+                            notes.push(note("the saved view is not a short text; skipped"));
+                            String::new()
+                        }
+                    };
                     let items = match map.remove("presets") {
                         None | Some(Value::Null) => Vec::new(),
                         Some(Value::Array(items)) => items,
                         Some(_) => return Err("'presets' is not a list".into()),
                     };
-                    Ok(Reading::new(
-                        last,
-                        Items::V1(items.into_iter()),
-                        notes,
-                        false,
-                    ))
+                    let mut r = Reading::new(last, Items::V1(items.into_iter()), notes, false);
+                    r.view = view;
+                    Ok(r)
                 }
                 Some(n) if n > SCHEMA => Err(format!(
                     "written by a newer SMC Lab (schema {n}; this version reads up to {SCHEMA})"
@@ -243,6 +259,7 @@ impl Reading {
         };
         Reading {
             last,
+            view: String::new(),
             items,
             total,
             done: 0,
@@ -325,6 +342,7 @@ impl Reading {
         }
         let saved = Saved {
             last: self.last,
+            view: self.view,
             presets: self.presets,
         };
         (saved, notes)

@@ -60,6 +60,9 @@ pub struct UserPreset {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Saved {
     pub last: Option<Scenario>,
+    /// The view shown with the last scenario, in a link's grammar (`view.figures=theta,e&…`,
+    /// decoded by the session as a link's view); empty for the default view.
+    pub view: String,
     pub presets: Vec<UserPreset>,
 }
 
@@ -320,9 +323,10 @@ impl Store {
 
     /// Records the running scenario (written by the caller's debounce through
     /// [`Store::commit`] of [`Store::with_last`]).
-    pub fn with_last(&self, last: &Scenario) -> Saved {
+    pub fn with_last(&self, last: &Scenario, view: &str) -> Saved {
         Saved {
             last: Some(last.clone()),
+            view: view.to_string(),
             presets: self.saved.presets.clone(),
         }
     }

@@ -35,6 +35,7 @@ fn a_saved_document_round_trips_bit_for_bit() {
     odd.ftsmc.sigma1 = [12.345678901234567, 100.0 / 3.0, 7.0];
     let saved = Saved {
         last: Some(gains(0.75)),
+        view: String::new(),
         presets: vec![preset("mine", chat), preset("b", odd)],
     };
     let (mut s, _) = open(&Memory::default());
@@ -60,6 +61,7 @@ fn a_preset_is_stored_as_its_difference_from_its_base() {
     s.smc.c = [2.5; 3];
     let doc = to_stored(&Saved {
         last: None,
+        view: String::new(),
         presets: vec![preset("p0", s)],
     });
     // One changed key: the document stays small (it was ~1.5 kB per preset with every key).
@@ -68,6 +70,7 @@ fn a_preset_is_stored_as_its_difference_from_its_base() {
     // 2 800 such presets fit easily under the write limit.
     let many = Saved {
         last: Some(Scenario::paper()),
+        view: String::new(),
         presets: (0..2800)
             .map(|i| {
                 let mut s = Scenario::paper();
@@ -203,7 +206,7 @@ fn unreadable_data_that_cannot_be_backed_up_is_held_and_never_overwritten() {
         notes[0]
     );
     // Any write is refused while it is held: the original stays.
-    let next = store.with_last(&gains(0.7));
+    let next = store.with_last(&gains(0.7), "");
     assert_eq!(store.commit(next.clone()), Err(SaveError::Held));
     assert_eq!(
         store.add_presets(vec![preset("a", gains(0.8))]),
@@ -365,7 +368,7 @@ fn saved_work_with_a_key_given_twice_is_refused_by_name_and_kept() {
         notes[0]
     );
     assert_eq!(
-        held.commit(held.with_last(&gains(0.7))),
+        held.commit(held.with_last(&gains(0.7), "")),
         Err(SaveError::Held)
     );
     assert_eq!(peek(&held, KEY).as_deref(), Some(padded.as_str()));

@@ -256,12 +256,13 @@ impl PlotsPanel {
         );
         let joints: Vec<usize> = (0..3).filter(|&j| self.joints[j]).collect();
         // Presentation mode: the figures fill the height left under the controls and legend,
-        // sharing one time axis at the bottom of each column, in two columns where one would
-        // leave the plots too flat to read (`stack.rs`).
+        // sharing one time axis at the bottom of each column, with the joints side by side or
+        // in two columns where one column would leave the plots too flat to read (`stack.rs`).
         let shared_time_axis = Present::of(ui.ctx()).on;
-        let (columns, height) = if shared_time_axis {
+        let (columns, height, joints_across) = if shared_time_axis {
             let left = total_height - (ui.cursor().top() - top);
-            stack::arrange(ui, left, drawn.len(), joints.len())
+            let a = stack::arrange(ui, left, drawn.len(), joints.len());
+            (a.columns, a.height, a.joints_across)
         } else {
             let rows = (drawn.len().max(1) * joints.len()) as f32;
             let row_label = if joints.len() > 1 { 18.0 } else { 0.0 };
@@ -270,6 +271,7 @@ impl PlotsPanel {
             (
                 1,
                 ((total_height - 64.0 - titles) / rows - row_label).max(min),
+                false,
             )
         };
         let t_end = runs.scenario.t_end;
@@ -281,6 +283,7 @@ impl PlotsPanel {
             t_play,
             height,
             shared_time_axis,
+            joints_across,
             window: window(self.zoom, t_end),
             touch: self.touch,
             active: self.active.map(|(k, j, _)| (k, j)),
@@ -301,6 +304,18 @@ impl PlotsPanel {
             let Ok(mut cache) = cache.lock() else {
                 return;
             };
+            if joints_across {
+                // One header for the joints' columns, which every figure's row keeps.
+                ui.columns(joints.len(), |cols| {
+                    for (ui, &j) in cols.iter_mut().zip(&joints) {
+                        ui.label(
+                            egui::RichText::new(format!("joint {}", j + 1))
+                                .small()
+                                .strong(),
+                        );
+                    }
+                });
+            }
             // The figures top to bottom, the first column first.
             let split = drawn.len().div_ceil(columns);
             let parts: Vec<&[FigureId]> = drawn.chunks(split.max(1)).collect();

@@ -9,16 +9,49 @@ use crate::present::Present;
 use crate::runs::Runs;
 use egui::{Id, Ui};
 
-/// The number of columns and the height of each plot row (without its time axis) for
-/// `figures` figures of `joints` rows each in `left` points of height.
-pub fn arrange(ui: &Ui, left: f32, figures: usize, joints: usize) -> (usize, f32) {
-    let one = fit_height(ui, left, figures, joints);
-    let two_fit = ui.available_width() >= 2.0 * COLUMN_MIN;
-    if figures >= 3 && one < TWO_COLUMNS_BELOW && two_fit {
-        (2, fit_height(ui, left, figures.div_ceil(2), joints))
-    } else {
-        (1, one)
+/// How the figures are laid out in presentation mode.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Arrangement {
+    /// Columns of figures (1 or 2).
+    pub columns: usize,
+    /// The height of each plot row, without its time axis (points).
+    pub height: f32,
+    /// Several joints side by side, one column each under a "joint k" header, each figure one
+    /// row high (instead of one row per joint): where stacking every joint's row would leave
+    /// the plots too flat.
+    pub joints_across: bool,
+}
+
+/// The arrangement of `figures` figures of `joints` joints each in `left` points of height:
+/// one column of figures; else, for several joints, the joints side by side; else two columns
+/// of figures; whichever first leaves rows at least [`TWO_COLUMNS_BELOW`] high (else the one
+/// with the highest rows).
+pub fn arrange(ui: &Ui, left: f32, figures: usize, joints: usize) -> Arrangement {
+    let width = ui.available_width();
+    let mut options = vec![Arrangement {
+        columns: 1,
+        height: fit_height(ui, left, figures, joints),
+        joints_across: false,
+    }];
+    if joints > 1 && width >= joints as f32 * JOINT_COLUMN_MIN {
+        options.push(Arrangement {
+            columns: 1,
+            height: fit_across(ui, left, figures),
+            joints_across: true,
+        });
     }
+    if figures >= 3 && width >= 2.0 * COLUMN_MIN {
+        options.push(Arrangement {
+            columns: 2,
+            height: fit_height(ui, left, figures.div_ceil(2), joints),
+            joints_across: false,
+        });
+    }
+    let high_enough = options.iter().find(|a| a.height >= TWO_COLUMNS_BELOW);
+    let highest = options.iter().max_by(|a, b| a.height.total_cmp(&b.height));
+    let mut best = *high_enough.or(highest).unwrap_or(&options[0]);
+    best.height = best.height.max(FIT_MIN);
+    best
 }
 
 /// What every figure of a frame draws from (a [`FigureCx`] without the trace cache).
@@ -30,6 +63,7 @@ pub struct Common<'a> {
     pub t_play: f64,
     pub height: f32,
     pub shared_time_axis: bool,
+    pub joints_across: bool,
     /// The time window at the start of the frame (`PlotsPanel::figure` takes the latest).
     pub window: [f64; 2],
     pub touch: bool,
@@ -49,6 +83,7 @@ impl Common<'_> {
             height: self.height,
             time_axis,
             shared_time_axis: self.shared_time_axis,
+            joints_across: self.joints_across,
             window: self.window,
             touch: self.touch,
             active: self.active,
@@ -65,6 +100,8 @@ impl Common<'_> {
 pub const TWO_COLUMNS_BELOW: f32 = 100.0;
 /// The narrowest column of figures (points).
 pub const COLUMN_MIN: f32 = 280.0;
+/// The narrowest column of one joint's plots when the joints are side by side (points).
+pub const JOINT_COLUMN_MIN: f32 = 170.0;
 
 /// The least height of a plot row in presentation mode: three labelled y ticks in the larger
 /// axis text. Below it (many joints on a small screen) the figures scroll.
@@ -72,7 +109,8 @@ pub const FIT_MIN: f32 = 56.0;
 
 /// The height of each row (without its time axis) that makes `figures` figures of `joints`
 /// rows each, their titles and the one time axis at the bottom, fill `left` points: what the
-/// plots panel draws in presentation mode. At least [`FIT_MIN`].
+/// plots panel draws in presentation mode; below [`FIT_MIN`] when they do not fit (the panel
+/// then draws [`FIT_MIN`] and scrolls).
 pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize) -> f32 {
     let sp = ui.spacing().item_spacing.y;
     let (n, rows) = (
@@ -82,6 +120,7 @@ pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize) -> f32 {
     // A title row (a button, at least the interaction height), the 4-point gap between
     // figures, a "joint k" label per row when there are several joints, each followed by the
     // item spacing; the time axis; a point of slack for rounding.
+    let gap = 4.0 + sp;
     let title = ui.spacing().interact_size.y + sp;
     let label = if joints > 1 {
         ui.text_style_height(&egui::TextStyle::Small) + sp
@@ -89,6 +128,13 @@ pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize) -> f32 {
         0.0
     };
     let axis = ticks::x_thickness(true, Present::of(ui.ctx()).text);
-    let fixed = n * title + (n - 1.0) * 4.0 + rows * (label + sp) + axis + 2.0;
-    ((left - fixed) / rows).floor().max(FIT_MIN)
+    let fixed = n * title + (n - 1.0) * gap + rows * (label + sp) + axis + 2.0;
+    ((left - fixed) / rows).floor()
+}
+
+/// [`fit_height`] with the joints side by side: one "joint k" header row above the figures,
+/// each figure its title and one row of plots.
+pub fn fit_across(ui: &Ui, left: f32, figures: usize) -> f32 {
+    let header = ui.text_style_height(&egui::TextStyle::Small) + ui.spacing().item_spacing.y;
+    fit_height(ui, left - header, figures, 1)
 }

@@ -56,7 +56,7 @@ fn an_append_after_the_names_changed_claims_them_again() {
     assert_eq!(presets[0].name, "a (2)");
     // Meanwhile the user renames "b" to "a (2)" and saves the running scenario.
     s.rename(1, "a (2)").expect("fits");
-    let with_last = s.with_last(&gains(0.7));
+    let with_last = s.with_last(&gains(0.7), "");
     s.commit(with_last).expect("fits");
     let names = s.append(presets, texts, at).expect("fits");
     assert_eq!(names, ["a (2) (2)", "c"]);
@@ -64,7 +64,7 @@ fn an_append_after_the_names_changed_claims_them_again() {
     assert_eq!(all, ["a", "a (2)", "a (2) (2)", "c"]);
     // Saving the running scenario alone does not count as a change of names.
     let (presets, texts, at) = named(&s, numbered(&["d"]));
-    let with_last = s.with_last(&gains(0.8));
+    let with_last = s.with_last(&gains(0.8), "");
     s.commit(with_last).expect("fits");
     assert_eq!(s.append(presets, texts, at).expect("fits"), ["d"]);
 }
@@ -92,8 +92,8 @@ fn saving_the_running_scenario_writes_what_a_commit_of_it_writes() {
         s.add_presets(numbered(&["x", "y", "z"])).expect("fits");
     }
     let last = gains(0.9);
-    a.save_last(&last).expect("fits");
-    let with_last = b.with_last(&last);
+    a.save_last(&last, "").expect("fits");
+    let with_last = b.with_last(&last, "");
     b.commit(with_last).expect("fits");
     assert_eq!(peek(&a, KEY), peek(&b, KEY));
     assert_eq!(a.saved(), b.saved());
@@ -102,7 +102,7 @@ fn saving_the_running_scenario_writes_what_a_commit_of_it_writes() {
     let mut m = Memory::default();
     m.set(KEY, &peek(&a, KEY).expect("written")).expect("fits");
     let (mut c, _) = open(&m);
-    c.save_last(&gains(0.95)).expect("fits");
-    a.save_last(&gains(0.95)).expect("fits");
+    c.save_last(&gains(0.95), "").expect("fits");
+    a.save_last(&gains(0.95), "").expect("fits");
     assert_eq!(peek(&c, KEY), peek(&a, KEY));
 }

@@ -47,6 +47,7 @@ fn the_stored_document_is_the_exported_one_compacted() {
         Saved::default(),
         Saved {
             last: Some(gains(0.75)),
+            view: String::new(),
             presets: vec![
                 preset("a \"quoted\" \\ name\u{e9}", chat),
                 preset("b", gains(0.7)),
@@ -83,7 +84,9 @@ fn a_save_reusing_the_presets_texts_writes_what_a_fresh_write_would() {
         Some(fresh(&store)),
         "the texts after it shift"
     );
-    store.commit(store.with_last(&gains(0.65))).expect("last");
+    store
+        .commit(store.with_last(&gains(0.65), ""))
+        .expect("last");
     assert_eq!(peek(&store, KEY), Some(fresh(&store)));
     let mut next = store.saved().clone();
     next.presets[1].scenario = gains(0.55);
