@@ -440,5 +440,46 @@ for (const mode of modes) {
       }
       assert.deepEqual(problems, []);
     });
+
+    test("Theory tab: the eq. 23 badge flips when Σ2 is set below its bound; Equations tab shows live values", async () => {
+      await page.setViewportSize({ width: 1280, height: 720 });
+      // The paper's arm without friction and disturbance (exact model): the perturbation D is 0,
+      // so eq. 23 holds for any Σ1, Σ2 > 0 and fails at Σ2 = 0 (its (ii) asks Σ2 > 0).
+      await page.goto(`${baseUrl}#v=1&preset=paper&t_end=2&friction.coulomb=0&friction.viscous=0&disturbance.amplitude=0`, { waitUntil: "load" });
+      let h = await waitHook(page, (x) => x.ready && !x.busy && x.t_end === 2, "the ideal-plant runs", 300_000);
+      if (h.playing) await page.keyboard.press("Space");
+      await click(page, "side_tab:theory");
+      h = await waitHook(page, (x) => x.side_tab === "theory" && x.widgets["eq23:ftsmc:1"], "the Theory tab");
+      const ft = () => h.theory.find((r) => r.controller === "ftsmc");
+      assert.deepEqual(ft().joints.map((j) => j.eq23.verdict.verdict), ["satisfied", "satisfied", "satisfied"]);
+      assert.deepEqual(ft().joints.map((j) => j.eq23.measured.k), [0, 0, 0], "D = 0 on the ideal plant");
+      h = await settled(page);
+      let img = await shot(page, `${mode}-theory-satisfied`);
+      const badge = h.widgets["eq23:ftsmc:1"];
+      const GREEN = [120, 220, 120], RED = [255, 110, 110];
+      assert.ok(countHue(img, badge, GREEN) > 30 && countHue(img, badge, RED) < 5, "a green badge");
+      const s2 = centre(h, "text:ftsmc.sigma2");
+      await page.mouse.click(s2.x, s2.y);
+      await page.keyboard.press("Control+A");
+      await page.keyboard.type("0");
+      await page.keyboard.press("Enter");
+      h = await waitHook(page, (x) => x.theory.find((r) => r.controller === "ftsmc")?.joints[0].eq23.verdict.verdict === "violated" && !x.busy, "the badge flipped", 120_000);
+      assert.deepEqual(ft().joints.map((j) => j.eq23.verdict.verdict), ["violated", "violated", "violated"]);
+      h = await settled(page);
+      img = await shot(page, `${mode}-theory-violated`);
+      assert.ok(countHue(img, h.widgets["eq23:ftsmc:1"], RED) > 30, "a red badge");
+      // SMC has no super-twisting gains: not applicable, with the reason.
+      const smc = h.theory.find((r) => r.controller === "smc");
+      assert.equal(smc.joints[0].eq23.verdict.verdict, "not_applicable");
+      assert.match(smc.joints[0].eq23.verdict.reason, /FTSMC only/);
+      await click(page, "side_tab:equations");
+      h = await waitHook(page, (x) => x.side_tab === "equations" && x.widgets["equations:ftsmc"], "the Equations tab");
+      h = await settled(page);
+      await shot(page, `${mode}-equations`);
+      assert.ok(h.widgets["eqgain:ftsmc.sigma1"], "FTSMC's Σ1 beside its equation");
+      await click(page, "side_tab:table2");
+      await waitHook(page, (x) => x.side_tab === "table2", "back to Table 2");
+      assert.deepEqual(problems, []);
+    });
   });
 }

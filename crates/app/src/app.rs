@@ -49,6 +49,8 @@ pub struct TunerApp {
     gains: GainPanel,
     /// What the plots show (figures, joints, focus, zoom window, hidden controllers).
     pub plots: PlotsPanel,
+    /// The paper's conditions of the runs on screen (the "Theory" tab).
+    pub theory: crate::ui::theory::TheoryPanel,
     arm: ArmPanel,
     presets: PresetsWindow,
     qr: QrWindow,
@@ -89,6 +91,7 @@ impl TunerApp {
             playback: Playback::default(),
             gains: GainPanel::default(),
             plots: PlotsPanel::default(),
+            theory: Default::default(),
             arm: ArmPanel::default(),
             presets: PresetsWindow::default(),
             qr: QrWindow::default(),
@@ -319,6 +322,7 @@ impl TunerApp {
         let (panel_actions, arm_view) = layout::Panels {
             gains: &mut self.gains,
             plots: &mut self.plots,
+            theory: &mut self.theory,
             arm: &mut self.arm,
             view: &mut self.view,
             edit: &self.edit,
@@ -350,7 +354,8 @@ impl TunerApp {
             ui.ctx().request_repaint();
         }
 
-        // (5) The test hook.
+        // (5) The test hook (the theory checks of runs that landed this frame first).
+        self.theory.update(&self.runs);
         self.hook.fill(&Sources {
             frame: self.frame,
             now_ms: now_ms(),
@@ -363,6 +368,7 @@ impl TunerApp {
             parse_errors: &self.gains.parse_errors,
             widgets: &self.widgets,
             plots: &self.plots,
+            theory: &self.theory,
             session: &self.session,
             history: &self.history,
             compare: &self.compare,

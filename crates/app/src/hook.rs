@@ -104,6 +104,11 @@ pub struct Hook {
     /// The plots: figures, joints, focus, zoom window, hidden controllers, each plot's bounds
     /// (`ui/plots.rs`).
     pub plots: crate::ui::plots::PlotsHook,
+    /// The paper's conditions of each run on screen (`smclab_core::checks::RunChecks`, as
+    /// `smclab theory --json` prints them), and the side column's tab (`table2`, `theory`,
+    /// `equations`).
+    pub theory: Vec<smclab_core::checks::RunChecks>,
+    pub side_tab: &'static str,
     /// 3D view: whether the wgpu arm view is active.
     pub arm_view: String,
     /// The view as a link carries it (`view.figures=…&view.t=…`; empty for the default view).
@@ -202,6 +207,7 @@ pub struct Sources<'a> {
     pub parse_errors: &'a HashMap<&'static str, String>,
     pub widgets: &'a Widgets,
     pub plots: &'a crate::ui::plots::PlotsPanel,
+    pub theory: &'a crate::ui::theory::TheoryPanel,
     pub session: &'a Session,
     pub history: &'a History,
     pub compare: &'a Compare,
@@ -372,6 +378,12 @@ impl Hook {
             .collect();
         self.widgets = s.widgets.0.clone();
         self.plots = s.plots.hook();
+        self.theory = s.theory.checks();
+        self.side_tab = match s.view.side {
+            crate::ui::SideTab::Table2 => "table2",
+            crate::ui::SideTab::Theory => "theory",
+            crate::ui::SideTab::Equations => "equations",
+        };
         self.arm_view = s.arm_view.to_string();
         self.can_undo = s.history.undo_what().is_some();
         self.can_redo = s.history.redo_what().is_some();

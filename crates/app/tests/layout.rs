@@ -78,9 +78,6 @@ fn present_shows_every_figure_whole_on_screen() {
             let n = joints.iter().filter(|&&j| j).count();
             let screen = [0.0, 0.0, w, hgt];
             let plots = rect(&h, "plots");
-            for (k, v) in &h.state().hook().widgets {
-                if k.starts_with("plot") || k.starts_with("title:") || k.starts_with("legend") {}
-            }
             for f in FIGURES {
                 let b = rect(&h, &format!("plot_box:{f}"));
                 let what = format!("{w}×{hgt} Present, {n} joint(s): plot_box:{f} {b:?}");

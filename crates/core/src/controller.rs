@@ -20,11 +20,30 @@ pub struct Command {
     pub dz: [f64; NJ],
 }
 
+/// One of a law's equations, as the app's equations panel shows it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Equation {
+    /// The formula, in characters the app's math font draws (M̂, θ̈, ė, Σ, ϖ, ϕ, ½, ²).
+    pub text: &'static str,
+    /// Where it comes from: the paper's number (`eq. 8`) or the reference it cites.
+    pub source: &'static str,
+    /// The gain keys it uses (`<prefix>.<name>`, each one of the law's `Gains::KEYS`).
+    pub keys: &'static [&'static str],
+}
+
 /// A sliding-mode tracking law.
 pub trait Controller {
     /// The command for tracking error e = θ − θd, ė = θ̇ − θ̇d, desired acceleration θ̈d and
     /// controller state z. Must return finite values for finite inputs.
     fn command(&self, e: &[f64; NJ], de: &[f64; NJ], ddqd: &[f64; NJ], z: &[f64; NJ]) -> Command;
+
+    /// The reaching term of w at joint `i` for the surface `s` and state `z`: the part of w
+    /// that drives s to 0 (with ė = 0 every other term of w but θ̈d vanishes, so there
+    /// w = θ̈d + reaching; checked for every law in `tests/controllers.rs`).
+    fn reaching(&self, i: usize, s: f64, z: f64) -> f64;
+
+    /// Its equations, numbered as in the paper (or the reference it takes the law from).
+    fn equations(&self) -> &'static [Equation];
 }
 
 /// A law's gains as the scenario holds them (`Scenario::<prefix>`): its keys, each a per-joint

@@ -22,7 +22,7 @@
 //! The exponentials are evaluated in overflow-free form
 //! (see [`crate::math`]) so that a large |e| gives B → 0 rather than ∞/∞.
 
-use crate::controller::{Command, Controller, Gains};
+use crate::controller::{Command, Controller, Equation, Gains};
 use crate::math::{exp, ln, logistic_pair, pow, sgn};
 use crate::value::{check, gain, GainKey, ParamError};
 use crate::NJ;
@@ -244,5 +244,57 @@ impl Controller for Ftsmc {
             out.s[i] = s;
         }
         out
+    }
+
+    fn reaching(&self, i: usize, s: f64, z: f64) -> f64 {
+        // −Σ1 |s|^{1/2} sgn(s) + v                                                 (eq. 20)
+        -self.gains.sigma1[i] * s.abs().sqrt() * sgn(s) + z
+    }
+
+    fn equations(&self) -> &'static [Equation] {
+        const MANIFOLD: &[&str] = &[
+            "ftsmc.gamma1",
+            "ftsmc.gamma2",
+            "ftsmc.mu1",
+            "ftsmc.mu2",
+            "ftsmc.alpha",
+        ];
+        &[
+            Equation {
+                text: "s = ė + A(e) e + B(e) |e|^α sgn(e)",
+                source: "eq. 8",
+                keys: MANIFOLD,
+            },
+            Equation {
+                text: "A = 2γ1 / (1 + exp(−μ1(|e| − ϕ))),  B = 2γ2 / (1 + exp(μ2(|e| − ϕ))),  ϕ = (γ2/γ1)^(1/(1−α))",
+                source: "eq. 8",
+                keys: MANIFOLD,
+            },
+            Equation {
+                text: "w = θ̈d − N − Σ1 |s|^½ sgn(s) + v   (N: ṡ = ë + N, eq. 17)",
+                source: "eq. 20",
+                keys: &["ftsmc.sigma1"],
+            },
+            Equation {
+                text: "v̇ = −Σ2 sgn(s),  v(0) = 0",
+                source: "eqs. 21–22",
+                keys: &["ftsmc.sigma2"],
+            },
+            Equation {
+                text: "τ = M̂ w + Q̂ θ̇ + Ĝ",
+                source: "eqs. 2–5",
+                keys: &[],
+            },
+            Equation {
+                text: "Σ1 > 2K,  Σ2 > Σ1 (5KΣ1 + 4K²) / (2(Σ1 − 2K))   for |D| ≤ K |s|^½",
+                source: "eq. 23",
+                keys: &["ftsmc.sigma1", "ftsmc.sigma2"],
+            },
+            Equation {
+                text: "T_s < (ln|e(0)| − ln ϕ)/γ1 + ϕ^(1−α) / (γ2 (1 − α))   for |e(0)| > ϕ",
+                source: "eq. 15",
+                keys: &["ftsmc.gamma1", "ftsmc.gamma2", "ftsmc.alpha"],
+            },
+        ]
     }
 }

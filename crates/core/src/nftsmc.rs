@@ -1,7 +1,7 @@
 //! Nonsingular fast terminal sliding mode control, the paper's comparison law from ref. [40].
 //! Table 1: l = 5, q = 3, ϖ = 2, ξ = 0.01, Σ = 20 (the values are in `assets/presets/paper.json`).
 
-use crate::controller::{Command, Controller, Gains};
+use crate::controller::{Command, Controller, Equation, Gains};
 use crate::math::{cbrt, pow, powi, sgn, switching};
 use crate::value::{check, gain, GainKey, ParamError};
 use crate::NJ;
@@ -175,5 +175,37 @@ impl Controller for Nftsmc {
             out.s[i] = s;
         }
         out
+    }
+
+    fn reaching(&self, i: usize, s: f64, _z: f64) -> f64 {
+        let g = &self.gains;
+        -(g.sigma[i] + g.xi[i]) * switching(s, g.boundary[i])
+    }
+
+    fn equations(&self) -> &'static [Equation] {
+        &[
+            Equation {
+                text: "s = e + ϖ⁻¹ sig(ė)^(l/q)",
+                source: "ref. [40]",
+                keys: &["nftsmc.varpi", "nftsmc.l", "nftsmc.q"],
+            },
+            Equation {
+                text: "w = θ̈d − ϖ (q/l) sig(ė)^(2 − l/q) − (Σ + ξ) sgn(s)   (sat(s/φ) for φ > 0)",
+                source: "ref. [40]",
+                keys: &[
+                    "nftsmc.varpi",
+                    "nftsmc.l",
+                    "nftsmc.q",
+                    "nftsmc.sigma",
+                    "nftsmc.xi",
+                    "nftsmc.boundary",
+                ],
+            },
+            Equation {
+                text: "τ = M̂ w + Q̂ θ̇ + Ĝ",
+                source: "eqs. 2–5",
+                keys: &[],
+            },
+        ]
     }
 }

@@ -133,6 +133,18 @@ macro_rules! controllers {
                     $(AnyController::$variant(c) => c.command(e, de, ddqd, z)),+
                 }
             }
+
+            fn reaching(&self, i: usize, s: f64, z: f64) -> f64 {
+                match self {
+                    $(AnyController::$variant(c) => c.reaching(i, s, z)),+
+                }
+            }
+
+            fn equations(&self) -> &'static [crate::controller::Equation] {
+                match self {
+                    $(AnyController::$variant(c) => c.equations()),+
+                }
+            }
         }
     };
 }

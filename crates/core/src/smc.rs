@@ -1,7 +1,7 @@
 //! Conventional sliding mode control, the paper's comparison law from ref. [14].
 //! Table 1: c = 2, ξ = 0.01, Σ = 20 (the values are in `assets/presets/paper.json`).
 
-use crate::controller::{Command, Controller, Gains};
+use crate::controller::{Command, Controller, Equation, Gains};
 use crate::math::switching;
 use crate::value::{check, gain, GainKey, ParamError};
 use crate::NJ;
@@ -92,5 +92,30 @@ impl Controller for Smc {
             out.s[i] = s;
         }
         out
+    }
+
+    fn reaching(&self, i: usize, s: f64, _z: f64) -> f64 {
+        let g = &self.gains;
+        -(g.sigma[i] + g.xi[i]) * switching(s, g.boundary[i])
+    }
+
+    fn equations(&self) -> &'static [Equation] {
+        &[
+            Equation {
+                text: "s = ė + c e",
+                source: "ref. [14]",
+                keys: &["smc.c"],
+            },
+            Equation {
+                text: "w = θ̈d − c ė − (Σ + ξ) sgn(s)   (sat(s/φ) for φ > 0)",
+                source: "ref. [14]",
+                keys: &["smc.c", "smc.sigma", "smc.xi", "smc.boundary"],
+            },
+            Equation {
+                text: "τ = M̂ w + Q̂ θ̇ + Ĝ",
+                source: "eqs. 2–5",
+                keys: &[],
+            },
+        ]
     }
 }

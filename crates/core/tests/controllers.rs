@@ -185,3 +185,50 @@ fn the_step_loop_never_grows_the_run_buffers() {
     // Resuming in slices gives the same run as one call.
     assert_eq!(sim.run(), &simulate(&scn, ControllerId::Ftsmc).unwrap());
 }
+
+/// With ė = 0 every term of w but θ̈d and the reaching law vanishes (SMC: c ė; NFTSMC:
+/// sig(ė)^{2−l/q}; FTSMC: N, each term of which has a factor ė), so w = θ̈d + reaching(s, z)
+/// must hold for the `reaching` the equations panel shows, at any e and z; and every gain key an
+/// equation names is one of the law's keys.
+#[test]
+fn the_reaching_term_is_the_part_of_w_that_is_left_when_e_dot_is_zero() {
+    let mut scn = Scenario::paper();
+    scn.smc.boundary = [0.0, 0.05, 0.2];
+    scn.nftsmc.boundary = [0.1, 0.0, 0.0];
+    for id in ControllerId::ALL {
+        let law = scn.controller(id);
+        for (k, e0) in [-1.7, -0.3, -1e-4, 0.0, 2e-6, 0.02, 0.9, 3.0]
+            .iter()
+            .enumerate()
+        {
+            let e = [*e0, -0.5 * e0, 0.25 + e0];
+            let z = [0.3 * k as f64 - 1.0, 0.0, -0.7];
+            let ddqd = [0.4, -2.0, 1.1];
+            let c = law.command(&e, &[0.0; 3], &ddqd, &z);
+            for i in 0..3 {
+                let reach = law.reaching(i, c.s[i], z[i]);
+                assert!(
+                    (c.w[i] - (ddqd[i] + reach)).abs() <= 1e-12 * (1.0 + c.w[i].abs()),
+                    "{id} joint {i}: w = {} but θ̈d + reaching = {}",
+                    c.w[i],
+                    ddqd[i] + reach
+                );
+            }
+        }
+        let keys: Vec<&str> = smclab_core::params::PARAMS
+            .iter()
+            .filter(|p| p.group == smclab_core::params::Group::Gains(id))
+            .map(|p| p.key)
+            .collect();
+        assert!(!law.equations().is_empty());
+        for eq in law.equations() {
+            for k in eq.keys {
+                assert!(
+                    keys.contains(k),
+                    "{id}: '{k}' of '{}' is not one of {keys:?}",
+                    eq.text
+                );
+            }
+        }
+    }
+}

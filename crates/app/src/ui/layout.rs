@@ -14,6 +14,8 @@
 use super::arm::ArmPanel;
 use super::gains::GainPanel;
 use super::plots::PlotsPanel;
+use super::side;
+use super::theory::TheoryPanel;
 use super::View;
 use crate::action::Action;
 use crate::present::Present;
@@ -161,20 +163,11 @@ pub fn grip(ui: &Ui, rect: Rect, right_edge: bool, name: &str, widgets: &mut Wid
     widgets.add(ui, name, r);
 }
 
-/// The metrics table, its whole size recorded as `metrics_table` (the scroll area around it is
-/// `metrics`: a table wider than that is cut or scrolls).
-fn table(ui: &mut Ui, runs: &Runs, compare: &Compare, rows_height: f32, widgets: &mut Widgets) {
-    let r = ui
-        .scope(|ui| super::metrics::show(ui, runs, compare, rows_height, widgets))
-        .response
-        .rect;
-    widgets.add(ui, "metrics_table", r);
-}
-
 /// What the panels draw from, borrowed from the app for one frame.
 pub struct Panels<'a> {
     pub gains: &'a mut GainPanel,
     pub plots: &'a mut PlotsPanel,
+    pub theory: &'a mut TheoryPanel,
     pub arm: &'a mut ArmPanel,
     pub view: &'a mut View,
     pub edit: &'a Scenario,
@@ -232,11 +225,20 @@ impl Panels<'_> {
                         // (the page scrolls past it); sideways where the phone is narrower
                         // than Table 2.
                         let rows = PHONE_TABLE_ROWS * ui.ctx().content_rect().height();
+                        let side = side::Side {
+                            runs: self.runs,
+                            compare: self.compare,
+                            edit: self.edit,
+                            joints: self.plots.joints,
+                            t: self.t,
+                            theory: self.theory,
+                            widgets: self.widgets,
+                        };
+                        let tab = &mut self.view.side;
                         let m = egui::ScrollArea::horizontal()
                             .id_salt("metrics-narrow")
-                            .show(ui, |ui| {
-                                table(ui, self.runs, self.compare, rows, self.widgets)
-                            });
+                            .show(ui, |ui| side::ui(ui, tab, side, rows, false));
+                        actions.extend(m.inner);
                         self.widgets.add(ui, "metrics", m.inner_rect);
                     }
                 });
@@ -284,8 +286,18 @@ impl Panels<'_> {
                 if show_metrics {
                     ui.separator();
                     // The table scrolls itself, under a header that stays (`metrics` is the
-                    // area it may draw in).
-                    table(ui, self.runs, self.compare, f32::INFINITY, self.widgets);
+                    // area it may draw in); the other sections scroll as a whole.
+                    let side = side::Side {
+                        runs: self.runs,
+                        compare: self.compare,
+                        edit: self.edit,
+                        joints: self.plots.joints,
+                        t: self.t,
+                        theory: self.theory,
+                        widgets: self.widgets,
+                    };
+                    let tab = &mut self.view.side;
+                    actions.extend(side::ui(ui, tab, side, f32::INFINITY, true));
                 }
             });
         grip(ui, side.response.rect, false, "grip:side", self.widgets);

@@ -3,6 +3,7 @@
 
 pub mod arm;
 pub mod banner;
+pub mod equations;
 pub mod gains;
 pub mod layout;
 pub mod legend;
@@ -10,9 +11,24 @@ pub mod metrics;
 pub mod plots;
 pub mod presets;
 pub mod qr_window;
+pub mod side;
+pub mod sigma_plane;
 pub mod stack;
 pub mod strip;
+pub mod theory;
 pub mod top;
+
+/// The section under the arm view (`side.rs`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SideTab {
+    /// The paper's Table 2 (the default).
+    #[default]
+    Table2,
+    /// The paper's conditions, live.
+    Theory,
+    /// The controllers' equations.
+    Equations,
+}
 
 /// What is shown (the view toggles of the top bar).
 #[derive(Clone, Debug)]
@@ -21,6 +37,8 @@ pub struct View {
     pub show_metrics: bool,
     pub presentation: bool,
     pub dark: bool,
+    /// The section under the arm view.
+    pub side: SideTab,
 }
 
 impl Default for View {
@@ -30,6 +48,7 @@ impl Default for View {
             show_metrics: true,
             presentation: false,
             dark: true,
+            side: SideTab::Table2,
         }
     }
 }

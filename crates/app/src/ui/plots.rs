@@ -308,11 +308,7 @@ impl PlotsPanel {
                 // One header for the joints' columns, which every figure's row keeps.
                 ui.columns(joints.len(), |cols| {
                     for (ui, &j) in cols.iter_mut().zip(&joints) {
-                        ui.label(
-                            egui::RichText::new(format!("joint {}", j + 1))
-                                .small()
-                                .strong(),
-                        );
+                        ui.label(egui::RichText::new(format!("joint {}", j + 1)).strong());
                     }
                 });
             }

@@ -135,6 +135,6 @@ pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize) -> f32 {
 /// [`fit_height`] with the joints side by side: one "joint k" header row above the figures,
 /// each figure its title and one row of plots.
 pub fn fit_across(ui: &Ui, left: f32, figures: usize) -> f32 {
-    let header = ui.text_style_height(&egui::TextStyle::Small) + ui.spacing().item_spacing.y;
+    let header = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
     fit_height(ui, left - header, figures, 1)
 }
