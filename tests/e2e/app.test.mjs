@@ -456,6 +456,7 @@ for (const mode of modes) {
       h = await settled(page);
       let img = await shot(page, `${mode}-theory-satisfied`);
       const badge = h.widgets["eq23:ftsmc:1"];
+      assert.ok(badge[1] >= 0 && badge[1] + badge[3] <= 720, `FTSMC's badge on screen (it comes first): ${badge}`);
       const GREEN = [120, 220, 120], RED = [255, 110, 110];
       assert.ok(countHue(img, badge, GREEN) > 30 && countHue(img, badge, RED) < 5, "a green badge");
       const s2 = centre(h, "text:ftsmc.sigma2");

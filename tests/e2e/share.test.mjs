@@ -101,22 +101,6 @@ for (const mode of modes) {
       await shot(page, `${mode}-share-link`);
     });
 
-    test("a link beyond the paper (sensor noise, a 5 ms digital controller, a torque limit) gives the CLI's E_j bit for bit", async () => {
-      const frag = "v=1&preset=paper&t_end=2&actuator.tau_max=60&control.sample_time=0.005&noise.theta=0.0001&noise.theta_dot=0.01&noise.seed=7";
-      await page.goto(`${baseUrl}#${frag}`, { waitUntil: "load" });
-      const h = await settled(page, (h) => h.scenario_diff.includes("noise.seed=7"), "the linked scenario");
-      assert.deepEqual(h.errors, []);
-      assert.deepEqual(h.banner, [], "a clean link gives no banner");
-      const cli = cliRun(frag);
-      assert.equal(cli.fragment, frag);
-      for (const c of ["smc", "nftsmc", "ftsmc"]) {
-        assert.deepEqual(h.controllers[c].e, cli.results[c].mean_abs_error, `${c}: E_j in the browser = smclab run --url, with noise, sampling and a torque limit`);
-      }
-      // The noise is seeded: another seed, another run.
-      const other = cliRun(frag.replace("noise.seed=7", "noise.seed=8"));
-      assert.notDeepEqual(other.results.ftsmc.mean_abs_error, cli.results.ftsmc.mean_abs_error);
-    });
-
     test("a link's view keys open that view; a link change applies another; the CLI ignores them", async () => {
       const scn = "v=1&preset=paper&t_end=2&smc.c=3";
       const view = "view.figures=theta,tau&view.joints=2,3&view.log_e=1&view.t=1.25";
@@ -401,6 +385,22 @@ for (const mode of modes) {
         fs.rmSync(tmp, { recursive: true, force: true });
       }
       assert.deepEqual(problems, []);
+    });
+
+    test("a link beyond the paper (sensor noise, a 5 ms digital controller, a torque limit) gives the CLI's E_j bit for bit", async () => {
+      const frag = "v=1&preset=paper&t_end=2&actuator.tau_max=60&control.sample_time=0.005&noise.theta=0.0001&noise.theta_dot=0.01&noise.seed=7";
+      await page.goto(`${baseUrl}#${frag}`, { waitUntil: "load" });
+      const h = await settled(page, (h) => h.scenario_diff.includes("noise.seed=7"), "the linked scenario");
+      assert.deepEqual(h.errors, []);
+      assert.deepEqual(h.banner, [], "a clean link gives no banner");
+      const cli = cliRun(frag);
+      assert.equal(cli.fragment, frag);
+      for (const c of ["smc", "nftsmc", "ftsmc"]) {
+        assert.deepEqual(h.controllers[c].e, cli.results[c].mean_abs_error, `${c}: E_j in the browser = smclab run --url, with noise, sampling and a torque limit`);
+      }
+      // The noise is seeded: another seed, another run.
+      const other = cliRun(frag.replace("noise.seed=7", "noise.seed=8"));
+      assert.notDeepEqual(other.results.ftsmc.mean_abs_error, cli.results.ftsmc.mean_abs_error);
     });
   });
 }

@@ -4,7 +4,8 @@
 //! eq. 23's verdict: the largest K the super-twisting gains admit, the K the run met
 //! (|D|/|s|^½ over its sliding samples, D from the true and nominal plant) and a badge —
 //! satisfied, violated or not applicable, with the reason on hover. Under it, the (Σ1, Σ2)
-//! plane of the measured K (`sigma_plane.rs`). All of it is `smclab_core::checks::run_checks`,
+//! plane of the measured K (`sigma_plane.rs`). The proposed law (the one with super-twisting
+//! gains) comes first. All of it is `smclab_core::checks::run_checks`,
 //! the same as `smclab theory` prints, computed once per run (cached by run version).
 
 use crate::action::Action;
@@ -40,8 +41,11 @@ impl TheoryPanel {
                     .push((*c, *v, run_checks(&law, run, DEFAULT_SLIDING_TOL)));
             }
         }
+        // The laws the paper's conditions are about (super-twisting gains: eqs. 15, 23) first,
+        // then the others, each group in the scenario's order.
         let order = |c: &ControllerId| runs.scenario.controllers.iter().position(|x| x == c);
-        self.cache.sort_by_key(|(c, _, _)| order(c));
+        self.cache
+            .sort_by_key(|(c, _, rc)| (rc.joints[0].eq23.k_admissible.is_none(), order(c)));
         &self.cache
     }
 
@@ -135,18 +139,18 @@ impl TheoryPanel {
                     }
                     ui.end_row();
                 });
-            ui.add_space(6.0);
-        }
-        if let Some((_, _, rc)) = checks.iter().find(|(c, _, _)| *c == ControllerId::Ftsmc) {
-            let j = (0..NJ).find(|&j| joints[j]).unwrap_or(0);
-            ui.separator();
-            let k = rc.joints[j].eq23.measured.map(|m| m.k);
-            if let Some(s) = sigma_plane::ui(ui, edit, j, k, widgets) {
-                actions.push(Action::Load {
-                    scenario: s,
-                    why: crate::action::Why::Edit,
-                });
+            if *c == ControllerId::Ftsmc {
+                // Its eq. 23 plane, for the first joint shown.
+                let j = (0..NJ).find(|&j| joints[j]).unwrap_or(0);
+                let k = rc.joints[j].eq23.measured.map(|m| m.k);
+                if let Some(s) = sigma_plane::ui(ui, edit, j, k, widgets) {
+                    actions.push(Action::Load {
+                        scenario: s,
+                        why: crate::action::Why::Edit,
+                    });
+                }
             }
+            ui.add_space(6.0);
         }
         actions
     }
