@@ -482,5 +482,41 @@ for (const mode of modes) {
       await waitHook(page, (x) => x.side_tab === "table2", "back to Table 2");
       assert.deepEqual(problems, []);
     });
+
+    test("lesson bar: opened from the Lessons menu, PageDown moves on, readable in presentation mode and on a phone", async () => {
+      await page.setViewportSize({ width: 1920, height: 1080 });
+      await page.goto(`${baseUrl}#v=1&preset=paper&t_end=5`, { waitUntil: "load" });
+      let h = await waitHook(page, (x) => x.ready && !x.busy && x.t_end === 5, "the runs", 300_000);
+      await click(page, "lessons_open");
+      h = await waitHook(page, (x) => x.widgets["lesson:paper-in-six-steps"], "the Lessons menu");
+      await click(page, "lesson:paper-in-six-steps");
+      h = await waitHook(page, (x) => x.lesson?.step === 1 && !x.busy, "step 1", 300_000);
+      await click(page, "presentation");
+      h = await waitHook(page, (x) => x.presentation, "Present on");
+      await page.keyboard.press("PageDown");
+      h = await waitHook(page, (x) => x.lesson?.step === 2 && !x.busy && x.fragment.endsWith("lesson=paper-in-six-steps&step=2"), "step 2 in the link", 300_000);
+      assert.equal(h.lesson.steps, 6);
+      assert.equal(h.plots.log_e, true, "step 2's view: log |e|");
+      h = await settled(page);
+      await shot(page, `${mode}-lesson-present`);
+      const bar = h.widgets.lesson_bar, W = 1920, H = 1080;
+      assert.ok(bar[0] >= 0 && bar[1] >= 0 && bar[0] + bar[2] <= W && bar[1] + bar[3] <= H, `the bar on screen: ${bar}`);
+      for (const [n, r] of Object.entries(h.widgets).filter(([n]) => n.startsWith("plot_box:"))) {
+        assert.ok(r[1] + r[3] <= bar[1] + 1, `${n} ${r} above the bar ${bar}`);
+      }
+      // Its text is larger than the body text in presentation mode (read from the back).
+      assert.ok(h.widgets.lesson_text[3] >= 22, `the step text's line ${h.widgets.lesson_text[3]} px high`);
+      await click(page, "presentation");
+      await waitHook(page, (x) => !x.presentation, "Present off");
+      await page.setViewportSize({ width: 390, height: 844 });
+      h = await settled(page);
+      await shot(page, `${mode}-lesson-phone`);
+      const pb = h.widgets.lesson_bar;
+      assert.ok(pb[0] >= 0 && pb[0] + pb[2] <= 391 && pb[1] + pb[3] <= 845, `the bar fits the phone: ${pb}`);
+      await click(page, "lesson_close");
+      h = await waitHook(page, (x) => !x.lesson, "the bar closed");
+      await page.setViewportSize({ width: 1280, height: 720 });
+      assert.deepEqual(problems, []);
+    });
   });
 }

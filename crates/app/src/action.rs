@@ -24,6 +24,8 @@ pub enum Why {
     /// Undo or redo (`history.rs`): the current history entry is replaced at once
     /// (`replaceState`, no new entry), so *back* and the undo stack stay two histories.
     Undo,
+    /// A lesson step chosen (the lesson bar, the Lessons menu): one pushed entry.
+    Lesson,
 }
 
 /// The files the app writes.
@@ -86,6 +88,13 @@ pub enum Action {
     ShowQr(bool),
     /// Show a link's view (figures, joints, log |e|, focus, window, playback time, reference).
     ApplyView(crate::view_link::ViewState),
+    /// Open a shipped lesson at a step (from 0): its scenario and view are loaded.
+    LessonStep {
+        name: String,
+        step: usize,
+    },
+    /// Close the lesson bar (the scenario stays).
+    CloseLesson,
     /// Undo the last scenario change (`history.rs`).
     Undo,
     /// Redo the last undone scenario change.

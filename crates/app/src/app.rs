@@ -15,6 +15,7 @@
 use crate::action::{Action, Why};
 use crate::history::History;
 use crate::hook::{Hook, Sources};
+use crate::lesson_link::LessonAt;
 use crate::platform::{self, now_ms};
 use crate::playback::{self, Playback};
 use crate::reference::Compare;
@@ -51,6 +52,8 @@ pub struct TunerApp {
     pub plots: PlotsPanel,
     /// The paper's conditions of the runs on screen (the "Theory" tab).
     pub theory: crate::ui::theory::TheoryPanel,
+    /// The lesson open in the lesson bar, at its step.
+    pub lesson: Option<(LessonAt, smclab_core::lesson::Lesson)>,
     arm: ArmPanel,
     presets: PresetsWindow,
     qr: QrWindow,
@@ -92,6 +95,7 @@ impl TunerApp {
             gains: GainPanel::default(),
             plots: PlotsPanel::default(),
             theory: Default::default(),
+            lesson: None,
             arm: ArmPanel::default(),
             presets: PresetsWindow::default(),
             qr: QrWindow::default(),
@@ -176,6 +180,22 @@ impl TunerApp {
                     }
                 }
                 Action::UnpinReference => self.compare.unpin(),
+                Action::LessonStep { name, step } => {
+                    let lesson = smclab_core::lesson::get(&name).and_then(Result::ok);
+                    if let Some((lesson, st)) =
+                        lesson.and_then(|l| l.steps.get(step).cloned().map(|st| (l, st)))
+                    {
+                        // The step's scenario now; its view (and where the bar stands) from
+                        // the next frame, after the scenario, as a link's.
+                        load(self, st.scenario.clone(), Why::Lesson);
+                        let (mut view, _) = crate::view_link::decode(&st.view, st.scenario.t_end);
+                        let at = LessonAt { name, step };
+                        view.lesson = Some(at.clone());
+                        self.lesson = Some((at, lesson));
+                        self.session.show_view(view);
+                    }
+                }
+                Action::CloseLesson => self.lesson = None,
                 other => {
                     let out = self.session.apply(other, &self.runs, ctx, now);
                     if let Some((scenario, why)) = out.load {
@@ -218,6 +238,7 @@ impl TunerApp {
             zoom: self.plots.zoom,
             t: (!self.playback.playing).then_some(self.playback.t),
             reference: self.compare.is_on(),
+            lesson: self.lesson.as_ref().map(|(at, _)| at.clone()),
         }
     }
 
@@ -236,6 +257,8 @@ impl TunerApp {
                 self.compare.unpin();
             }
         }
+        // The lesson bar stands where the link says (a link without lesson keys closes it).
+        self.lesson = v.lesson.and_then(|at| at.lesson().map(|l| (at, l)));
     }
 
     /// Checks the edited scenario; when valid and different, re-runs what it affects. Returns
@@ -312,6 +335,11 @@ impl TunerApp {
                 &mut self.widgets,
             ));
         });
+        if let Some((at, lesson)) = &self.lesson {
+            egui::Panel::bottom("lesson").show(ui, |ui| {
+                actions.extend(ui::lesson_bar::ui(ui, at, lesson, &mut self.widgets));
+            });
+        }
         actions.extend(
             self.presets
                 .ui(ui.ctx(), &self.session, &self.runs, &mut self.widgets),
@@ -369,6 +397,7 @@ impl TunerApp {
             widgets: &self.widgets,
             plots: &self.plots,
             theory: &self.theory,
+            lesson: self.lesson.as_ref(),
             session: &self.session,
             history: &self.history,
             compare: &self.compare,

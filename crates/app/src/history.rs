@@ -149,6 +149,7 @@ pub fn describe(why: Why, before: &Scenario, after: &Scenario) -> String {
         Why::SavedPreset => "loading a saved preset".into(),
         Why::File => "file import".into(),
         Why::Link => "opening a link".into(),
+        Why::Lesson => "a lesson step".into(),
     }
 }
 

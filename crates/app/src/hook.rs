@@ -61,6 +61,16 @@ pub struct ControllerHook {
     pub paper_rows: bool,
 }
 
+/// The lesson bar in the hook.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct LessonHook {
+    pub name: String,
+    pub title: String,
+    pub step: usize,
+    pub steps: usize,
+    pub step_title: String,
+}
+
 /// The whole hook.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct Hook {
@@ -109,6 +119,8 @@ pub struct Hook {
     /// `equations`).
     pub theory: Vec<smclab_core::checks::RunChecks>,
     pub side_tab: &'static str,
+    /// The lesson bar: the lesson's name and title, the step shown (from 1) and how many.
+    pub lesson: Option<LessonHook>,
     /// 3D view: whether the wgpu arm view is active.
     pub arm_view: String,
     /// The view as a link carries it (`view.figures=…&view.t=…`; empty for the default view).
@@ -208,6 +220,7 @@ pub struct Sources<'a> {
     pub widgets: &'a Widgets,
     pub plots: &'a crate::ui::plots::PlotsPanel,
     pub theory: &'a crate::ui::theory::TheoryPanel,
+    pub lesson: Option<&'a (crate::lesson_link::LessonAt, smclab_core::lesson::Lesson)>,
     pub session: &'a Session,
     pub history: &'a History,
     pub compare: &'a Compare,
@@ -379,6 +392,17 @@ impl Hook {
         self.widgets = s.widgets.0.clone();
         self.plots = s.plots.hook();
         self.theory = s.theory.checks();
+        self.lesson = s.lesson.map(|(at, l)| LessonHook {
+            name: at.name.clone(),
+            title: l.title.clone(),
+            step: at.step + 1,
+            steps: l.steps.len(),
+            step_title: l
+                .steps
+                .get(at.step)
+                .map(|st| st.title.clone())
+                .unwrap_or_default(),
+        });
         self.side_tab = match s.view.side {
             crate::ui::SideTab::Table2 => "table2",
             crate::ui::SideTab::Theory => "theory",

@@ -17,6 +17,7 @@ pub mod fonts;
 pub mod format;
 pub mod history;
 pub mod hook;
+pub mod lesson_link;
 pub mod modified;
 pub mod platform;
 pub mod playback;

@@ -12,6 +12,7 @@
 //! differ from [`ViewState::default`] are written, so the default view adds nothing to a link.
 
 use crate::figures::FigureId;
+use crate::lesson_link::LessonAt;
 use smclab_core::params::{clip, fmt_num, parse_number, ParamError};
 use smclab_core::share::{self, percent_encode, VIEW_PREFIX};
 use smclab_core::Scenario;
@@ -36,6 +37,8 @@ pub struct ViewState {
     pub t: Option<f64>,
     /// Whether a reference run is pinned.
     pub reference: bool,
+    /// The lesson open in the lesson bar, and its step (`lesson=…&step=…`, `lesson_link`).
+    pub lesson: Option<LessonAt>,
 }
 
 impl Default for ViewState {
@@ -49,6 +52,7 @@ impl Default for ViewState {
             zoom: None,
             t: None,
             reference: false,
+            lesson: None,
         }
     }
 }
@@ -116,10 +120,12 @@ impl ViewState {
         if self.reference {
             out.push(("ref", "1".into()));
         }
-        out.iter()
+        let mut entries: Vec<String> = out
+            .iter()
             .map(|(k, v)| format!("{VIEW_PREFIX}{k}={}", percent_encode(v)))
-            .collect::<Vec<_>>()
-            .join("&")
+            .collect();
+        entries.extend(self.lesson.as_ref().map(LessonAt::encode));
+        entries.join("&")
     }
 }
 
@@ -146,7 +152,16 @@ pub fn link(page_url: &str, scn: &Scenario, view: &str) -> String {
 pub fn decode(entries: &[(String, String)], t_end: f64) -> (ViewState, Vec<ParamError>) {
     let mut v = ViewState::default();
     let mut errs = Vec::new();
+    let (mut lesson, mut step) = (None, None);
     for (key, value) in entries {
+        match key.as_str() {
+            "lesson" => lesson = Some(value.as_str()),
+            "step" => step = Some(value.as_str()),
+            _ => {}
+        }
+        if share::LESSON_KEYS.contains(&key.as_str()) {
+            continue;
+        }
         let name = key.strip_prefix(VIEW_PREFIX).unwrap_or(key);
         let mut fail = |m: String| errs.push(ParamError::new(clip(key), m));
         match name {
@@ -251,6 +266,7 @@ pub fn decode(entries: &[(String, String)], t_end: f64) -> (ViewState, Vec<Param
             )),
         }
     }
+    v.lesson = crate::lesson_link::decode(lesson, step, &mut errs);
     (v, errs)
 }
 
@@ -294,11 +310,15 @@ mod tests {
             zoom: Some([2.5, 7.5]),
             t: Some(12.3),
             reference: true,
+            lesson: Some(LessonAt {
+                name: "alpha".into(),
+                step: 1,
+            }),
         };
         let text = v.encode();
         assert_eq!(
             text,
-            "view.figures=theta,e,tau&view.joints=1,3&view.log_e=1&view.focus=tau&view.zoom=2.5:7.5&view.t=12.3&view.ref=1"
+            "view.figures=theta,e,tau&view.joints=1,3&view.log_e=1&view.focus=tau&view.zoom=2.5:7.5&view.t=12.3&view.ref=1&lesson=alpha&step=2"
         );
         let frag = fragment(&Scenario::paper(), &text);
         let (scn, errs, back) = decode_link(&frag);

@@ -5,7 +5,9 @@
 //! Keys under [`VIEW_PREFIX`] (`view.figures=theta,e`, `view.t=12.3`, …) are the app's view
 //! state, not the scenario: [`decode`] returns them separately in [`Decoded::view`], as read
 //! (percent-decoded, the last of a repeated key), and the scenario is decoded as if they were
-//! not there. The core does not know figures; the app checks them.
+//! not there. The core does not know figures; the app checks them. The lesson bar's
+//! [`LESSON_KEYS`] (`lesson=paper-in-six-steps&step=3`) are view state too and come back the
+//! same way.
 //!
 //! Decoding never fails: every entry that cannot be used (unknown key, bad value, broken
 //! percent-encoding, an invalid combination, anything past the size limits) is reported by name
@@ -27,14 +29,23 @@ pub const MAX_ENTRIES: usize = 128;
 /// The reserved prefix of view keys (the app's figures, joints, zoom, playback time, …).
 pub const VIEW_PREFIX: &str = "view.";
 
+/// The lesson bar's keys: which lesson is open and at which step (1-based). View state, not
+/// the scenario, returned with the `view.*` entries.
+pub const LESSON_KEYS: [&str; 2] = ["lesson", "step"];
+
+/// Whether a link's key is view state (a `view.*` key or one of [`LESSON_KEYS`]).
+pub fn is_view_key(k: &str) -> bool {
+    k.starts_with(VIEW_PREFIX) || LESSON_KEYS.contains(&k)
+}
+
 /// A decoded link: the scenario to run, what was rejected (empty for a clean link) and the
 /// view entries, untouched.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Decoded {
     pub scenario: Scenario,
     pub rejected: Vec<ParamError>,
-    /// The `view.*` entries (key with its prefix, value), in the link's order; never applied
-    /// to the scenario nor checked here.
+    /// The `view.*` and [`LESSON_KEYS`] entries (key with its prefix, value), in the link's
+    /// order; never applied to the scenario nor checked here.
     pub view: Vec<(String, String)>,
 }
 
@@ -205,9 +216,7 @@ pub fn decode(input: &str) -> Decoded {
             )),
         }
     }
-    let (view, entries): (Vec<_>, Vec<_>) = entries
-        .into_iter()
-        .partition(|(k, _)| k.starts_with(VIEW_PREFIX));
+    let (view, entries): (Vec<_>, Vec<_>) = entries.into_iter().partition(|(k, _)| is_view_key(k));
     for (k, v) in entries.iter().filter(|(k, _)| k != "v" && k != "preset") {
         if let Err(e) = scenario.set(k, v) {
             rejected.push(e);

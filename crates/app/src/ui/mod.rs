@@ -7,6 +7,7 @@ pub mod equations;
 pub mod gains;
 pub mod layout;
 pub mod legend;
+pub mod lesson_bar;
 pub mod metrics;
 pub mod plots;
 pub mod presets;

@@ -168,6 +168,7 @@ pub fn ui(
                 "Built-in scenarios with what they show, your saved presets, import and export",
             );
         widgets.add(ui, "presets_open", p.rect);
+        actions.extend(super::lesson_bar::menu(ui, widgets));
         ui.separator();
         ui.label("Export:");
         let c = ui

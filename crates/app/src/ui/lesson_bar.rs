@@ -1,0 +1,131 @@
+//! The lesson bar, at the bottom of the window while a lesson is open: previous / next (also
+//! PageUp / PageDown, as presentation clickers send, and Ctrl+← / Ctrl+→), "step k of n", the
+//! step's title and text, what to try and what to look for, and a close button. In
+//! presentation mode its text is larger, to be read from the back of a room. Choosing a step
+//! loads its scenario and view (`Action::LessonStep`); the link then carries
+//! `lesson=…&step=…` (`lesson_link.rs`). Widget names: `lesson_bar`, `lesson_prev`,
+//! `lesson_next`, `lesson_close`, `lesson_text`.
+
+use crate::action::Action;
+use crate::fonts;
+use crate::lesson_link::LessonAt;
+use crate::present::Present;
+use crate::widgets::Widgets;
+use egui::{Key, Modifiers, RichText, Ui};
+use smclab_core::lesson::Lesson;
+
+/// The lesson keys of this frame: −1 (previous), +1 (next) or 0.
+fn keys(ui: &Ui) -> i32 {
+    ui.input_mut(|i| {
+        let next = i.consume_key(Modifiers::NONE, Key::PageDown)
+            || i.consume_key(Modifiers::COMMAND, Key::ArrowRight);
+        let prev = i.consume_key(Modifiers::NONE, Key::PageUp)
+            || i.consume_key(Modifiers::COMMAND, Key::ArrowLeft);
+        i32::from(next) - i32::from(prev)
+    })
+}
+
+/// Draws the bar of `lesson` at `at`; returns the step chosen or the close.
+pub fn ui(ui: &mut Ui, at: &LessonAt, lesson: &Lesson, widgets: &mut Widgets) -> Vec<Action> {
+    let mut actions = Vec::new();
+    let n = lesson.steps.len();
+    let Some(step) = lesson.steps.get(at.step) else {
+        return vec![Action::CloseLesson];
+    };
+    let go = |k: usize| Action::LessonStep {
+        name: at.name.clone(),
+        step: k,
+    };
+    let scale = Present::of(ui.ctx()).text;
+    let body = ui.text_style_height(&egui::TextStyle::Body);
+    let size = |f: f32| body * f * scale;
+    let bar = ui.vertical(|ui| {
+        ui.horizontal_wrapped(|ui| {
+            let p = ui
+                .add_enabled(
+                    at.step > 0,
+                    egui::Button::new(RichText::new("Previous").size(size(1.0))),
+                )
+                .on_hover_text("The previous step (PageUp, Ctrl+←)");
+            widgets.add(ui, "lesson_prev", p.rect);
+            if p.clicked() {
+                actions.push(go(at.step - 1));
+            }
+            let nx = ui
+                .add_enabled(
+                    at.step + 1 < n,
+                    egui::Button::new(RichText::new("Next").size(size(1.0))),
+                )
+                .on_hover_text("The next step (PageDown, Ctrl+→)");
+            widgets.add(ui, "lesson_next", nx.rect);
+            if nx.clicked() {
+                actions.push(go(at.step + 1));
+            }
+            ui.label(
+                RichText::new(format!("Step {} of {n}", at.step + 1))
+                    .size(size(1.0))
+                    .strong(),
+            );
+            ui.label(
+                RichText::new(format!("{} — {}", lesson.title, step.title))
+                    .family(fonts::math())
+                    .size(size(1.1))
+                    .strong(),
+            );
+            let c = ui
+                .button(RichText::new("×").size(size(1.0)))
+                .on_hover_text("Close the lesson (the scenario stays)");
+            widgets.add(ui, "lesson_close", c.rect);
+            if c.clicked() {
+                actions.push(Action::CloseLesson);
+            }
+        });
+        let t = ui.label(
+            RichText::new(&step.text)
+                .family(fonts::math())
+                .size(size(1.05)),
+        );
+        widgets.add(ui, "lesson_text", t.rect);
+        if let Some(tr) = &step.try_this {
+            ui.label(
+                RichText::new(format!("Try: {}", tr.text))
+                    .family(fonts::math())
+                    .size(size(1.0))
+                    .italics(),
+            );
+        }
+    });
+    widgets.add(ui, "lesson_bar", bar.response.rect);
+    match keys(ui) {
+        1 if at.step + 1 < n => actions.push(go(at.step + 1)),
+        -1 if at.step > 0 => actions.push(go(at.step - 1)),
+        _ => {}
+    }
+    actions
+}
+
+/// The strip's "Lessons" menu: every shipped lesson, with its summary; a choice opens it at its
+/// first step.
+pub fn menu(ui: &mut Ui, widgets: &mut Widgets) -> Option<Action> {
+    let mut out = None;
+    let r = ui.menu_button("Lessons", |ui| {
+        for l in smclab_core::lesson::all()
+            .into_iter()
+            .filter_map(Result::ok)
+        {
+            let b = ui
+                .button(RichText::new(&l.title).family(fonts::math()))
+                .on_hover_text(RichText::new(&l.summary).family(fonts::math()));
+            widgets.add(ui, &format!("lesson:{}", l.name), b.rect);
+            if b.clicked() {
+                out = Some(Action::LessonStep {
+                    name: l.name.clone(),
+                    step: 0,
+                });
+                ui.close();
+            }
+        }
+    });
+    widgets.add(ui, "lessons_open", r.response.rect);
+    out
+}
