@@ -518,5 +518,32 @@ for (const mode of modes) {
       await page.setViewportSize({ width: 1280, height: 720 });
       assert.deepEqual(problems, []);
     });
+
+    test("? lists the keys; the colour-blind-safe palette redraws every controller in its new colour", async () => {
+      await page.setViewportSize({ width: 1280, height: 720 });
+      let h = await settled(page);
+      await page.mouse.move(640, 400);
+      await page.keyboard.press("?");
+      h = await waitHook(page, (x) => x.widgets.help_window, "the keys window");
+      await shot(page, `${mode}-help`);
+      await click(page, "palette_cb");
+      h = await waitHook(page, (x) => x.palette === "colour-blind", "the palette");
+      await page.keyboard.press("?");
+      h = await waitHook(page, (x) => !x.widgets.help_window, "the window closed");
+      h = await settled(page);
+      const img = await shot(page, `${mode}-colour-blind`);
+      for (const [c, rgb] of Object.entries(h.colours)) {
+        assert.ok(countHue(img, h.widgets["plot:theta"], rgb) > 20, `${c} in Fig. 2 in ${rgb}`);
+      }
+      let arms = 0;
+      for (const rgb of Object.values(h.colours)) arms += countHue(img, h.widgets.arm, rgb) > 50 ? 1 : 0;
+      assert.ok(arms >= 2, `arms in the new colours: ${arms}`);
+      await page.keyboard.press("?");
+      await waitHook(page, (x) => x.widgets.help_window, "the keys window");
+      await click(page, "palette_cb");
+      await waitHook(page, (x) => x.palette === "standard", "back to the standard palette");
+      await page.keyboard.press("?");
+      assert.deepEqual(problems, []);
+    });
   });
 }

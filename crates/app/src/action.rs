@@ -95,6 +95,10 @@ pub enum Action {
     },
     /// Close the lesson bar (the scenario stays).
     CloseLesson,
+    /// Open or close the "Keys and display" window.
+    ToggleHelp,
+    /// The colour-blind-safe palette on or off.
+    SetColourBlind(bool),
     /// Undo the last scenario change (`history.rs`).
     Undo,
     /// Redo the last undone scenario change.

@@ -57,6 +57,7 @@ pub struct TunerApp {
     arm: ArmPanel,
     presets: PresetsWindow,
     qr: QrWindow,
+    help: crate::ui::help::HelpWindow,
     view: View,
     backend: String,
     widgets: Widgets,
@@ -99,6 +100,7 @@ impl TunerApp {
             arm: ArmPanel::default(),
             presets: PresetsWindow::default(),
             qr: QrWindow::default(),
+            help: Default::default(),
             view: View::default(),
             backend,
             widgets: Widgets::default(),
@@ -196,6 +198,8 @@ impl TunerApp {
                     }
                 }
                 Action::CloseLesson => self.lesson = None,
+                Action::ToggleHelp => self.help.open = !self.help.open,
+                Action::SetColourBlind(on) => crate::controllers::set_colour_blind(on),
                 other => {
                     let out = self.session.apply(other, &self.runs, ctx, now);
                     if let Some((scenario, why)) = out.load {
@@ -347,6 +351,9 @@ impl TunerApp {
         // The same link as the address bar and Copy link: the scenario and the view.
         let link = self.session.link(&self.runs.scenario);
         actions.extend(self.qr.ui(ui.ctx(), &link, &mut self.widgets));
+        if let Some(cb) = self.help.ui(ui.ctx(), &mut self.widgets) {
+            actions.push(Action::SetColourBlind(cb));
+        }
         let (panel_actions, arm_view) = layout::Panels {
             gains: &mut self.gains,
             plots: &mut self.plots,

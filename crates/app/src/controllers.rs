@@ -29,9 +29,47 @@ pub const fn style(id: ControllerId) -> Style {
     }
 }
 
+/// The colour-blind-safe palette of Okabe and Ito (2008), in the order controllers take it
+/// (by their index in the core's table): orange, blue, reddish purple, then the rest. The first
+/// three differ in hue and in lightness for every common colour-vision deficiency, so the
+/// paper's three controllers are told apart without red against green.
+pub const COLOUR_BLIND: [[u8; 3]; 7] = [
+    [230, 159, 0],
+    [0, 114, 178],
+    [204, 121, 167],
+    [0, 158, 115],
+    [213, 94, 0],
+    [86, 180, 233],
+    [240, 228, 66],
+];
+
+thread_local! {
+    /// The palette in use (per thread: the browser has one; each native test its own).
+    static PALETTE_CB: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Chooses the palette every figure, arm, legend and table reads from the next draw on.
+pub fn set_colour_blind(on: bool) {
+    PALETTE_CB.with(|p| p.set(on));
+}
+
+/// Whether the colour-blind-safe palette is in use.
+pub fn colour_blind() -> bool {
+    PALETTE_CB.with(|p| p.get())
+}
+
+/// The controller's colour in the palette in use (its row's colour by default).
+pub fn rgb(id: ControllerId) -> [u8; 3] {
+    if colour_blind() {
+        COLOUR_BLIND[id.index() % COLOUR_BLIND.len()]
+    } else {
+        style(id).rgb
+    }
+}
+
 /// The controller's colour.
 pub fn color(id: ControllerId) -> Color32 {
-    let [r, g, b] = style(id).rgb;
+    let [r, g, b] = rgb(id);
     Color32::from_rgb(r, g, b)
 }
 

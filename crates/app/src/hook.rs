@@ -121,6 +121,9 @@ pub struct Hook {
     pub side_tab: &'static str,
     /// The lesson bar: the lesson's name and title, the step shown (from 1) and how many.
     pub lesson: Option<LessonHook>,
+    /// The palette in use (`standard`, `colour-blind`) and the controllers' colours in it.
+    pub palette: &'static str,
+    pub colours: BTreeMap<String, [u8; 3]>,
     /// 3D view: whether the wgpu arm view is active.
     pub arm_view: String,
     /// The view as a link carries it (`view.figures=…&view.t=…`; empty for the default view).
@@ -392,6 +395,15 @@ impl Hook {
         self.widgets = s.widgets.0.clone();
         self.plots = s.plots.hook();
         self.theory = s.theory.checks();
+        self.palette = if crate::controllers::colour_blind() {
+            "colour-blind"
+        } else {
+            "standard"
+        };
+        self.colours = ControllerId::ALL
+            .iter()
+            .map(|&c| (c.as_str().to_string(), crate::controllers::rgb(c)))
+            .collect();
         self.lesson = s.lesson.map(|(at, l)| LessonHook {
             name: at.name.clone(),
             title: l.title.clone(),

@@ -5,6 +5,7 @@ pub mod arm;
 pub mod banner;
 pub mod equations;
 pub mod gains;
+pub mod help;
 pub mod layout;
 pub mod legend;
 pub mod lesson_bar;

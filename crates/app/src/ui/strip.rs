@@ -169,6 +169,13 @@ pub fn ui(
             );
         widgets.add(ui, "presets_open", p.rect);
         actions.extend(super::lesson_bar::menu(ui, widgets));
+        let k = ui
+            .button("?")
+            .on_hover_text("Keys and display: every key, and a colour-blind-safe palette (?)");
+        widgets.add(ui, "help_open", k.rect);
+        if k.clicked() {
+            actions.push(Action::ToggleHelp);
+        }
         ui.separator();
         ui.label("Export:");
         let c = ui

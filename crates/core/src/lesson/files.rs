@@ -15,4 +15,8 @@ pub const FILES: &[(&str, &str)] = &[
         "alpha",
         include_str!("../../../../assets/lessons/alpha.json"),
     ),
+    (
+        "beyond-the-paper",
+        include_str!("../../../../assets/lessons/beyond-the-paper.json"),
+    ),
 ];
