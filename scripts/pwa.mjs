@@ -11,6 +11,7 @@
 // the new worker takes over; and pages are fetched network first, so an online reload after a
 // rebuild already shows the new build (the worker only answers from its cache when the
 // network fails). A notice would only delay what is safe to do at once.
+import { iconPng } from "./icon-png.mjs";
 import crypto from "node:crypto";
 import fs from "node:fs";
 import path from "node:path";
@@ -21,7 +22,7 @@ if (!dir) {
   process.exit(2);
 }
 
-const GENERATED = new Set(["sw.js", "manifest.webmanifest"]);
+const GENERATED = new Set(["sw.js", "manifest.webmanifest", "icon-192.png", "icon-512.png"]);
 
 /** Every file under `root`, as relative paths with `/`, sorted (what the page may request). */
 function files(root, sub = "") {
@@ -45,8 +46,13 @@ if (!icon) {
   process.exit(2);
 }
 
+// PNG icons beside the SVG (installers that do not take SVG), drawn from the same shapes.
+const PNG_SIZES = [192, 512];
+for (const s of PNG_SIZES) fs.writeFileSync(path.join(dir, `icon-${s}.png`), iconPng(s));
+
 // The manifest: relative URLs, so the build works under any path (`start_url` and `scope` are
-// resolved against the manifest's own URL). A scalable SVG icon serves every size.
+// resolved against the manifest's own URL). A scalable SVG icon serves every size; the PNGs
+// serve installers that want bitmaps.
 const manifest = {
   name: "SMC Lab",
   short_name: "SMC Lab",
@@ -58,13 +64,14 @@ const manifest = {
   theme_color: "#404040",
   icons: [
     { src: icon, sizes: "any", type: "image/svg+xml", purpose: "any" },
+    ...PNG_SIZES.map((s) => ({ src: `icon-${s}.png`, sizes: `${s}x${s}`, type: "image/png", purpose: "any" })),
   ],
 };
 fs.writeFileSync(path.join(dir, "manifest.webmanifest"), JSON.stringify(manifest, null, 2) + "\n");
 
 // The cache name: a hash of every file the worker caches (the manifest included), names and
 // bytes, so any change of any built file is a new cache.
-const cached = [...built, "manifest.webmanifest"].sort();
+const cached = [...built, "manifest.webmanifest", ...PNG_SIZES.map((s) => `icon-${s}.png`)].sort();
 const h = crypto.createHash("sha256");
 for (const f of cached) {
   h.update(f + "\0");

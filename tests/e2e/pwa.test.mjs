@@ -15,7 +15,7 @@ import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { serveApp, openPage, distDir, settled, waitHook } from "./lib.mjs";
+import { serveApp, openPage, distDir, settled, waitHook, decodePng } from "./lib.mjs";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const PWA = path.resolve(HERE, "../../scripts/pwa.mjs");
@@ -95,6 +95,31 @@ describe(`the classroom build under ${PREFIX}, offline and updated (${mode} mode
     assert.equal(manifest.start_url, "./");
     const icon = await page.evaluate(async (src) => (await fetch(src)).headers.get("content-type"), new URL(manifest.icons[0].src, m.url).href);
     assert.equal(icon, "image/svg+xml");
+    // The PNG icons: real PNGs of the sizes they declare, drawn as the SVG (a dark square, the
+    // green line, the orange and blue dots).
+    const pngs = manifest.icons.filter((i) => i.type === "image/png");
+    assert.deepEqual(pngs.map((i) => i.sizes), ["192x192", "512x512"]);
+    for (const i of pngs) {
+      const b64 = await page.evaluate(async (src) => {
+        const r = await fetch(src);
+        const bytes = new Uint8Array(await r.arrayBuffer());
+        let s = "";
+        for (const x of bytes) s += String.fromCharCode(x);
+        return { type: r.headers.get("content-type"), data: btoa(s) };
+      }, new URL(i.src, m.url).href);
+      assert.equal(b64.type, "image/png", i.src);
+      const img = decodePng(Buffer.from(b64.data, "base64"));
+      const n = Number(i.sizes.split("x")[0]);
+      assert.deepEqual([img.width, img.height], [n, n], `${i.src} is ${n}×${n}`);
+      const at = (fx, fy) => {
+        const o = (Math.floor(fy * n) * n + Math.floor(fx * n)) * 4;
+        return [...img.data.subarray(o, o + 4)];
+      };
+      assert.deepEqual(at(0.5, 0.08), [0x1e, 0x1e, 0x1e, 255], `${i.src}: the dark square`);
+      assert.deepEqual(at(26 / 64, 30 / 64), [0xf0, 0x78, 0x14, 255], `${i.src}: the orange dot`);
+      assert.deepEqual(at(40 / 64, 38 / 64), [0x28, 0x78, 0xe6, 255], `${i.src}: the blue dot`);
+      assert.equal(at(0.005, 0.005)[3], 0, `${i.src}: transparent outside the rounded corner`);
+    }
 
     // The service worker: registered relative, so its scope is the sub-path.
     const scope = await page.evaluate(() => navigator.serviceWorker.ready.then((r) => r.scope));
