@@ -459,11 +459,8 @@ for (const mode of modes) {
       assert.ok(badge[1] >= 0 && badge[1] + badge[3] <= 720, `FTSMC's badge on screen (it comes first): ${badge}`);
       const GREEN = [120, 220, 120], RED = [255, 110, 110];
       assert.ok(countHue(img, badge, GREEN) > 30 && countHue(img, badge, RED) < 5, "a green badge");
-      const s2 = centre(h, "text:ftsmc.sigma2");
-      await page.mouse.click(s2.x, s2.y);
-      await page.keyboard.press("Control+A");
-      await page.keyboard.type("0");
-      await page.keyboard.press("Enter");
+      // Σ2 = 0, as a link sets it (the gain panel's field is below the fold at this size).
+      await page.evaluate(() => { location.hash = `${location.hash.slice(1)}&ftsmc.sigma2=0`; });
       h = await waitHook(page, (x) => x.theory.find((r) => r.controller === "ftsmc")?.joints[0].eq23.verdict.verdict === "violated" && !x.busy, "the badge flipped", 120_000);
       assert.deepEqual(ft().joints.map((j) => j.eq23.verdict.verdict), ["violated", "violated", "violated"]);
       h = await settled(page);
@@ -496,7 +493,7 @@ for (const mode of modes) {
       await page.keyboard.press("PageDown");
       h = await waitHook(page, (x) => x.lesson?.step === 2 && !x.busy && x.fragment.endsWith("lesson=paper-in-six-steps&step=2"), "step 2 in the link", 300_000);
       assert.equal(h.lesson.steps, 6);
-      assert.equal(h.plots.log_e, true, "step 2's view: log |e|");
+      assert.ok(h.view_link.includes("view.log_e=1"), `step 2's view: log |e| (${h.view_link})`);
       h = await settled(page);
       await shot(page, `${mode}-lesson-present`);
       const bar = h.widgets.lesson_bar, W = 1920, H = 1080;
@@ -516,6 +513,41 @@ for (const mode of modes) {
       await click(page, "lesson_close");
       h = await waitHook(page, (x) => !x.lesson, "the bar closed");
       await page.setViewportSize({ width: 1280, height: 720 });
+      assert.deepEqual(problems, []);
+    });
+
+    test("Video: records the playback from the start to the end as a WebM whose duration matches", async (t) => {
+      await page.setViewportSize({ width: 1280, height: 720 });
+      await page.goto(`${baseUrl}#v=1&preset=paper&t_end=2`, { waitUntil: "load" });
+      let h = await waitHook(page, (x) => x.ready && !x.busy && x.t_end === 2, "the runs", 300_000);
+      const t0 = Date.now();
+      const [dl] = await Promise.all([page.waitForEvent("download", { timeout: 180_000 }), click(page, "record")]);
+      const wall = (Date.now() - t0) / 1000;
+      assert.match(dl.suggestedFilename(), /^smclab-paper\.webm$/);
+      const bytes = fs.readFileSync(await dl.path());
+      assert.ok(bytes.length > 2000, `a non-empty video: ${bytes.length} bytes`);
+      assert.equal(bytes.subarray(0, 4).toString("hex"), "1a45dfa3", "an EBML (WebM) file");
+      assert.ok(bytes.includes(Buffer.from("webm")), "its DocType is webm");
+      // Its duration, as the browser's own player reads it (MediaRecorder leaves it unset in
+      // the header: seeking to the end makes the player find it).
+      const duration = await page.evaluate(async (b64) => {
+        const data = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+        const v = document.createElement("video");
+        v.muted = true;
+        v.src = URL.createObjectURL(new Blob([data], { type: "video/webm" }));
+        await new Promise((ok, fail) => { v.onloadedmetadata = ok; v.onerror = () => fail(new Error("the video does not load")); });
+        if (!Number.isFinite(v.duration)) {
+          v.currentTime = 1e9;
+          await new Promise((ok) => { v.ontimeupdate = ok; setTimeout(ok, 5000); });
+        }
+        return v.duration;
+      }, bytes.toString("base64"));
+      t.diagnostic(`${mode}: ${wall.toFixed(1)} s of playback recorded as ${duration.toFixed(2)} s of video (${bytes.length} bytes)`);
+      assert.ok(Number.isFinite(duration) && duration > 0.5, `a duration: ${duration}`);
+      assert.ok(Math.abs(duration - wall) < Math.max(1.5, 0.3 * wall), `the video lasts as long as the playback: ${duration} s vs ${wall} s`);
+      h = await hook(page);
+      assert.equal(h.recording, null, "the recording ended with the run");
+      assert.match(h.status ?? "", /downloaded smclab-paper\.webm/);
       assert.deepEqual(problems, []);
     });
 

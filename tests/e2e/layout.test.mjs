@@ -31,7 +31,7 @@ const LAYOUTS = [
 
 /** The top bar's pieces, on every layout (the toggles: behind the "View" menu on a phone). */
 const TOP = ["title", "play", "step_back", "step_forward", "speed", "scrubber", "progress"];
-const TOGGLES = ["gains_toggle", "metrics_toggle", "theme", "presentation"];
+const TOGGLES = ["gains_toggle", "metrics_toggle", "theme", "presentation", "help_open"];
 /** The regions of the screen (wide layouts). */
 const REGIONS = ["arm", "arm_legend", "metrics", "plots"];
 
@@ -108,7 +108,7 @@ for (const mode of modes) {
           assert.ok(w[n], `${n} on screen (have ${Object.keys(w).join(", ")})`);
         }
         // The top bar and the strip: whole, inside the viewport, apart.
-        const strip = ["copy_link", "presets_open", "export_csv", "export_json", "export_png", "import"];
+        const strip = ["copy_link", "presets_open", "lessons_open", "export_csv", "export_json", "export_png", "record", "import"];
         for (const n of [...top, ...strip]) assert.ok(inside(w[n], W, H), `${n} ${JSON.stringify(w[n])} inside ${W}×${H}`);
         assertDisjoint(h, [...top, ...strip], "top bar");
         if (!phone) {

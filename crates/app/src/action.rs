@@ -97,6 +97,8 @@ pub enum Action {
     CloseLesson,
     /// Open or close the "Keys and display" window.
     ToggleHelp,
+    /// Start (true) or stop (false) recording the playback as a video.
+    Record(bool),
     /// The colour-blind-safe palette on or off.
     SetColourBlind(bool),
     /// Undo the last scenario change (`history.rs`).

@@ -58,6 +58,8 @@ pub struct TunerApp {
     presets: PresetsWindow,
     qr: QrWindow,
     help: crate::ui::help::HelpWindow,
+    /// The video being recorded, if any (`recording.rs`).
+    pub recording: crate::recording::Recording,
     view: View,
     backend: String,
     widgets: Widgets,
@@ -101,6 +103,7 @@ impl TunerApp {
             presets: PresetsWindow::default(),
             qr: QrWindow::default(),
             help: Default::default(),
+            recording: Default::default(),
             view: View::default(),
             backend,
             widgets: Widgets::default(),
@@ -199,6 +202,19 @@ impl TunerApp {
                 }
                 Action::CloseLesson => self.lesson = None,
                 Action::ToggleHelp => self.help.open = !self.help.open,
+                Action::Record(true) => {
+                    let scn = &self.runs.scenario;
+                    match self.recording.start(&scn.preset, scn.t_end) {
+                        Ok(()) => {
+                            self.playback.t = 0.0;
+                            self.playback.playing = true;
+                        }
+                        Err(e) => self
+                            .session
+                            .set_status(format!("not recorded: {e}"), true, now),
+                    }
+                }
+                Action::Record(false) => self.recording.stop(ctx),
                 Action::SetColourBlind(on) => crate::controllers::set_colour_blind(on),
                 other => {
                     let out = self.session.apply(other, &self.runs, ctx, now);
@@ -299,6 +315,15 @@ impl TunerApp {
         let (t_end, dt) = (self.runs.scenario.t_end, self.runs.scenario.dt);
         self.playback.keys(ui, t_end, playback::step_size(dt));
         self.playback.advance(ui, t_end);
+        self.recording
+            .follow(self.playback.t, self.playback.playing, ui.ctx());
+        if let Some(r) = self.recording.take_done() {
+            let (text, error) = match r {
+                Ok(m) => (m, false),
+                Err(e) => (format!("not recorded: {e}"), true),
+            };
+            self.session.set_status(text, error, now);
+        }
         let lay = layout::apply(ui.ctx(), self.view.presentation);
         if self.layout != Some(lay.kind) {
             // Wide: gains beside the plots; Present and phones: folded away.
@@ -335,6 +360,7 @@ impl TunerApp {
                 &self.history,
                 &self.compare,
                 &mut self.presets.open,
+                self.recording.progress(),
                 now,
                 &mut self.widgets,
             ));
@@ -405,6 +431,7 @@ impl TunerApp {
             plots: &self.plots,
             theory: &self.theory,
             lesson: self.lesson.as_ref(),
+            recording: &self.recording,
             session: &self.session,
             history: &self.history,
             compare: &self.compare,

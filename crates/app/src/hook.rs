@@ -123,6 +123,9 @@ pub struct Hook {
     pub lesson: Option<LessonHook>,
     /// The palette in use (`standard`, `colour-blind`) and the controllers' colours in it.
     pub palette: &'static str,
+    /// While a video is recorded: the fraction of the run recorded, and when it started (ms).
+    pub recording: Option<f64>,
+    pub recording_started_ms: Option<f64>,
     pub colours: BTreeMap<String, [u8; 3]>,
     /// 3D view: whether the wgpu arm view is active.
     pub arm_view: String,
@@ -224,6 +227,7 @@ pub struct Sources<'a> {
     pub plots: &'a crate::ui::plots::PlotsPanel,
     pub theory: &'a crate::ui::theory::TheoryPanel,
     pub lesson: Option<&'a (crate::lesson_link::LessonAt, smclab_core::lesson::Lesson)>,
+    pub recording: &'a crate::recording::Recording,
     pub session: &'a Session,
     pub history: &'a History,
     pub compare: &'a Compare,
@@ -395,6 +399,8 @@ impl Hook {
         self.widgets = s.widgets.0.clone();
         self.plots = s.plots.hook();
         self.theory = s.theory.checks();
+        self.recording = s.recording.progress();
+        self.recording_started_ms = s.recording.started_ms();
         self.palette = if crate::controllers::colour_blind() {
             "colour-blind"
         } else {

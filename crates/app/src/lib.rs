@@ -24,6 +24,7 @@ pub mod playback;
 pub mod png;
 pub mod present;
 pub mod qr;
+pub mod recording;
 pub mod reference;
 pub mod runs;
 pub mod session;

@@ -35,12 +35,13 @@ pub fn from_preset(scn: &Scenario) -> Vec<Change> {
         .collect()
 }
 
-/// The strip's label: `Preset: <title>`, with ` — modified` once the scenario left it.
+/// The strip's label: the preset's `<title>`, with ` — modified` once the scenario left it (its
+/// tooltip says it is the preset).
 pub fn label(title: &str, changes: &[Change]) -> String {
     if changes.is_empty() {
-        format!("Preset: {title}")
+        title.to_string()
     } else {
-        format!("Preset: {title} — modified")
+        format!("{title} — modified")
     }
 }
 
@@ -83,15 +84,12 @@ mod tests {
     fn a_preset_is_modified_once_a_value_leaves_it_and_the_tooltip_says_how() {
         let paper = Scenario::paper();
         assert!(from_preset(&paper).is_empty());
-        assert_eq!(label("Paper (Table 1)", &[]), "Preset: Paper (Table 1)");
+        assert_eq!(label("Paper (Table 1)", &[]), "Paper (Table 1)");
         let mut s = paper.clone();
         s.ftsmc.alpha = [0.75; 3];
         s.q0 = [0.2, -0.3, 0.1];
         let ch = from_preset(&s);
-        assert_eq!(
-            label("Paper (Table 1)", &ch),
-            "Preset: Paper (Table 1) — modified"
-        );
+        assert_eq!(label("Paper (Table 1)", &ch), "Paper (Table 1) — modified");
         assert_eq!(
             lines(&ch),
             vec!["q0: 0 → 0.2,-0.3,0.1", "ftsmc.alpha: 0.6 → 0.75"]

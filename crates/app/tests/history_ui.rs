@@ -103,9 +103,7 @@ fn a_slider_drag_is_one_step_and_ctrl_z_restores_the_exact_scenario_and_runs() {
     let changes = &h.state().hook().preset_changes;
     assert_eq!(changes.len(), 2);
     assert!(changes[1].starts_with("ftsmc.mu1: 1.2 → "), "{changes:?}");
-    assert!(h
-        .query_by_label("Preset: Paper (Table 1) — modified")
-        .is_some());
+    assert!(h.query_by_label("Paper (Table 1) — modified").is_some());
 
     // Ctrl+Z (the slider keeps the focus after the drag: it must not swallow the key).
     let (pushes, _) = h.state().session.history_counts();
@@ -233,9 +231,7 @@ fn the_papers_rows_show_only_where_they_apply_and_the_label_says_modified() {
     let mut h = common::harness_for(app);
     settle(&mut h);
     // The horizon is not a difference for the paper's rows, but it is one from the preset.
-    assert!(h
-        .query_by_label("Preset: Paper (Table 1) — modified")
-        .is_some());
+    assert!(h.query_by_label("Paper (Table 1) — modified").is_some());
     assert!(h.state().hook().controllers.values().all(|c| c.paper_rows));
     assert_eq!(h.query_all_by_label("  paper, 10 s").count(), 3);
     h.state_mut().edit.ftsmc.alpha = [0.75; 3];
@@ -253,7 +249,7 @@ fn the_papers_rows_show_only_where_they_apply_and_the_label_says_modified() {
     h.state_mut().edit = Scenario::paper();
     settle(&mut h);
     assert!(!h.state().hook().preset_modified);
-    assert!(h.query_by_label("Preset: Paper (Table 1)").is_some());
+    assert!(h.query_by_label("Paper (Table 1)").is_some());
 }
 
 /// A file dropped on the window.
@@ -287,7 +283,7 @@ fn a_reset_a_preset_a_saved_preset_and_an_import_are_each_one_undo_step() {
     );
     states.push(h.state().edit.clone());
     // A preset from the presets window.
-    h.get_by_label("Presets & files").click();
+    h.get_by_label("Presets").click();
     h.step();
     h.step();
     h.get_by_label_contains("Chattering").click();
@@ -303,7 +299,7 @@ fn a_reset_a_preset_a_saved_preset_and_an_import_are_each_one_undo_step() {
     states.push(h.state().edit.clone());
     // Save it as a preset, go to the paper's preset, then load the saved one (the window
     // closes after a built-in preset is chosen: it is opened again each time).
-    h.get_by_label("Presets & files").click();
+    h.get_by_label("Presets").click();
     h.step();
     h.step();
     h.get_by_label("Save current scenario").click();
@@ -315,7 +311,7 @@ fn a_reset_a_preset_a_saved_preset_and_an_import_are_each_one_undo_step() {
     h.step();
     assert_eq!(h.state().edit.preset, "paper");
     states.push(h.state().edit.clone());
-    h.get_by_label("Presets & files").click();
+    h.get_by_label("Presets").click();
     h.step();
     h.step();
     h.get_by_label("Load").click();

@@ -12,7 +12,7 @@ use smclab_app::TunerApp;
 use smclab_core::Scenario;
 
 const FIGURES: [&str; 5] = ["theta", "e", "de", "tau", "s"];
-const TOP: [&str; 11] = [
+const TOP: [&str; 12] = [
     "title",
     "play",
     "step_back",
@@ -24,6 +24,7 @@ const TOP: [&str; 11] = [
     "metrics_toggle",
     "theme",
     "presentation",
+    "help_open",
 ];
 
 /// The app at `w`×`h` CSS pixels on a 5 s paper run (as the browser test), in *Present* mode
@@ -103,6 +104,24 @@ fn the_top_bar_is_one_row_on_wide_screens() {
         (1024.0, 768.0, false),
     ] {
         let h = app(w, hgt, present);
+        // The strip under it is one row too (copy link … import, the video and ? buttons).
+        let strip = [
+            "copy_link",
+            "presets_open",
+            "lessons_open",
+            "export_csv",
+            "export_png",
+            "record",
+            "import",
+        ];
+        let rs: Vec<[f32; 4]> = strip.iter().map(|n| rect(&h, n)).collect();
+        let low = rs.iter().map(|r| r[1]).fold(f32::MIN, f32::max);
+        let high = rs.iter().map(|r| r[1] + r[3]).fold(f32::MAX, f32::min);
+        assert!(
+            low < high,
+            "{w}×{hgt} present={present}: the strip wraps: {:?}",
+            strip.iter().zip(&rs).collect::<Vec<_>>()
+        );
         let rects: Vec<[f32; 4]> = TOP.iter().map(|n| rect(&h, n)).collect();
         let lowest_top = rects.iter().map(|r| r[1]).fold(f32::MIN, f32::max);
         let highest_bottom = rects.iter().map(|r| r[1] + r[3]).fold(f32::MAX, f32::min);

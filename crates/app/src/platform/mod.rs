@@ -7,12 +7,19 @@
 #[cfg(not(target_arch = "wasm32"))]
 mod native;
 #[cfg(target_arch = "wasm32")]
+mod record_web;
+#[cfg(target_arch = "wasm32")]
 mod web;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::*;
 #[cfg(target_arch = "wasm32")]
+pub use record_web::Recorder;
+#[cfg(target_arch = "wasm32")]
 pub use web::*;
+
+/// The outcome of a file offered for download later (a recording), `None` until known.
+pub type SaveResult = std::sync::Arc<std::sync::Mutex<Option<Result<String, String>>>>;
 
 /// Outcome of a copy to the clipboard (`None` while the browser decides).
 pub type CopyResult = std::sync::Arc<std::sync::Mutex<Option<Result<(), String>>>>;

@@ -170,6 +170,21 @@ pub fn default_backend() -> Box<dyn Backend> {
     Box::new(Files(Files::default_dir()))
 }
 
+/// Video recording needs the browser's MediaRecorder: natively it does not start.
+pub struct Recorder;
+
+impl Recorder {
+    pub fn start(_fps: f64) -> Result<Recorder, String> {
+        Err("recording a video needs the browser (MediaRecorder); natively, export PNGs".into())
+    }
+
+    pub fn stop(self, _name: String, done: super::SaveResult, _ctx: egui::Context) {
+        if let Ok(mut d) = done.lock() {
+            *d = Some(Err("no recording".into()));
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

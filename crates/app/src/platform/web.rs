@@ -117,15 +117,24 @@ pub fn copy_to_clipboard(ctx: &egui::Context, text: &str, result: CopyResult) {
 /// Offers `bytes` as a download named `name` (Blob + `<a download>`). Returns what happened
 /// (for the status line).
 pub fn save_file(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
-    let window = web_sys::window().ok_or("no window")?;
-    let document = window.document().ok_or("no document")?;
     let array = js_sys::Uint8Array::from(bytes);
     let parts = js_sys::Array::of1(&array);
     let opts = web_sys::BlobPropertyBag::new();
     opts.set_type(mime);
     let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &opts)
         .map_err(|e| format!("{e:?}"))?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|e| format!("{e:?}"))?;
+    download_blob(name, &blob)?;
+    Ok(format!(
+        "downloaded {name} ({})",
+        crate::format::human_bytes(bytes.len())
+    ))
+}
+
+/// Offers a blob as a download named `name` (`<a download>`; the URL revoked a minute later).
+pub(super) fn download_blob(name: &str, blob: &web_sys::Blob) -> Result<(), String> {
+    let window = web_sys::window().ok_or("no window")?;
+    let document = window.document().ok_or("no document")?;
+    let url = web_sys::Url::create_object_url_with_blob(blob).map_err(|e| format!("{e:?}"))?;
     let a: web_sys::HtmlAnchorElement = document
         .create_element("a")
         .map_err(|e| format!("{e:?}"))?
@@ -145,10 +154,7 @@ pub fn save_file(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String>
     });
     let _ = window
         .set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 60_000);
-    Ok(format!(
-        "downloaded {name} ({})",
-        crate::format::human_bytes(bytes.len())
-    ))
+    Ok(())
 }
 
 /// The wasm memory's size in bytes: what any input may grow it to is bounded, and the browser

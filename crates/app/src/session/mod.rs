@@ -214,7 +214,7 @@ impl Session {
         self.banner.notify(source, items);
     }
 
-    fn set_status(&mut self, text: impl Into<String>, error: bool, now: f64) {
+    pub fn set_status(&mut self, text: impl Into<String>, error: bool, now: f64) {
         let text = text.into();
         log::info!("{text}");
         self.status = Some(Status {

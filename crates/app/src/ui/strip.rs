@@ -51,6 +51,7 @@ pub fn ui(
     history: &History,
     compare: &Compare,
     presets_open: &mut bool,
+    recording: Option<f64>,
     now: f64,
     widgets: &mut Widgets,
 ) -> Vec<Action> {
@@ -101,10 +102,10 @@ pub fn ui(
         let (title, desc) = Session::preset_text(&runs.scenario);
         let changes = modified::from_preset(&runs.scenario);
         let tip = if changes.is_empty() {
-            desc
+            format!("The preset: {title}\n{desc}")
         } else {
             format!(
-                "{desc}\n\nDiffers from the preset (preset value → current value):\n{}",
+                "The preset: {title}\n{desc}\n\nDiffers from the preset (preset value → current value):\n{}",
                 modified::lines(&changes).join("\n")
             )
         };
@@ -163,21 +164,14 @@ pub fn ui(
             }
         }
         let p = ui
-            .toggle_value(presets_open, "Presets & files")
+            .toggle_value(presets_open, "Presets")
             .on_hover_text(
                 "Built-in scenarios with what they show, your saved presets, import and export",
             );
         widgets.add(ui, "presets_open", p.rect);
         actions.extend(super::lesson_bar::menu(ui, widgets));
-        let k = ui
-            .button("?")
-            .on_hover_text("Keys and display: every key, and a colour-blind-safe palette (?)");
-        widgets.add(ui, "help_open", k.rect);
-        if k.clicked() {
-            actions.push(Action::ToggleHelp);
-        }
         ui.separator();
-        ui.label("Export:");
+        // The export buttons name their format (their tooltips say what each holds).
         let c = ui
             .add_enabled(!runs.busy(), egui::Button::new("CSV"))
             .on_hover_text(
@@ -201,6 +195,21 @@ pub fn ui(
         widgets.add(ui, "export_png", g.rect);
         if g.clicked() {
             actions.push(Action::Export(ExportFormat::Png));
+        }
+        // The playback as a video (`recording.rs`): from t = 0 to the end, then a download.
+        let v = match recording {
+            None => ui.button("Video").on_hover_text(
+                "Record the playback from the start to the end as a WebM video (for slides), at the playback speed",
+            ),
+            Some(p) => ui
+                .button(
+                    RichText::new(format!("● Stop ({:.0} %)", 100.0 * p)).color(colors::error(dark)),
+                )
+                .on_hover_text("Recording: stop now and download what was recorded"),
+        };
+        widgets.add(ui, "record", v.rect);
+        if v.clicked() {
+            actions.push(Action::Record(recording.is_none()));
         }
         let i = ui
             .button("Import…")

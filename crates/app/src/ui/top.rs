@@ -106,7 +106,7 @@ fn toggles(
     view: &mut View,
     widgets: &mut Widgets,
     actions: &mut Vec<Action>,
-) -> [egui::Rect; 4] {
+) -> [egui::Rect; 5] {
     let g = ui
         .toggle_value(&mut view.show_gains, "Gains")
         .on_hover_text("Show / hide the gain panel");
@@ -130,5 +130,12 @@ fn toggles(
     if pres.changed() {
         actions.push(Action::SetPresentation(presentation));
     }
-    [g.rect, m.rect, theme.rect, pres.rect]
+    let k = ui
+        .button("?")
+        .on_hover_text("Keys and display: every key, and a colour-blind-safe palette (?)");
+    widgets.add(ui, "help_open", k.rect);
+    if k.clicked() {
+        actions.push(Action::ToggleHelp);
+    }
+    [g.rect, m.rect, theme.rect, pres.rect, k.rect]
 }
