@@ -345,16 +345,34 @@ for (const mode of modes) {
         assert.ok(["0.7", "[0.7,0.7,0.7]"].includes(JSON.stringify(scn.ftsmc.alpha)), `α in the JSON: ${JSON.stringify(scn.ftsmc.alpha)}`);
         assert.equal(scn.t_end, 1);
 
-        const png = await download("export_png");
+        // PNG: the whole window, the plots or the 3D view (a menu), compressed.
+        const pngOf = async (part) => {
+          await click(page, "export_png");
+          await waitHook(page, (x) => x.widgets[`png:${part}`], "the PNG menu");
+          return download(`png:${part}`);
+        };
+        const png = await pngOf("window");
         assert.equal(png.suggestedFilename(), "smclab.png");
         const pfile = path.join(OUT, `${mode}-share-export.png`);
         await png.saveAs(pfile);
-        const img = decodePng(fs.readFileSync(pfile));
+        const bytes = fs.readFileSync(pfile);
+        const img = decodePng(bytes);
         const vp = page.viewportSize();
         assert.ok(Math.abs(img.width - vp.width) <= 2 && Math.abs(img.height - vp.height) <= 2, `PNG ${img.width}×${img.height} for a ${vp.width}×${vp.height} page`);
+        assert.ok(bytes.length < (img.width * img.height * 4) / 4, `compressed: ${bytes.length} bytes for ${img.width}×${img.height} (it was 3.5 MB uncompressed)`);
         h = await hook(page);
         assert.ok(distinctColours(img, h.widgets.arm) > 8, "the 3D view is in the PNG");
         assert.ok(distinctColours(img, h.widgets["plot:e"] ?? h.widgets["plot:theta"]) > 4, "a plot is in the PNG");
+        for (const [part, widget] of [["plots", "plots"], ["arm", "arm"]]) {
+          const d = await pngOf(part);
+          assert.equal(d.suggestedFilename(), `smclab-${part}.png`);
+          const f = path.join(OUT, `${mode}-share-export-${part}.png`);
+          await d.saveAs(f);
+          const pi = decodePng(fs.readFileSync(f));
+          const r = (await hook(page)).widgets[widget];
+          assert.ok(Math.abs(pi.width - r[2]) <= 2 && Math.abs(pi.height - r[3]) <= 2, `the ${part} PNG ${pi.width}×${pi.height} is its ${r[2]}×${r[3]} area`);
+          assert.ok(distinctColours(pi, [0, 0, pi.width, pi.height]) > 8, `the ${part} PNG shows it`);
+        }
 
         // Import: change something, then open the exported JSON with a bad key added.
         scn.ftsmc.sigma2 = "banana";

@@ -28,6 +28,36 @@ pub enum Why {
     Lesson,
 }
 
+/// The part of the window a PNG export shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PngPart {
+    Window,
+    /// The plots panel (`plots` in the hook's widgets).
+    Plots,
+    /// The 3D view (`arm`).
+    Arm,
+}
+
+impl PngPart {
+    /// The widget it is cropped to (`None`: the whole window).
+    pub fn widget(self) -> Option<&'static str> {
+        match self {
+            PngPart::Window => None,
+            PngPart::Plots => Some("plots"),
+            PngPart::Arm => Some("arm"),
+        }
+    }
+
+    /// The file's name.
+    pub fn file_name(self) -> &'static str {
+        match self {
+            PngPart::Window => "smclab.png",
+            PngPart::Plots => "smclab-plots.png",
+            PngPart::Arm => "smclab-arm.png",
+        }
+    }
+}
+
 /// The files the app writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ExportFormat {
@@ -35,8 +65,8 @@ pub enum ExportFormat {
     Csv,
     /// The scenario, every key.
     Json,
-    /// A screenshot of the window.
-    Png,
+    /// A screenshot of the window, or of a part of it.
+    Png(PngPart),
     /// The user's presets: all (`None`) or one.
     Presets(Option<usize>),
     /// Every line of the banner (it draws only the first ones).

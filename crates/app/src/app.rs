@@ -202,6 +202,11 @@ impl TunerApp {
                 }
                 Action::CloseLesson => self.lesson = None,
                 Action::ToggleHelp => self.help.open = !self.help.open,
+                Action::Export(crate::action::ExportFormat::Png(part)) => {
+                    // This frame's rectangle of the part (the panels were drawn).
+                    let rect = part.widget().and_then(|n| self.widgets.0.get(n).copied());
+                    self.session.export_png(part, rect, ctx, now);
+                }
                 Action::Record(true) => {
                     let scn = &self.runs.scenario;
                     match self.recording.start(&scn.preset, scn.t_end) {

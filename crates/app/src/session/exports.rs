@@ -63,22 +63,8 @@ impl Session {
                 let text = runs.scenario.to_json_pretty();
                 self.export(&name, "application/json", text.as_bytes(), now);
             }
-            ExportFormat::Png => {
-                if self.shot_pending.is_some() {
-                    return;
-                }
-                self.shot_pending = Some(now);
-                let slot = self.shot.clone();
-                let repaint = ctx.clone();
-                ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(
-                    egui::ScreenshotCallback::new(move |img| {
-                        if let Ok(mut s) = slot.lock() {
-                            *s = Some(img);
-                        }
-                        repaint.request_repaint();
-                    }),
-                ));
-            }
+            // The app gives the part's rectangle (`export_png`); without it, the window.
+            ExportFormat::Png(part) => self.export_png(part, None, ctx, now),
             ExportFormat::Rejections => {
                 let text = self.banner.full_text();
                 self.export("smclab-rejections.txt", "text/plain", text.as_bytes(), now);
@@ -103,5 +89,30 @@ impl Session {
                 self.export(&name, "application/json", doc.as_bytes(), now);
             }
         }
+    }
+
+    /// Asks the renderer for a screenshot and, when it arrives (`input.rs`), offers `part` of
+    /// it (`rect`, CSS pixels of the page; `None`: the whole window) as a compressed PNG.
+    pub fn export_png(
+        &mut self,
+        part: crate::action::PngPart,
+        rect: Option<[f32; 4]>,
+        ctx: &egui::Context,
+        now: f64,
+    ) {
+        if self.shot_pending.is_some() {
+            return;
+        }
+        self.shot_pending = Some((now, rect, part.file_name()));
+        let slot = self.shot.clone();
+        let repaint = ctx.clone();
+        ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(
+            egui::ScreenshotCallback::new(move |img| {
+                if let Ok(mut s) = slot.lock() {
+                    *s = Some(img);
+                }
+                repaint.request_repaint();
+            }),
+        ));
     }
 }

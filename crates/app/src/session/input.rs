@@ -59,10 +59,16 @@ impl Session {
         }
         let shot = self.shot.lock().ok().and_then(|mut s| s.take());
         if let Some(img) = shot {
-            self.shot_pending = None;
-            let bytes = png::encode_image(&img);
-            self.export("smclab.png", "image/png", &bytes, now);
-        } else if let Some(t) = self.shot_pending {
+            let (rect, name) = self
+                .shot_pending
+                .take()
+                .map_or((None, "smclab.png"), |(_, r, n)| (r, n));
+            let css_width = ctx.content_rect().width() * ctx.zoom_factor();
+            match png::encode_image(&img, rect, css_width) {
+                Ok(bytes) => self.export(name, "image/png", &bytes, now),
+                Err(e) => self.set_status(format!("PNG export failed: {e}"), true, now),
+            }
+        } else if let Some((t, _, _)) = self.shot_pending {
             if now - t > SHOT_TIMEOUT_MS {
                 self.shot_pending = None;
                 self.set_status(

@@ -84,7 +84,9 @@ pub struct Session {
     picker: FilePicker,
     shot: Shot,
     /// A screenshot was requested (when, ms): it arrives a frame or two later.
-    shot_pending: Option<f64>,
+    /// A PNG export waiting for its screenshot: when it was asked, the part (CSS pixels of
+    /// the page; `None`: the whole window) and the file's name.
+    shot_pending: Option<(f64, Option<[f32; 4]>, &'static str)>,
     pub status: Option<Status>,
     pub exports: u32,
     pub last_export: Option<String>,

@@ -3,7 +3,7 @@
 //! (and their keys: Ctrl+Z, Ctrl+Shift+Z, Ctrl+Y), pin as reference, the presets window
 //! toggle, export (CSV, JSON, PNG), import, the status line, the drop hint, and the banner.
 
-use crate::action::{Action, ExportFormat};
+use crate::action::{Action, ExportFormat, PngPart};
 use crate::colors;
 use crate::format::drawable;
 use crate::history::History;
@@ -189,13 +189,25 @@ pub fn ui(
         if j.clicked() {
             actions.push(Action::Export(ExportFormat::Json));
         }
-        let g = ui
-            .add_enabled(!session.shot_pending(), egui::Button::new("PNG"))
-            .on_hover_text("A picture of the window: the plots and the 3D view");
-        widgets.add(ui, "export_png", g.rect);
-        if g.clicked() {
-            actions.push(Action::Export(ExportFormat::Png));
-        }
+        let g = ui.add_enabled_ui(!session.shot_pending(), |ui| {
+            ui.menu_button("PNG", |ui| {
+                for (part, label, key) in [
+                    (PngPart::Window, "The whole window", "png:window"),
+                    (PngPart::Plots, "The plots", "png:plots"),
+                    (PngPart::Arm, "The 3D view", "png:arm"),
+                ] {
+                    let b = ui.button(label);
+                    widgets.add(ui, key, b.rect);
+                    if b.clicked() {
+                        actions.push(Action::Export(ExportFormat::Png(part)));
+                        ui.close();
+                    }
+                }
+            })
+            .response
+            .on_hover_text("A picture (compressed PNG) of the window, the plots or the 3D view")
+        });
+        widgets.add(ui, "export_png", g.inner.rect);
         // The playback as a video (`recording.rs`): from t = 0 to the end, then a download.
         let v = match recording {
             None => ui.button("Video").on_hover_text(
