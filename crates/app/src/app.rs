@@ -12,6 +12,8 @@
 //!
 //! Times are the frame time egui is given (`InputState::time`), so tests drive them.
 
+mod classroom;
+
 use crate::action::{Action, Why};
 use crate::history::History;
 use crate::hook::{Hook, Sources};
@@ -185,42 +187,16 @@ impl TunerApp {
                     }
                 }
                 Action::UnpinReference => self.compare.unpin(),
-                Action::LessonStep { name, step } => {
-                    let lesson = smclab_core::lesson::get(&name).and_then(Result::ok);
-                    if let Some((lesson, st)) =
-                        lesson.and_then(|l| l.steps.get(step).cloned().map(|st| (l, st)))
-                    {
-                        // The step's scenario now; its view (and where the bar stands) from
-                        // the next frame, after the scenario, as a link's.
-                        load(self, st.scenario.clone(), Why::Lesson);
-                        let (mut view, _) = crate::view_link::decode(&st.view, st.scenario.t_end);
-                        let at = LessonAt { name, step };
-                        view.lesson = Some(at.clone());
-                        self.lesson = Some((at, lesson));
-                        self.session.show_view(view);
+                a @ (Action::LessonStep { .. }
+                | Action::CloseLesson
+                | Action::ToggleHelp
+                | Action::Export(crate::action::ExportFormat::Png(_))
+                | Action::Record(_)
+                | Action::SetColourBlind(_)) => {
+                    if let Some(s) = self.classroom(a, ctx, now) {
+                        load(self, s, Why::Lesson);
                     }
                 }
-                Action::CloseLesson => self.lesson = None,
-                Action::ToggleHelp => self.help.open = !self.help.open,
-                Action::Export(crate::action::ExportFormat::Png(part)) => {
-                    // This frame's rectangle of the part (the panels were drawn).
-                    let rect = part.widget().and_then(|n| self.widgets.0.get(n).copied());
-                    self.session.export_png(part, rect, ctx, now);
-                }
-                Action::Record(true) => {
-                    let scn = &self.runs.scenario;
-                    match self.recording.start(&scn.preset, scn.t_end) {
-                        Ok(()) => {
-                            self.playback.t = 0.0;
-                            self.playback.playing = true;
-                        }
-                        Err(e) => self
-                            .session
-                            .set_status(format!("not recorded: {e}"), true, now),
-                    }
-                }
-                Action::Record(false) => self.recording.stop(ctx),
-                Action::SetColourBlind(on) => crate::controllers::set_colour_blind(on),
                 other => {
                     let out = self.session.apply(other, &self.runs, ctx, now);
                     if let Some((scenario, why)) = out.load {

@@ -61,16 +61,6 @@ pub struct ControllerHook {
     pub paper_rows: bool,
 }
 
-/// The lesson bar in the hook.
-#[derive(Clone, Debug, Default, Serialize)]
-pub struct LessonHook {
-    pub name: String,
-    pub title: String,
-    pub step: usize,
-    pub steps: usize,
-    pub step_title: String,
-}
-
 /// The whole hook.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct Hook {
@@ -120,7 +110,7 @@ pub struct Hook {
     pub theory: Vec<smclab_core::checks::RunChecks>,
     pub side_tab: &'static str,
     /// The lesson bar: the lesson's name and title, the step shown (from 1) and how many.
-    pub lesson: Option<LessonHook>,
+    pub lesson: Option<crate::ui::lesson_bar::LessonHook>,
     /// The palette in use (`standard`, `colour-blind`) and the controllers' colours in it.
     pub palette: &'static str,
     /// While a video is recorded: the fraction of the run recorded, and when it started (ms).
@@ -410,17 +400,7 @@ impl Hook {
             .iter()
             .map(|&c| (c.as_str().to_string(), crate::controllers::rgb(c)))
             .collect();
-        self.lesson = s.lesson.map(|(at, l)| LessonHook {
-            name: at.name.clone(),
-            title: l.title.clone(),
-            step: at.step + 1,
-            steps: l.steps.len(),
-            step_title: l
-                .steps
-                .get(at.step)
-                .map(|st| st.title.clone())
-                .unwrap_or_default(),
-        });
+        self.lesson = s.lesson.map(|(at, l)| crate::ui::lesson_bar::hook(at, l));
         self.side_tab = match s.view.side {
             crate::ui::SideTab::Table2 => "table2",
             crate::ui::SideTab::Theory => "theory",

@@ -1,5 +1,5 @@
 //! Recording the canvas as a WebM video (the browser's `MediaRecorder` on
-//! `canvas.captureStream`): started and stopped by the app (`crate::recording`), the chunks
+//! `canvas.captureStream`): started and stopped by the app's recording, the chunks
 //! collected as they come, the file offered as a download once the recorder has handed over its
 //! last chunk.
 

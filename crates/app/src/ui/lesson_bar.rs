@@ -129,3 +129,29 @@ pub fn menu(ui: &mut Ui, widgets: &mut Widgets) -> Option<Action> {
     widgets.add(ui, "lessons_open", r.response.rect);
     out
 }
+
+/// The lesson bar in the test hook (`lesson`).
+#[derive(Clone, Debug, Default, serde::Serialize)]
+pub struct LessonHook {
+    pub name: String,
+    pub title: String,
+    /// The step shown, from 1, and how many there are.
+    pub step: usize,
+    pub steps: usize,
+    pub step_title: String,
+}
+
+/// What the hook shows of the bar.
+pub fn hook(at: &LessonAt, l: &Lesson) -> LessonHook {
+    LessonHook {
+        name: at.name.clone(),
+        title: l.title.clone(),
+        step: at.step + 1,
+        steps: l.steps.len(),
+        step_title: l
+            .steps
+            .get(at.step)
+            .map(|st| st.title.clone())
+            .unwrap_or_default(),
+    }
+}
