@@ -21,6 +21,7 @@ pub mod modified;
 pub mod platform;
 pub mod playback;
 pub mod png;
+pub mod polyline;
 pub mod present;
 pub mod qr;
 pub mod reference;

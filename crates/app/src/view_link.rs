@@ -22,7 +22,8 @@ pub const KEYS: [&str; 7] = ["figures", "joints", "log_e", "focus", "zoom", "t",
 /// What a link says about the view.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ViewState {
-    /// The figures shown, in [`FigureId::ALL`] order.
+    /// The figures shown, in [`FigureId::ALL`] order (by default the paper's,
+    /// [`FigureId::PAPER`]).
     pub figures: Vec<FigureId>,
     /// The joints shown (at least one).
     pub joints: [bool; 3],
@@ -42,7 +43,7 @@ impl Default for ViewState {
     /// The view of a freshly opened tuner (the plots panel's and playback's defaults).
     fn default() -> Self {
         ViewState {
-            figures: FigureId::ALL.to_vec(),
+            figures: FigureId::PAPER.to_vec(),
             joints: [true, false, false],
             log_e: false,
             focus: None,
@@ -324,7 +325,7 @@ mod tests {
     fn each_bad_entry_is_rejected_by_name_and_the_rest_applies() {
         let (v, errs) = decode(
             &entries(
-                "view.figures=theta,phase&view.joints=1,4&view.log_e=yes&view.focus=x\
+                "view.figures=theta,bode&view.joints=1,4&view.log_e=yes&view.focus=x\
                  &view.zoom=7:2&view.ref=2&view.colour=red&view.t=1",
             ),
             30.0,
@@ -343,7 +344,12 @@ mod tests {
             "{errs:?}"
         );
         let text: Vec<String> = errs.iter().map(|e| e.to_string()).collect();
-        assert!(text[0].contains("unknown figure 'phase'"), "{}", text[0]);
+        assert!(text[0].contains("unknown figure 'bode'"), "{}", text[0]);
+        assert!(
+            text[0].contains("phase, sv"),
+            "the message lists every figure: {}",
+            text[0]
+        );
         assert!(
             text[1].contains("joint '4' is not 1, 2 or 3"),
             "{}",
@@ -371,6 +377,23 @@ mod tests {
             assert_eq!(keys(&errs), ["view.zoom"], "{bad}");
             assert_eq!(v.zoom, None, "{bad}");
         }
+    }
+
+    #[test]
+    fn the_new_figures_decode_and_the_default_stays_the_papers() {
+        assert_eq!(ViewState::default().figures, FigureId::PAPER);
+        let (v, errs) = decode(&entries("view.figures=phase,sv&view.focus=phase"), 30.0);
+        assert!(errs.is_empty(), "{errs:?}");
+        assert_eq!(v.figures, [FigureId::Phase, FigureId::Sv]);
+        assert_eq!(v.focus, Some(FigureId::Phase));
+        assert_eq!(v.encode(), "view.figures=phase,sv&view.focus=phase");
+        // Every figure: the paper's and the new ones, in their order whatever the link's.
+        let (all, errs) = decode(&entries("view.figures=sv,theta,e,de,tau,s,phase"), 30.0);
+        assert!(errs.is_empty(), "{errs:?}");
+        assert_eq!(all.figures, FigureId::ALL);
+        assert_eq!(all.encode(), "view.figures=theta,e,de,tau,s,phase,sv");
+        let (paper, _) = decode(&entries("view.figures=theta,e,de,tau,s"), 30.0);
+        assert_eq!(paper.encode(), "", "the paper's five are the default");
     }
 
     #[test]

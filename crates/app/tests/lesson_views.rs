@@ -32,3 +32,19 @@ fn every_lesson_step_opens_without_a_rejection() {
         }
     }
 }
+
+#[test]
+fn a_lesson_step_may_show_the_phase_portrait_and_the_sv_plane() {
+    let text = r#"{ "title": "Phase planes", "summary": "The manifold and the spiral.",
+        "steps": [ { "title": "Reaching, then sliding", "text": "Watch the trajectories.",
+                     "scenario": { "preset": "paper", "t_end": 2 },
+                     "view": { "view.figures": "phase,sv", "view.focus": "sv",
+                               "view.zoom": "0:1" } } ] }"#;
+    let l = lesson::Lesson::from_json("phase", text).expect("the core accepts the view keys");
+    let (_, rejected, view) = view_link::decode_link(&l.steps[0].fragment());
+    assert!(rejected.is_empty(), "{rejected:?}");
+    use smclab_app::figures::FigureId;
+    assert_eq!(view.figures, [FigureId::Phase, FigureId::Sv]);
+    assert_eq!(view.focus, Some(FigureId::Sv));
+    assert_eq!(view.zoom, Some([0.0, 1.0]));
+}

@@ -113,7 +113,7 @@ fn a_change_of_the_view_alone_replaces_the_entry_after_the_debounce() {
 #[test]
 fn bad_view_keys_are_named_in_the_banner_and_the_rest_applies() {
     let mut h = harness(
-        "v=1&preset=paper&t_end=1&view.figures=theta,phase&view.joints=7&view.zoom=5:1\
+        "v=1&preset=paper&t_end=1&view.figures=theta,bode&view.joints=7&view.zoom=5:1\
          &view.t=9&view.colour=red&view.log_e=1&smc.c=3",
     );
     settle(&mut h);
@@ -126,7 +126,7 @@ fn bad_view_keys_are_named_in_the_banner_and_the_rest_applies() {
         .flat_map(|n| n.items.iter().map(|e| e.to_string()))
         .collect();
     for needle in [
-        "view.figures: unknown figure 'phase'",
+        "view.figures: unknown figure 'bode'",
         "view.joints: joint '7' is not 1, 2 or 3",
         "view.zoom: the window 5:1 is empty",
         "view.t: t = 9 s is outside the run [0, 1] s: clamped to 1 s",

@@ -15,4 +15,5 @@ pub static FIGURE: TimeSeries = TimeSeries {
     value: e,
     reference: None,
     log_abs: true,
+    log_slope: true,
 };

@@ -15,4 +15,5 @@ pub static FIGURE: TimeSeries = TimeSeries {
     value: de,
     reference: None,
     log_abs: false,
+    log_slope: false,
 };

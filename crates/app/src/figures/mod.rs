@@ -4,7 +4,11 @@
 //! time series and share one implementation (`time_series.rs`: one row per joint on the
 //! panel's time window, min/max decimation, robust y limits (`limits.rs`), readable ticks
 //! (`ticks.rs`), reference runs faded, the playback line, click to seek); each of their files
-//! only says what it plots.
+//! only says what it plots. The figures that plot two quantities against each other (the phase
+//! portrait `phase.rs`, FTSMC's (s, v) plane `sv.rs`) share `plane.rs`: trajectories decimated
+//! in screen units (`polyline.rs`), the reaching and sliding phases in two shades, the manifold
+//! s = 0 from the running gains, the playback time as a dot. [`FigureId::PAPER`] are the
+//! paper's five, the default view; [`FigureId::ALL`] every figure.
 //!
 //! A new figure: its own file here, a variant of [`FigureId`] and its arm in
 //! [`FigureId::figure`].
@@ -12,14 +16,20 @@
 mod error;
 mod error_rate;
 pub mod limits;
+mod phase;
+pub mod plane;
+pub mod slope;
 mod surface;
+mod sv;
 mod theta;
 pub mod ticks;
 pub mod time_series;
 mod torque;
 
 use crate::runs::Runs;
+pub use plane::PlaneCache;
 use smclab_core::{ControllerId, Run};
+use std::collections::BTreeMap;
 use std::sync::Arc;
 pub use time_series::TraceCache;
 
@@ -31,6 +41,15 @@ pub trait Figure: Sync {
     fn title(&self) -> &'static str;
     /// Label of its toggle.
     fn short(&self) -> &'static str;
+    /// More about it, for the tooltips of its title and toggle.
+    fn about(&self) -> Option<&'static str> {
+        None
+    }
+    /// Its x axis is the panel's time window (the time series): in presentation mode it shares
+    /// the column's one time axis. A figure with another x draws its own axis in every row.
+    fn time_x(&self) -> bool {
+        true
+    }
     /// Draws it, each of its rows `cx.height` points tall.
     fn show(&self, ui: &mut egui::Ui, cx: &mut FigureCx<'_>) -> FigureOut;
 }
@@ -43,10 +62,24 @@ pub enum FigureId {
     De,
     Tau,
     S,
+    Phase,
+    Sv,
 }
 
 impl FigureId {
-    pub const ALL: [FigureId; 5] = [
+    /// Every figure, in the order they are stacked (and of the keys 1–7 that focus them).
+    pub const ALL: [FigureId; 7] = [
+        FigureId::Theta,
+        FigureId::E,
+        FigureId::De,
+        FigureId::Tau,
+        FigureId::S,
+        FigureId::Phase,
+        FigureId::Sv,
+    ];
+
+    /// The paper's Figs. 2–6: the figures a freshly opened tuner shows.
+    pub const PAPER: [FigureId; 5] = [
         FigureId::Theta,
         FigureId::E,
         FigureId::De,
@@ -61,6 +94,8 @@ impl FigureId {
             FigureId::De => &error_rate::FIGURE,
             FigureId::Tau => &torque::FIGURE,
             FigureId::S => &surface::FIGURE,
+            FigureId::Phase => &phase::FIGURE,
+            FigureId::Sv => &sv::FIGURE,
         }
     }
 }
@@ -101,6 +136,8 @@ pub struct FigureCx<'a> {
     pub dark: bool,
     /// Decimated traces of earlier frames.
     pub cache: &'a mut TraceCache,
+    /// Decimated trajectories and limits of the plane figures of earlier frames.
+    pub planes: &'a mut PlaneCache,
 }
 
 /// What a figure reports.
@@ -127,8 +164,13 @@ pub struct RowOut {
     pub bounds: [f64; 4],
     /// What it drew, bottom to top: controller ids, `reference:<id>` for faded runs.
     pub traces: Vec<String>,
-    /// Values beyond the y range, marked at its edge (a clipped spike).
+    /// Values beyond the y range, marked at its edge (a clipped spike); a plane figure's beyond
+    /// its x or y range.
     pub clipped: Vec<f64>,
+    /// A few points of each other curve drawn, by name: a plane figure's manifold
+    /// (`manifold:<controller>`, every 32nd point of the curve and its last) and playback dots
+    /// (`dot:<controller>`).
+    pub curves: BTreeMap<String, Vec<[f64; 2]>>,
 }
 
 /// The runs of `runs` that are on screen.
@@ -153,5 +195,25 @@ mod tests {
         keys.sort_unstable();
         keys.dedup();
         assert_eq!(keys.len(), FigureId::ALL.len());
+    }
+
+    #[test]
+    fn the_paper_figures_come_first_and_all_holds_every_figure() {
+        assert_eq!(FigureId::ALL[..5], FigureId::PAPER);
+        let mut sorted = FigureId::ALL;
+        sorted.sort();
+        assert_eq!(sorted, FigureId::ALL, "ALL is in the order of the enum");
+        assert!(FigureId::PAPER.iter().all(|f| f.figure().time_x()));
+        assert!(!FigureId::Phase.figure().time_x() && !FigureId::Sv.figure().time_x());
+    }
+
+    #[test]
+    fn the_plane_titles_state_the_sliding_criterion() {
+        let tol = smclab_core::theory::DEFAULT_SLIDING_TOL.to_string();
+        for f in [FigureId::Phase, FigureId::Sv] {
+            let about = f.figure().about().unwrap_or_default();
+            assert!(about.contains(&format!("|s| ≤ {tol}")), "{about}");
+        }
+        assert!(FigureId::Sv.figure().title().contains("FTSMC"));
     }
 }

@@ -19,4 +19,5 @@ pub static FIGURE: TimeSeries = TimeSeries {
     value: theta,
     reference: Some(("θd", desired)),
     log_abs: false,
+    log_slope: false,
 };

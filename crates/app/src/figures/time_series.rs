@@ -5,7 +5,8 @@
 //! points per pixel column (cached while only the cursor moves), a y range that follows the
 //! visible data with robust limits (a spike is clipped and marked with its value, see
 //! `limits.rs`), readable ticks (`ticks.rs`), a diverged run marked where it stopped, and a
-//! click that moves the playback there. No egui_plot legend: the plots panel draws one shared
+//! click that moves the playback there; Fig. 3's log mode with a reference line of exponential
+//! convergence (`slope.rs`). No egui_plot legend: the plots panel draws one shared
 //! legend outside the plots.
 
 use super::limits::{self, YLimits};
@@ -36,6 +37,9 @@ pub struct TimeSeries {
     pub reference: Option<(&'static str, Series)>,
     /// Whether the plot controls' log-|e| option draws log10 |value| here.
     pub log_abs: bool,
+    /// In log mode, the reference line of exponential convergence at SMC's rate c
+    /// (`slope::exponential`; Fig. 3).
+    pub log_slope: bool,
 }
 
 /// Floor of |y| on a log plot (|y| = 0 would be −∞).
@@ -203,6 +207,13 @@ impl TimeSeries {
         let key = self.key;
         // Thicker traces in presentation mode, and larger clipped-value labels.
         let lw = present.line;
+        let slope_line = (log && self.log_slope)
+            .then(|| {
+                let c = cx.runs.scenario.smc.c[j];
+                super::slope::exponential(cx.shown, j, c, x1, LOG_FLOOR.log10())
+            })
+            .flatten();
+        let slope_color = ui.visuals().text_color().gamma_multiply(0.8);
         let mark_size = egui::TextStyle::Small.resolve(ui.style()).size * present.text;
         let resp = plot.show(ui, |pu| {
             let columns = pu.response().rect.width().max(50.0) as usize;
@@ -304,6 +315,16 @@ impl TimeSeries {
                     );
                 }
             }
+            let mut curves = std::collections::BTreeMap::new();
+            if let Some(line) = slope_line {
+                pu.line(
+                    Line::new("exponential", line.to_vec())
+                        .color(slope_color)
+                        .width(1.6 * lw)
+                        .style(LineStyle::Dotted { spacing: 7.0 }),
+                );
+                curves.insert("slope".to_string(), line.to_vec());
+            }
             pu.vline(
                 VLine::new("", t_play)
                     .color(colors::error(dark))
@@ -321,9 +342,10 @@ impl TimeSeries {
             (
                 names,
                 [lim.above, lim.below].into_iter().flatten().collect(),
+                curves,
             )
         });
-        let (traces, clipped) = resp.inner;
+        let (traces, clipped, curves) = resp.inner;
         let r = resp.response.rect;
         let b = resp.transform.bounds();
         let (bx0, bx1) = (b.min()[0], b.max()[0]);
@@ -358,6 +380,7 @@ impl TimeSeries {
             bounds: [bx0, bx1, b.min()[1], b.max()[1]],
             traces,
             clipped,
+            curves,
         });
     }
 }

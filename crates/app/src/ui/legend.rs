@@ -1,6 +1,7 @@
 //! The one legend of the plots, in a row above them (never inside a plot): each controller in
 //! its colour with a checkbox that shows or hides it in every figure at once, the desired
-//! trace's dashes, and the faded reference runs when there are any.
+//! trace's dashes, the faded reference runs when there are any, and what the plane figures'
+//! shades and dashes mean when one is on screen.
 
 use crate::colors;
 use crate::controllers;
@@ -16,6 +17,11 @@ pub struct Entries<'a> {
     pub desired: bool,
     /// Reference runs are drawn faded.
     pub reference: bool,
+    /// A plane figure is drawn (pale: reaching, full: sliding); `true, true`: with the
+    /// manifold s = 0 dashed (the phase portrait).
+    pub planes: (bool, bool),
+    /// Fig. 3 in log mode draws its reference line of exponential convergence: its text.
+    pub slope: Option<String>,
     /// A plot is active for touch gestures.
     pub touch_active: bool,
 }
@@ -41,6 +47,33 @@ pub fn ui(ui: &mut Ui, e: &Entries<'_>, hidden: &mut Vec<ControllerId>, widgets:
             ui.separator();
             swatch(ui, colors::desired(dark), true, true);
             ui.add(egui::Label::new("θd desired").extend());
+        }
+        if e.planes.0 {
+            let ink = ui.visuals().text_color();
+            ui.separator();
+            swatch(ui, ink.gamma_multiply(0.45), false, true);
+            ui.add(egui::Label::new("reaching").extend());
+            swatch(ui, ink, false, true);
+            let tol = smclab_core::theory::DEFAULT_SLIDING_TOL;
+            ui.add(egui::Label::new(format!("sliding |s| ≤ {tol}")).extend())
+                .on_hover_text(
+                    "Phase planes: a sample slides when its |s| ≤ 0.02 (theory::phase), \
+                     else it is still reaching",
+                );
+            if e.planes.1 {
+                swatch(ui, ink, true, true);
+                ui.add(egui::Label::new("s = 0").extend());
+            }
+        }
+        if let Some(text) = &e.slope {
+            ui.separator();
+            dotted(ui, ui.visuals().text_color().gamma_multiply(0.8));
+            ui.add(egui::Label::new(text.as_str()).extend())
+                .on_hover_text(
+                    "Fig. 3 (log |e|): the rate of SMC's manifold ė = −c e from where the sliding \
+                 phase starts. Exponential convergence is parallel to it; finite-time \
+                 convergence bends down away from it.",
+                );
         }
         if e.reference {
             ui.separator();
@@ -82,6 +115,15 @@ fn swatch(ui: &mut Ui, color: Color32, dashed: bool, on: bool) {
             [egui::pos2(rect.left(), y), egui::pos2(rect.right(), y)],
             stroke,
         );
+    }
+}
+
+/// A short dotted line (the exponential reference of Fig. 3).
+fn dotted(ui: &mut Ui, color: Color32) {
+    let (rect, _) = ui.allocate_exact_size(Vec2::new(22.0, 14.0), Sense::hover());
+    for k in 0..4 {
+        let c = egui::pos2(rect.left() + 2.0 + 6.0 * k as f32, rect.center().y);
+        ui.painter().circle_filled(c, 1.6, color);
     }
 }
 

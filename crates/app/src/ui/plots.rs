@@ -1,11 +1,12 @@
 //! The plots panel: which figures and joints are shown, the shared legend (`legend.rs`), then
 //! the figures stacked, or one of them filling the panel (`focus`: click its title or press
-//! 1–5, Esc returns). Every figure shows the same time window (`zoom`, None = the whole run):
+//! 1–7, Esc returns). The paper's five figures are on at start ([`FigureId::PAPER`]); the
+//! toggles list every figure ([`FigureId::ALL`]: the phase portrait, FTSMC's (s, v) plane). Every figure shows the same time window (`zoom`, None = the whole run):
 //! panning or zooming one moves them all, a double-click (double-tap) resets it. Returns a time
 //! the user clicked on.
 
 use crate::action::Action;
-use crate::figures::{self, FigureCx, FigureId, Shown, TraceCache};
+use crate::figures::{self, FigureCx, FigureId, PlaneCache, Shown, TraceCache};
 use crate::present::Present;
 use crate::runs::Runs;
 use crate::ui::{legend, stack};
@@ -45,7 +46,7 @@ pub struct PlotsPanel {
 impl Default for PlotsPanel {
     fn default() -> Self {
         PlotsPanel {
-            figures: FigureId::ALL.to_vec(),
+            figures: FigureId::PAPER.to_vec(),
             joints: [true, false, false],
             log_e: false,
             focus: None,
@@ -68,6 +69,10 @@ pub struct DrawnPlot {
     pub traces: Vec<String>,
     /// Values beyond the y range, marked at its edge (a clipped spike).
     pub clipped: Vec<f64>,
+    /// A few points of each other curve drawn (a plane figure's `manifold:<controller>` and
+    /// `dot:<controller>`; see `figures::RowOut::curves`).
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub curves: BTreeMap<String, Vec<[f64; 2]>>,
 }
 
 /// What the test hook shows of the plots (`window.__smclab.plots`).
@@ -106,7 +111,11 @@ impl PlotsPanel {
             for id in FigureId::ALL {
                 let f = id.figure();
                 let mut on = self.figures.contains(&id);
-                let r = ui.toggle_value(&mut on, f.short()).on_hover_text(f.title());
+                let tip = match f.about() {
+                    Some(a) => format!("{}\n{a}", f.title()),
+                    None => f.title().to_string(),
+                };
+                let r = ui.toggle_value(&mut on, f.short()).on_hover_text(tip);
                 widgets.add(ui, &format!("figure:{}", f.key()), r.rect);
                 if r.changed() {
                     self.figures.retain(|x| *x != id);
@@ -134,7 +143,7 @@ impl PlotsPanel {
         });
     }
 
-    /// Keys 1–5 focus a figure, Esc shows them all again: while the pointer is over the plots
+    /// Keys 1–7 focus a figure (in [`FigureId::ALL`] order), Esc shows them all again: while the pointer is over the plots
     /// panel (so digits typed after a text field lost its focus elsewhere do nothing), and not
     /// while typing in a field.
     fn keys(&mut self, ui: &Ui) {
@@ -142,7 +151,15 @@ impl PlotsPanel {
         if !over || ui.ctx().egui_wants_keyboard_input() {
             return;
         }
-        const KEYS: [Key; 5] = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5];
+        const KEYS: [Key; 7] = [
+            Key::Num1,
+            Key::Num2,
+            Key::Num3,
+            Key::Num4,
+            Key::Num5,
+            Key::Num6,
+            Key::Num7,
+        ];
         for (k, id) in KEYS.iter().zip(FigureId::ALL) {
             if ui.input_mut(|i| i.consume_key(Modifiers::NONE, *k)) {
                 self.focus = Some(id);
@@ -239,6 +256,15 @@ impl PlotsPanel {
                 controllers: &runs.scenario.controllers,
                 desired: drawn.contains(&FigureId::Theta),
                 reference: !reference.is_empty(),
+                planes: (
+                    drawn.iter().any(|f| !f.figure().time_x()),
+                    drawn.contains(&FigureId::Phase),
+                ),
+                slope: (self.log_e && drawn.contains(&FigureId::E)).then(|| {
+                    let c = &runs.scenario.smc.c;
+                    let cs: Vec<f64> = (0..3).filter(|&j| self.joints[j]).map(|j| c[j]).collect();
+                    figures::slope::legend(&cs)
+                }),
                 touch_active: self.active.is_some(),
             },
             &mut self.hidden,
@@ -251,7 +277,7 @@ impl PlotsPanel {
         let shared_time_axis = Present::of(ui.ctx()).on;
         let (columns, height) = if shared_time_axis {
             let left = total_height - (ui.cursor().top() - top);
-            stack::arrange(ui, left, drawn.len(), joints.len())
+            stack::arrange(ui, left, &drawn, joints.len())
         } else {
             let rows = (drawn.len().max(1) * joints.len()) as f32;
             let row_label = if joints.len() > 1 { 18.0 } else { 0.0 };
@@ -289,16 +315,27 @@ impl PlotsPanel {
                         ))
                         .clone()
                 });
-                let Ok(mut cache) = cache.lock() else {
+                let planes: Arc<Mutex<PlaneCache>> = ui.ctx().memory_mut(|m| {
+                    m.data
+                        .get_temp_mut_or_default::<Arc<Mutex<PlaneCache>>>(Id::unique(
+                            "smclab-plane-cache",
+                        ))
+                        .clone()
+                });
+                let (Ok(mut cache), Ok(mut planes)) = (cache.lock(), planes.lock()) else {
                     return;
                 };
                 // The figures top to bottom, the first column first.
                 let split = drawn.len().div_ceil(columns);
                 let parts: Vec<&[FigureId]> = drawn.chunks(split.max(1)).collect();
                 let mut column = |ui: &mut Ui, part: &[FigureId]| {
+                    // The column's time axis goes under its last time series (a phase
+                    // portrait below it draws its own x axis).
+                    let axis_at = part.iter().rposition(|f| f.figure().time_x());
                     for (k, id) in part.iter().enumerate() {
                         let last = k + 1 == part.len();
-                        let mut cx = common.cx(!shared_time_axis || last, &mut cache);
+                        let time_axis = !shared_time_axis || axis_at == Some(k);
+                        let mut cx = common.cx(time_axis, &mut cache, &mut planes);
                         self.figure(ui, *id, &mut cx, widgets, &mut actions);
                         if !last {
                             ui.add_space(4.0);
@@ -355,8 +392,9 @@ impl PlotsPanel {
                     self.focus = None;
                 }
             } else {
+                let about = f.about().map(|a| format!("{a}\n")).unwrap_or_default();
                 let t = ui.add(egui::Button::new(title).frame(false)).on_hover_text(format!(
-                    "Fill the plot area with this figure (key {key_no} with the pointer over the plots; Esc returns)"
+                    "{about}Fill the plot area with this figure (key {key_no} with the pointer over the plots; Esc returns)"
                 ));
                 widgets.add(ui, &format!("title:{}", f.key()), t.rect);
                 if t.clicked() {
@@ -378,6 +416,7 @@ impl PlotsPanel {
                     bounds: r.bounds,
                     traces: r.traces.clone(),
                     clipped: r.clipped.clone(),
+                    curves: r.curves.clone(),
                 },
             );
         }

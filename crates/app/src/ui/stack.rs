@@ -1,21 +1,29 @@
 //! How the plots panel stacks its figures in presentation mode, where every figure must be
 //! whole on screen: the height of each plot row that makes the figures, their titles and one
-//! time axis per column fill the panel ([`fit_height`]), in one column or, where one would
-//! leave the plots too flat to read, two ([`arrange`]); and what every figure of a frame draws
-//! from ([`Common`]).
+//! time axis per column fill the panel ([`fit_height`]; a figure whose x is not time, e.g. the
+//! phase portrait, draws its own x axis in every row, counted too), in one column or, where one
+//! would leave the plots too flat to read, two ([`arrange`]); and what every figure of a frame
+//! draws from ([`Common`]).
 
-use crate::figures::{ticks, FigureCx, Shown, TraceCache};
+use crate::figures::{ticks, FigureCx, FigureId, PlaneCache, Shown, TraceCache};
 use crate::present::Present;
 use crate::runs::Runs;
 use egui::{Id, Ui};
 
 /// The number of columns and the height of each plot row (without its time axis) for
-/// `figures` figures of `joints` rows each in `left` points of height.
-pub fn arrange(ui: &Ui, left: f32, figures: usize, joints: usize) -> (usize, f32) {
-    let one = fit_height(ui, left, figures, joints);
+/// `figures` of `joints` rows each in `left` points of height. Two columns take the figures
+/// in order, the first `figures.len().div_ceil(2)` in the first (as the plots panel splits them).
+pub fn arrange(ui: &Ui, left: f32, figures: &[FigureId], joints: usize) -> (usize, f32) {
+    let fit = |part: &[FigureId]| {
+        let own_axes = part.iter().filter(|f| !f.figure().time_x()).count();
+        fit_height(ui, left, part.len(), joints, own_axes)
+    };
+    let one = fit(figures);
     let two_fit = ui.available_width() >= 2.0 * COLUMN_MIN;
-    if figures >= 3 && one < TWO_COLUMNS_BELOW && two_fit {
-        (2, fit_height(ui, left, figures.div_ceil(2), joints))
+    if figures.len() >= 3 && one < TWO_COLUMNS_BELOW && two_fit {
+        let split = figures.len().div_ceil(2);
+        let h = figures.chunks(split).map(fit).fold(f32::INFINITY, f32::min);
+        (2, h)
     } else {
         (1, one)
     }
@@ -39,7 +47,12 @@ pub struct Common<'a> {
 }
 
 impl Common<'_> {
-    pub fn cx<'b>(&'b self, time_axis: bool, cache: &'b mut TraceCache) -> FigureCx<'b> {
+    pub fn cx<'b>(
+        &'b self,
+        time_axis: bool,
+        cache: &'b mut TraceCache,
+        planes: &'b mut PlaneCache,
+    ) -> FigureCx<'b> {
         FigureCx {
             runs: self.runs,
             shown: self.shown,
@@ -56,6 +69,7 @@ impl Common<'_> {
             link: Id::unique("smclab-plots"),
             dark: self.dark,
             cache,
+            planes,
         }
     }
 }
@@ -72,8 +86,9 @@ pub const FIT_MIN: f32 = 56.0;
 
 /// The height of each row (without its time axis) that makes `figures` figures of `joints`
 /// rows each, their titles and the one time axis at the bottom, fill `left` points: what the
-/// plots panel draws in presentation mode. At least [`FIT_MIN`].
-pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize) -> f32 {
+/// plots panel draws in presentation mode; `own_axes` of the figures draw an x axis of their
+/// own in each of their rows. At least [`FIT_MIN`].
+pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize, own_axes: usize) -> f32 {
     let sp = ui.spacing().item_spacing.y;
     let (n, rows) = (
         figures.max(1) as f32,
@@ -89,6 +104,7 @@ pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize) -> f32 {
         0.0
     };
     let axis = ticks::x_thickness(true, Present::of(ui.ctx()).text);
-    let fixed = n * title + (n - 1.0) * 4.0 + rows * (label + sp) + axis + 2.0;
+    let own = (own_axes * joints.max(1)) as f32 * axis;
+    let fixed = n * title + (n - 1.0) * 4.0 + rows * (label + sp) + axis + own + 2.0;
     ((left - fixed) / rows).floor().max(FIT_MIN)
 }
