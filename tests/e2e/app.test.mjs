@@ -431,5 +431,44 @@ for (const mode of modes) {
       }
       assert.deepEqual(problems, []);
     });
+
+    test("phase portrait and (s, v) plane from a view link: every controller in its colour, at 1280×720 and on a phone", async () => {
+      await page.setViewportSize({ width: 1280, height: 720 });
+      await page.goto(`${baseUrl}#v=1&preset=paper&t_end=5&view.figures=phase,sv&view.t=0.3`, { waitUntil: "load" });
+      let h = await waitHook(
+        page,
+        (x) => x.ready && !x.busy && x.t_end === 5 && x.plots.figures.join() === "phase,sv" && x.plots.drawn["phase:1"],
+        "the phase portrait",
+        300_000,
+      );
+      if (h.playing) await page.keyboard.press("Space");
+      for (const [w, hgt] of [[1280, 720], [390, 844]]) {
+        await page.setViewportSize({ width: w, height: hgt });
+        await page.mouse.move(w / 2, hgt - 5);
+        await page.waitForTimeout(800);
+        h = await settled(page);
+        const img = await shot(page, `${mode}-phase-${w}x${hgt}`);
+        const phase = h.plots.drawn["phase:1"];
+        assert.deepEqual(phase.traces, ["smc", "nftsmc", "ftsmc"], `${w}: traces ${phase.traces}`);
+        for (const c of Object.keys(COLOURS)) assert.ok(phase.curves[`manifold:${c}`]?.length > 4, `${w}: ${c}'s manifold drawn`);
+        const vis = (r) => [r[0], Math.max(r[1], 0), Math.min(r[2], w - r[0]), Math.min(r[1] + r[3], hgt) - Math.max(r[1], 0)];
+        const r = vis(h.widgets["plot:phase"]);
+        assert.ok(r[2] >= 200 && r[3] >= 80, `${w}: the phase portrait on screen: ${h.widgets["plot:phase"]}`);
+        for (const [c, rgb] of Object.entries(COLOURS)) {
+          const n = countHue(img, r, rgb);
+          assert.ok(n > 30, `${w}: ${c} drawn in the phase portrait: ${n} pixels`);
+        }
+        assert.deepEqual(h.plots.drawn["sv:1"]?.traces, ["ftsmc"], `${w}: the (s, v) plane is FTSMC's`);
+        const sv = h.widgets["plot:sv"];
+        if (sv[1] + 60 < hgt) {
+          const rs = vis(sv);
+          assert.ok(countHue(img, rs, COLOURS.ftsmc) > 30, `${w}: FTSMC in the (s, v) plane`);
+          assert.ok(countHue(img, rs, COLOURS.smc) < 5, `${w}: no SMC in the (s, v) plane`);
+        }
+      }
+      await page.setViewportSize({ width: 1280, height: 720 });
+      assert.deepEqual(problems, []);
+      assert.equal((await hook(page)).last_error ?? null, null);
+    });
   });
 }

@@ -229,7 +229,10 @@ mod tests {
         let n = 30_000;
         let chatter = |k: usize| {
             let t = k as f64 * 1e-3;
-            [t.sin(), if k.is_multiple_of(2) { 1.0 } else { -1.0 } + 0.1 * t]
+            [
+                t.sin(),
+                if k.is_multiple_of(2) { 1.0 } else { -1.0 } + 0.1 * t,
+            ]
         };
         let scale = [200.0, 100.0];
         let mut idx = Vec::new();

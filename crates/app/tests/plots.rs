@@ -351,3 +351,47 @@ fn on_a_phone_a_swipe_over_a_plot_scrolls_and_only_a_tapped_plot_pans() {
         "no page scroll while active"
     );
 }
+
+#[test]
+fn the_log_e_reference_line_is_smcs_exponential_and_ftsmc_falls_below_it() {
+    let mut h = harness(3.0);
+    h.state_mut().plots.log_e = true;
+    steps(&mut h, 2);
+    let e = h.state().plots.drawn["e:1"].clone();
+    let line = e.curves.get("slope").cloned().expect("a reference line");
+    let [[t0, y0], [t1, y1]] = [line[0], line[1]];
+    // The slope of e(t0) exp(−c (t − t0)) in decades per second: −c / ln 10, c = 2 (Table 1).
+    let c = Scenario::paper().smc.c[0];
+    assert!(((y1 - y0) / (t1 - t0) + c / std::f64::consts::LN_10).abs() < 1e-12);
+    assert!((t1 - 3.0).abs() < 1e-9, "to the window's end: {line:?}");
+    // It describes SMC's sliding phase: SMC's log10 |e| follows it for the next half second
+    // (on s = ė + c e ≈ 0, e decays as exp(−c t)), while FTSMC's falls below it by orders
+    // of magnitude (finite time).
+    let run = |c: ControllerId| h.state().runs.slot(c).run.clone().expect("a run");
+    let (smc, ftsmc) = (run(ControllerId::Smc), run(ControllerId::Ftsmc));
+    assert!(
+        (0.0..0.2).contains(&t0),
+        "the sliding phase starts early: {t0}"
+    );
+    for dt in [0.1, 0.3, 0.5] {
+        let t = t0 + dt;
+        let on_line = y0 + (y1 - y0) / (t1 - t0) * dt;
+        let k = smc.index_at(t);
+        let y = smc.e[k][0].abs().log10();
+        assert!((y - on_line).abs() < 0.1, "SMC at {t}: {y} vs {on_line}");
+    }
+    let t = 2.0;
+    let on_line = y0 + (y1 - y0) / (t1 - t0) * (t - t0);
+    let y = ftsmc.e[ftsmc.index_at(t)][0].abs().log10();
+    assert!(y < on_line - 2.0, "FTSMC at {t}: {y} vs {on_line}");
+    // Not drawn without the log mode; named in the legend row with it.
+    assert!(h
+        .query_by_label_contains("straight = exponential")
+        .is_some());
+    h.state_mut().plots.log_e = false;
+    steps(&mut h, 2);
+    assert!(!h.state().plots.drawn["e:1"].curves.contains_key("slope"));
+    assert!(h
+        .query_by_label_contains("straight = exponential")
+        .is_none());
+}

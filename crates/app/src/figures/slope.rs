@@ -17,8 +17,10 @@
 //! floor.
 
 use super::Shown;
+use egui_plot::{Line, LineStyle, PlotUi};
 use smclab_core::theory::{reaching_time, DEFAULT_SLIDING_TOL};
 use smclab_core::ControllerId;
+use std::collections::BTreeMap;
 
 /// The two ends (t, log10 |e|) of the reference line for joint `j` with SMC gain `c`, drawn
 /// over the time window [_, `t1`] down to `floor` (log10). `None` when no run shown reaches
@@ -48,10 +50,30 @@ pub fn exponential(
     Some([[t0, y0], [t_end, y0 + slope * (t_end - t0)]])
 }
 
+/// Draws the line (dotted, in `color`, `width` points) and lists it in `curves` as `slope`.
+pub fn draw(
+    pu: &mut PlotUi<'_>,
+    line: [[f64; 2]; 2],
+    color: egui::Color32,
+    width: f32,
+    curves: &mut BTreeMap<String, Vec<[f64; 2]>>,
+) {
+    pu.line(
+        Line::new("exponential", line.to_vec())
+            .color(color)
+            .width(width)
+            .style(LineStyle::Dotted { spacing: 7.0 }),
+    );
+    curves.insert("slope".to_string(), line.to_vec());
+}
+
 /// The legend's text for the line, with SMC's c of the joints shown (one number when they
 /// agree).
-pub fn legend(c: &[f64]) -> String {
-    let mut cs: Vec<String> = c.iter().map(|c| crate::format::fmt_sig(*c)).collect();
+pub fn legend(c: &[f64; 3], shown: &[bool; 3]) -> String {
+    let mut cs: Vec<String> = (0..3)
+        .filter(|&j| shown[j])
+        .map(|j| crate::format::fmt_sig(c[j]))
+        .collect();
     cs.dedup();
     format!(
         "e(t0)·exp(−c(t−t0)), SMC's c = {}: straight = exponential",

@@ -317,13 +317,7 @@ impl TimeSeries {
             }
             let mut curves = std::collections::BTreeMap::new();
             if let Some(line) = slope_line {
-                pu.line(
-                    Line::new("exponential", line.to_vec())
-                        .color(slope_color)
-                        .width(1.6 * lw)
-                        .style(LineStyle::Dotted { spacing: 7.0 }),
-                );
-                curves.insert("slope".to_string(), line.to_vec());
+                super::slope::draw(pu, line, slope_color, 1.6 * lw, &mut curves);
             }
             pu.vline(
                 VLine::new("", t_play)

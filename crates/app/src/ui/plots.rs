@@ -151,17 +151,11 @@ impl PlotsPanel {
         if !over || ui.ctx().egui_wants_keyboard_input() {
             return;
         }
-        const KEYS: [Key; 7] = [
-            Key::Num1,
-            Key::Num2,
-            Key::Num3,
-            Key::Num4,
-            Key::Num5,
-            Key::Num6,
-            Key::Num7,
-        ];
-        for (k, id) in KEYS.iter().zip(FigureId::ALL) {
-            if ui.input_mut(|i| i.consume_key(Modifiers::NONE, *k)) {
+        for (n, id) in FigureId::ALL.into_iter().enumerate() {
+            let Some(k) = Key::from_name(&(n + 1).to_string()) else {
+                continue;
+            };
+            if ui.input_mut(|i| i.consume_key(Modifiers::NONE, k)) {
                 self.focus = Some(id);
                 if !self.figures.contains(&id) {
                     self.figures.push(id);
@@ -260,11 +254,8 @@ impl PlotsPanel {
                     drawn.iter().any(|f| !f.figure().time_x()),
                     drawn.contains(&FigureId::Phase),
                 ),
-                slope: (self.log_e && drawn.contains(&FigureId::E)).then(|| {
-                    let c = &runs.scenario.smc.c;
-                    let cs: Vec<f64> = (0..3).filter(|&j| self.joints[j]).map(|j| c[j]).collect();
-                    figures::slope::legend(&cs)
-                }),
+                slope: (self.log_e && drawn.contains(&FigureId::E))
+                    .then(|| figures::slope::legend(&runs.scenario.smc.c, &self.joints)),
                 touch_active: self.active.is_some(),
             },
             &mut self.hidden,
