@@ -435,6 +435,8 @@ for (const mode of modes) {
     test("phase portrait and (s, v) plane from a view link: every controller in its colour, at 1280×720 and on a phone", async () => {
       await page.setViewportSize({ width: 1280, height: 720 });
       await page.goto(`${baseUrl}#v=1&preset=paper&t_end=5&view.figures=phase,sv&view.t=0.3`, { waitUntil: "load" });
+      // A fresh page: the swipes of the phone test above left the plots scrolled.
+      await page.reload({ waitUntil: "load" });
       let h = await waitHook(
         page,
         (x) => x.ready && !x.busy && x.t_end === 5 && x.plots.figures.join() === "phase,sv" && x.plots.drawn["phase:1"],

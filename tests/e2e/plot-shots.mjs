@@ -17,6 +17,10 @@ const views = [
   ["paper", ""],
   ["chattering", "#v=1&preset=chattering"],
   ["sigma1-140", "#v=1&preset=paper&ftsmc.sigma1=140"],
+  // The phase planes (off by default) and Fig. 3's exponential reference line.
+  ["phase", "#v=1&preset=paper&t_end=5&view.figures=phase,sv&view.t=0.3"],
+  ["all-figures", "#v=1&preset=paper&view.figures=theta,e,de,tau,s,phase,sv&view.t=0.3"],
+  ["log-e", "#v=1&preset=paper&t_end=5&view.figures=e,phase&view.log_e=1&view.t=1"],
 ];
 
 const app = await serveApp();
@@ -27,11 +31,11 @@ try {
     await page.setViewportSize({ width: w, height: h });
     for (const [name, frag] of views) {
       await page.goto(`${app.url.replace(/\/$/, "")}/${frag}`, { waitUntil: "load" });
-      await waitHook(page, (x) => x.ready && !x.busy, "runs", 300_000);
-      await page.keyboard.press("Space");
+      const x0 = await waitHook(page, (x) => x.ready && !x.busy, "runs", 300_000);
+      if (x0.playing) await page.keyboard.press("Space");
       await page.waitForTimeout(800);
       await page.screenshot({ path: path.join(out, `${size}-${name}.png`) });
-      if (name === "paper") {
+      if ((name === "paper" || name === "all-figures") && w >= 900) {
         await click(page, "presentation");
         await waitHook(page, (x) => x.presentation, "presentation");
         await page.waitForTimeout(1200);

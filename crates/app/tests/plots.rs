@@ -386,12 +386,12 @@ fn the_log_e_reference_line_is_smcs_exponential_and_ftsmc_falls_below_it() {
     assert!(y < on_line - 2.0, "FTSMC at {t}: {y} vs {on_line}");
     // Not drawn without the log mode; named in the legend row with it.
     assert!(h
-        .query_by_label_contains("straight = exponential")
+        .query_by_label_contains("exponential at SMC's c = 2")
         .is_some());
     h.state_mut().plots.log_e = false;
     steps(&mut h, 2);
     assert!(!h.state().plots.drawn["e:1"].curves.contains_key("slope"));
     assert!(h
-        .query_by_label_contains("straight = exponential")
+        .query_by_label_contains("exponential at SMC's c = 2")
         .is_none());
 }

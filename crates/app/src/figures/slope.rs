@@ -75,8 +75,5 @@ pub fn legend(c: &[f64; 3], shown: &[bool; 3]) -> String {
         .map(|j| crate::format::fmt_sig(c[j]))
         .collect();
     cs.dedup();
-    format!(
-        "e(t0)·exp(−c(t−t0)), SMC's c = {}: straight = exponential",
-        cs.join(", ")
-    )
+    format!("exponential at SMC's c = {}", cs.join(", "))
 }

@@ -70,9 +70,10 @@ pub fn ui(ui: &mut Ui, e: &Entries<'_>, hidden: &mut Vec<ControllerId>, widgets:
             dotted(ui, ui.visuals().text_color().gamma_multiply(0.8));
             ui.add(egui::Label::new(text.as_str()).extend())
                 .on_hover_text(
-                    "Fig. 3 (log |e|): the rate of SMC's manifold ė = −c e from where the sliding \
-                 phase starts. Exponential convergence is parallel to it; finite-time \
-                 convergence bends down away from it.",
+                    "Fig. 3 (log |e|), dotted: e(t0)·exp(−c(t − t0)), the decay on SMC's manifold \
+                 ė = −c e from where the sliding phase starts (t0). A straight line in log \
+                 scale: exponential convergence runs parallel to it, finite-time convergence \
+                 bends down away from it.",
                 );
         }
         if e.reference {
