@@ -43,48 +43,40 @@ pub fn ui(ui: &mut Ui, e: &Entries<'_>, hidden: &mut Vec<ControllerId>, widgets:
             }
             widgets.add(ui, &format!("legend:{}", c.as_str()), chip.rect);
         }
+        let ink = ui.visuals().text_color();
         if e.desired {
             ui.separator();
-            swatch(ui, colors::desired(dark), true, true);
-            ui.add(egui::Label::new("θd desired").extend());
+            keyed(ui, Mark::Dashed, colors::desired(dark), "θd desired");
         }
         if e.planes.0 {
-            let ink = ui.visuals().text_color();
             ui.separator();
-            swatch(ui, ink.gamma_multiply(0.45), false, true);
-            ui.add(egui::Label::new("reaching").extend());
-            swatch(ui, ink, false, true);
+            keyed(ui, Mark::Solid, ink.gamma_multiply(0.45), "reaching");
             let tol = smclab_core::theory::DEFAULT_SLIDING_TOL;
-            ui.add(egui::Label::new(format!("sliding |s| ≤ {tol}")).extend())
-                .on_hover_text(
-                    "Phase planes: a sample slides when its |s| ≤ 0.02 (theory::phase), \
-                     else it is still reaching",
-                );
+            keyed(ui, Mark::Solid, ink, &format!("sliding |s| ≤ {tol}")).on_hover_text(
+                "Phase planes: a sample slides when its |s| ≤ 0.02 (theory::phase), \
+                 else it is still reaching",
+            );
             if e.planes.1 {
-                swatch(ui, ink, true, true);
-                ui.add(egui::Label::new("s = 0").extend());
+                keyed(ui, Mark::Dashed, ink, "s = 0");
             }
         }
         if let Some(text) = &e.slope {
             ui.separator();
-            dotted(ui, ui.visuals().text_color().gamma_multiply(0.8));
-            ui.add(egui::Label::new(text.as_str()).extend())
-                .on_hover_text(
-                    "Fig. 3 (log |e|), dotted: e(t0)·exp(−c(t − t0)), the decay on SMC's manifold \
+            keyed(ui, Mark::Dotted, ink.gamma_multiply(0.8), text).on_hover_text(
+                "Fig. 3 (log |e|), dotted: e(t0)·exp(−c(t − t0)), the decay on SMC's manifold \
                  ė = −c e from where the sliding phase starts (t0). A straight line in log \
                  scale: exponential convergence runs parallel to it, finite-time convergence \
                  bends down away from it.",
-                );
+            );
         }
         if e.reference {
             ui.separator();
-            swatch(
+            keyed(
                 ui,
-                ui.visuals().text_color().gamma_multiply(0.35),
-                false,
-                true,
+                Mark::Solid,
+                ink.gamma_multiply(0.35),
+                "faded: reference",
             );
-            ui.add(egui::Label::new("faded: reference").extend());
         }
         if e.touch_active {
             ui.separator();
@@ -94,37 +86,57 @@ pub fn ui(ui: &mut Ui, e: &Entries<'_>, hidden: &mut Vec<ControllerId>, widgets:
     widgets.add(ui, "legend", row.response.rect);
 }
 
-/// A short line in a trace's colour (dashed for θd), dim when the trace is hidden.
-fn swatch(ui: &mut Ui, color: Color32, dashed: bool, on: bool) {
-    let (rect, _) = ui.allocate_exact_size(Vec2::new(22.0, 14.0), Sense::hover());
-    let color = if on { color } else { color.gamma_multiply(0.3) };
-    let y = rect.center().y;
-    let stroke = Stroke::new(3.0, color);
-    if dashed {
-        let pts = [
-            rect.left(),
-            rect.left() + 8.0,
-            rect.left() + 13.0,
-            rect.right(),
-        ];
-        ui.painter()
-            .line_segment([egui::pos2(pts[0], y), egui::pos2(pts[1], y)], stroke);
-        ui.painter()
-            .line_segment([egui::pos2(pts[2], y), egui::pos2(pts[3], y)], stroke);
-    } else {
-        ui.painter().line_segment(
-            [egui::pos2(rect.left(), y), egui::pos2(rect.right(), y)],
-            stroke,
-        );
-    }
+/// How a legend entry's line is drawn.
+#[derive(Clone, Copy, PartialEq)]
+enum Mark {
+    Solid,
+    Dashed,
+    Dotted,
 }
 
-/// A short dotted line (the exponential reference of Fig. 3).
-fn dotted(ui: &mut Ui, color: Color32) {
-    let (rect, _) = ui.allocate_exact_size(Vec2::new(22.0, 14.0), Sense::hover());
-    for k in 0..4 {
-        let c = egui::pos2(rect.left() + 2.0 + 6.0 * k as f32, rect.center().y);
-        ui.painter().circle_filled(c, 1.6, color);
+/// A legend entry: a short line and its text, one widget (so that they wrap together).
+fn keyed(ui: &mut Ui, mark: Mark, color: Color32, text: &str) -> egui::Response {
+    let galley = egui::WidgetText::from(text).into_galley(
+        ui,
+        Some(egui::TextWrapMode::Extend),
+        f32::INFINITY,
+        egui::TextStyle::Body,
+    );
+    let gap = ui.spacing().item_spacing.x;
+    let size = Vec2::new(22.0 + gap + galley.size().x, galley.size().y.max(14.0));
+    let (rect, resp) = ui.allocate_exact_size(size, Sense::hover());
+    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, text));
+    let line = Rect::from_min_size(
+        egui::pos2(rect.left(), rect.center().y - 7.0),
+        Vec2::new(22.0, 14.0),
+    );
+    swatch(ui, line, color, mark);
+    let at = egui::pos2(line.right() + gap, rect.center().y - galley.size().y / 2.0);
+    ui.painter().galley(at, galley, ui.visuals().text_color());
+    resp
+}
+
+/// A short line in a trace's colour in `rect` (dashed for θd and s = 0, dotted for Fig. 3's
+/// exponential reference).
+fn swatch(ui: &Ui, rect: Rect, color: Color32, mark: Mark) {
+    let y = rect.center().y;
+    let stroke = Stroke::new(3.0, color);
+    let seg = |a: f32, b: f32| [egui::pos2(a, y), egui::pos2(b, y)];
+    let (l, r) = (rect.left(), rect.right());
+    match mark {
+        Mark::Solid => {
+            ui.painter().line_segment(seg(l, r), stroke);
+        }
+        Mark::Dashed => {
+            ui.painter().line_segment(seg(l, l + 8.0), stroke);
+            ui.painter().line_segment(seg(l + 13.0, r), stroke);
+        }
+        Mark::Dotted => {
+            for k in 0..4 {
+                let c = egui::pos2(l + 2.0 + 6.0 * k as f32, y);
+                ui.painter().circle_filled(c, 1.6, color);
+            }
+        }
     }
 }
 
