@@ -150,7 +150,8 @@ fn the_sv_plane_is_explained_when_ftsmc_is_off() {
     assert!(!drawn.contains_key("sv:1"), "{:?}", drawn.keys());
     assert_eq!(drawn["phase:1"].traces, ["smc", "nftsmc"]);
     assert!(
-        h.query_by_label_contains("FTSMC is not shown").is_some(),
+        h.query_by_label_contains("FTSMC (proposed), which is off")
+            .is_some(),
         "a message in place of the plot"
     );
     // Hidden by the legend: the same.
@@ -158,11 +159,28 @@ fn the_sv_plane_is_explained_when_ftsmc_is_off() {
     settle(&mut h);
     steps(&mut h, 2);
     assert_eq!(h.state().plots.drawn["sv:1"].traces, ["ftsmc"]);
-    assert!(h.query_by_label_contains("FTSMC is not shown").is_none());
+    assert!(h
+        .query_by_label_contains("FTSMC (proposed), which is off")
+        .is_none());
     h.state_mut().plots.hidden = vec![ControllerId::Ftsmc];
     steps(&mut h, 2);
     assert!(!h.state().plots.drawn.contains_key("sv:1"));
-    assert!(h.query_by_label_contains("FTSMC is not shown").is_some());
+    assert!(h
+        .query_by_label_contains("FTSMC (proposed), which is hidden")
+        .is_some());
+}
+
+#[test]
+fn the_sv_plane_says_so_while_ftsmcs_first_run_is_computed() {
+    let mut h = common::harness_for(TunerApp::with_scenario(paper(30.0), "test".into()));
+    h.state_mut().plots.figures = vec![FigureId::Sv];
+    h.step();
+    if h.state().runs.slot(ControllerId::Ftsmc).run.is_none() {
+        assert!(h.query_by_label_contains("Computing FTSMC").is_some());
+    }
+    settle(&mut h);
+    assert!(h.query_by_label_contains("Computing FTSMC").is_none());
+    assert_eq!(h.state().plots.drawn["sv:1"].traces, ["ftsmc"]);
 }
 
 #[test]

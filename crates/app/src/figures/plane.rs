@@ -40,8 +40,8 @@ pub struct Plane {
     pub x_label: &'static str,
     pub y_label: &'static str,
     pub value: Pair,
-    /// Only this controller's runs (FTSMC's (s, v)), and what is shown in place of the plot
-    /// when it is not on screen.
+    /// Only this controller's runs (FTSMC's (s, v)), and what the plot is of it; in place of
+    /// the plot, when its run is not on screen, a message says why ([`absent`]).
     pub only: Option<(ControllerId, &'static str)>,
     /// A curve per controller on screen from the running scenario's gains, with its name in
     /// the hook (`<name>:<controller>`), drawn dashed.
@@ -131,12 +131,13 @@ impl Figure for Plane {
         let keep = |s: &&Shown| self.only.is_none_or(|(c, _)| s.0 == c);
         let shown: Vec<Shown> = cx.shown.iter().filter(keep).cloned().collect();
         let reference: Vec<Shown> = cx.reference.iter().filter(keep).cloned().collect();
-        if let (Some((_, absent)), true) = (self.only, shown.is_empty()) {
+        if let (Some((c, what)), true) = (self.only, shown.is_empty()) {
             // A message in place of the plot, not an empty plot.
             let size = egui::vec2(ui.available_width(), cx.height.min(90.0));
+            let text = absent(c, what, cx.runs);
             let r = ui.add_sized(
                 size,
-                egui::Label::new(egui::RichText::new(absent).italics()).wrap(),
+                egui::Label::new(egui::RichText::new(text).italics()).wrap(),
             );
             out.rect = r.rect;
             return out;
@@ -371,6 +372,19 @@ impl Plane {
             clipped: lim.clipped,
             curves,
         });
+    }
+}
+
+/// Why controller `c`'s plot (`what`) is not drawn: off in the scenario, its first run still
+/// being computed, or hidden in the legend.
+fn absent(c: ControllerId, what: &str, runs: &crate::runs::Runs) -> String {
+    let name = c.label();
+    if !runs.scenario.controllers.contains(&c) {
+        format!("{what} belongs to {name}, which is off: enable it in the gain panel to see it.")
+    } else if runs.slot(c).run.is_none() {
+        format!("Computing {name}'s run for {what}…")
+    } else {
+        format!("{what} belongs to {name}, which is hidden: tick it in the legend above to see it.")
     }
 }
 

@@ -21,10 +21,6 @@ pub static FIGURE: Plane = Plane {
     x_label: "s (rad/s)",
     y_label: "v (rad/s²)",
     value: s_v,
-    only: Some((
-        ControllerId::Ftsmc,
-        "The (s, v) plane is FTSMC's super-twisting state: FTSMC is not shown. \
-         Enable it in the gain panel (or tick it in the legend) to see this plot.",
-    )),
+    only: Some((ControllerId::Ftsmc, "The (s, v) plane of super-twisting")),
     curve: None,
 };
