@@ -118,9 +118,9 @@ for (const mode of modes) {
       assert.deepEqual(cliRun(h.fragment).results, cliRun(scn).results);
       // A same-document change of the link (typed, back/forward) applies its view too, and a bad
       // view key is named in the banner while the rest applies.
-      await page.evaluate((f) => { location.hash = f; }, `#${scn}&view.joints=3&view.figures=e,phase`);
+      await page.evaluate((f) => { location.hash = f; }, `#${scn}&view.joints=3&view.figures=e,bode`);
       h = await settled(page, (h) => h.view_link === "view.joints=3" && h.widgets["plot:e"], "the changed link's view");
-      assert.ok(h.banner.some((l) => l.startsWith("view.figures: unknown figure 'phase'")), h.banner.join("\n"));
+      assert.ok(h.banner.some((l) => l.startsWith("view.figures: unknown figure 'bode'")), h.banner.join("\n"));
       assert.equal(h.playing, true, "no time in the link: playing");
       assert.ok(h.widgets["plot:theta"] && h.widgets["plot:e"], "the default figures are back (Fig. 3 again)");
       await shot(page, `${mode}-share-view`);
