@@ -358,7 +358,7 @@ fn choosing_a_preset_during_a_scenario_import_cancels_it_but_not_a_presets_impor
     let p = h.state().session.import_progress().expect("under way");
     assert!(p.what == "keys" && p.done > 0, "{p:?}");
     // The user picks a preset meanwhile: it wins, the file is cancelled with a message.
-    h.get_by_label("Presets & files").click();
+    h.get_by_label("Presets").click();
     h.step();
     h.step();
     h.get_by_label_contains("Chattering").click();

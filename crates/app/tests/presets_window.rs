@@ -13,7 +13,7 @@ fn the_window_speaks_to_users_and_closes_after_a_choice() {
     scn.t_end = 0.5;
     let mut h = harness_for(TunerApp::with_scenario(scn, "test".into()));
     settle(&mut h);
-    h.get_by_label("Presets & files").click();
+    h.get_by_label("Presets").click();
     h.step();
     h.step();
     assert!(h.state().hook().work.presets_open);

@@ -77,7 +77,7 @@ fn edits_replace_after_the_debounce_and_a_preset_pushes() {
     );
     assert_eq!(h.state().session.history_counts(), (p0, r0 + 1));
     // A preset from the presets window: one pushed entry.
-    h.get_by_label("Presets & files").click();
+    h.get_by_label("Presets").click();
     h.step();
     h.step();
     h.get_by_label_contains("Chattering").click();
@@ -98,7 +98,7 @@ fn edits_replace_after_the_debounce_and_a_preset_pushes() {
 fn saving_a_named_preset_and_a_banner_from_an_import() {
     let mut h = harness("");
     settle(&mut h);
-    h.get_by_label("Presets & files").click();
+    h.get_by_label("Presets").click();
     h.step();
     h.step();
     h.get_by_label("Save current scenario").click();

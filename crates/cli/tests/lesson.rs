@@ -23,7 +23,7 @@ fn every_shipped_lesson_checks() {
         "{out}"
     );
     assert!(
-        out.contains("3 lessons, 13 steps,") && out.ends_with("claims: all hold\n"),
+        out.contains("4 lessons, 17 steps,") && out.ends_with("claims: all hold\n"),
         "{out}"
     );
     assert!(!out.contains("FAILED"), "{out}");

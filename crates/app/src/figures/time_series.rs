@@ -5,7 +5,8 @@
 //! points per pixel column (cached while only the cursor moves), a y range that follows the
 //! visible data with robust limits (a spike is clipped and marked with its value, see
 //! `limits.rs`), readable ticks (`ticks.rs`), a diverged run marked where it stopped, and a
-//! click that moves the playback there. No egui_plot legend: the plots panel draws one shared
+//! click that moves the playback there; Fig. 3's log mode with a reference line of exponential
+//! convergence (`slope.rs`). No egui_plot legend: the plots panel draws one shared
 //! legend outside the plots.
 
 use super::limits::{self, YLimits};
@@ -36,6 +37,9 @@ pub struct TimeSeries {
     pub reference: Option<(&'static str, Series)>,
     /// Whether the plot controls' log-|e| option draws log10 |value| here.
     pub log_abs: bool,
+    /// In log mode, the reference line of exponential convergence at SMC's rate c
+    /// (`slope::exponential`; Fig. 3).
+    pub log_slope: bool,
 }
 
 /// Floor of |y| on a log plot (|y| = 0 would be −∞).
@@ -129,11 +133,7 @@ impl Figure for TimeSeries {
         };
         let joints = cx.joints.to_vec();
         if cx.joints_across && joints.len() > 1 {
-            ui.columns(joints.len(), |cols| {
-                for (ui, &j) in cols.iter_mut().zip(&joints) {
-                    self.row(ui, cx, j, true, &mut out);
-                }
-            });
+            super::across(ui, &joints, |ui, j| self.row(ui, cx, j, true, &mut out));
             return out;
         }
         for (i, &j) in joints.iter().enumerate() {
@@ -211,6 +211,13 @@ impl TimeSeries {
         let key = self.key;
         // Thicker traces in presentation mode, and larger clipped-value labels.
         let lw = present.line;
+        let slope_line = (log && self.log_slope)
+            .then(|| {
+                let c = cx.runs.scenario.smc.c[j];
+                super::slope::exponential(cx.shown, j, c, x1, LOG_FLOOR.log10())
+            })
+            .flatten();
+        let slope_color = ui.visuals().text_color().gamma_multiply(0.8);
         let mark_size = egui::TextStyle::Small.resolve(ui.style()).size * present.text;
         let resp = plot.show(ui, |pu| {
             let columns = pu.response().rect.width().max(50.0) as usize;
@@ -312,6 +319,10 @@ impl TimeSeries {
                     );
                 }
             }
+            let mut curves = std::collections::BTreeMap::new();
+            if let Some(line) = slope_line {
+                super::slope::draw(pu, line, slope_color, 1.6 * lw, &mut curves);
+            }
             pu.vline(
                 VLine::new("", t_play)
                     .color(colors::error(dark))
@@ -329,9 +340,10 @@ impl TimeSeries {
             (
                 names,
                 [lim.above, lim.below].into_iter().flatten().collect(),
+                curves,
             )
         });
-        let (traces, clipped) = resp.inner;
+        let (traces, clipped, curves) = resp.inner;
         let r = resp.response.rect;
         let b = resp.transform.bounds();
         let (bx0, bx1) = (b.min()[0], b.max()[0]);
@@ -366,6 +378,7 @@ impl TimeSeries {
             bounds: [bx0, bx1, b.min()[1], b.max()[1]],
             traces,
             clipped,
+            curves,
         });
     }
 }

@@ -1,16 +1,19 @@
 //! The plots panel: which figures and joints are shown, the shared legend (`legend.rs`), then
 //! the figures stacked, or one of them filling the panel (`focus`: click its title or press
-//! 1–5, Esc returns). Every figure shows the same time window (`zoom`, None = the whole run):
+//! 1–7, Esc returns). The paper's five figures are on at start ([`FigureId::PAPER`]); the
+//! toggles list every figure ([`FigureId::ALL`]: the phase portrait, FTSMC's (s, v) plane). Every figure shows the same time window (`zoom`, None = the whole run):
 //! panning or zooming one moves them all, a double-click (double-tap) resets it. Returns a time
 //! the user clicked on.
 
+mod input;
+
 use crate::action::Action;
-use crate::figures::{self, FigureCx, FigureId, Shown, TraceCache};
+use crate::figures::{self, FigureCx, FigureId, PlaneCache, Shown, TraceCache};
 use crate::present::Present;
 use crate::runs::Runs;
 use crate::ui::{legend, stack};
 use crate::widgets::Widgets;
-use egui::{Id, Key, Modifiers, Ui};
+use egui::{Id, Ui};
 use serde::Serialize;
 use smclab_core::ControllerId;
 use std::collections::BTreeMap;
@@ -49,7 +52,7 @@ pub struct PlotsPanel {
 impl Default for PlotsPanel {
     fn default() -> Self {
         PlotsPanel {
-            figures: FigureId::ALL.to_vec(),
+            figures: FigureId::PAPER.to_vec(),
             joints: [true, false, false],
             log_e: false,
             focus: None,
@@ -73,6 +76,10 @@ pub struct DrawnPlot {
     pub traces: Vec<String>,
     /// Values beyond the y range, marked at its edge (a clipped spike).
     pub clipped: Vec<f64>,
+    /// A few points of each other curve drawn (a plane figure's `manifold:<controller>` and
+    /// `dot:<controller>`; see `figures::RowOut::curves`).
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub curves: BTreeMap<String, Vec<[f64; 2]>>,
 }
 
 /// What the test hook shows of the plots (`window.__smclab.plots`).
@@ -111,7 +118,11 @@ impl PlotsPanel {
             for id in FigureId::ALL {
                 let f = id.figure();
                 let mut on = self.figures.contains(&id);
-                let r = ui.toggle_value(&mut on, f.short()).on_hover_text(f.title());
+                let tip = match f.about() {
+                    Some(a) => format!("{}\n{a}", f.title()),
+                    None => f.title().to_string(),
+                };
+                let r = ui.toggle_value(&mut on, f.short()).on_hover_text(tip);
                 widgets.add(ui, &format!("figure:{}", f.key()), r.rect);
                 if r.changed() {
                     self.figures.retain(|x| *x != id);
@@ -137,70 +148,6 @@ impl PlotsPanel {
             ui.checkbox(&mut self.log_e, "log |e|")
                 .on_hover_text("Fig. 3 on a log scale, so that 1e-7 rad is visible");
         });
-    }
-
-    /// Keys 1–5 focus a figure, Esc shows them all again: while the pointer is over the plots
-    /// panel (so digits typed after a text field lost its focus elsewhere do nothing), and not
-    /// while typing in a field.
-    fn keys(&mut self, ui: &Ui) {
-        let over = ui.rect_contains_pointer(ui.max_rect());
-        if !over || ui.ctx().egui_wants_keyboard_input() {
-            return;
-        }
-        const KEYS: [Key; 5] = [Key::Num1, Key::Num2, Key::Num3, Key::Num4, Key::Num5];
-        for (k, id) in KEYS.iter().zip(FigureId::ALL) {
-            if ui.input_mut(|i| i.consume_key(Modifiers::NONE, *k)) {
-                self.focus = Some(id);
-                if !self.figures.contains(&id) {
-                    self.figures.push(id);
-                    self.figures.sort();
-                }
-            }
-        }
-        if self.focus.is_some() && ui.input_mut(|i| i.consume_key(Modifiers::NONE, Key::Escape)) {
-            self.focus = None;
-        }
-    }
-
-    /// Follows where the pointer input comes from; a touch outside the active plot releases it.
-    fn touch_input(&mut self, ui: &Ui) {
-        let (touched, moved, pressed, now) = ui.input(|i| {
-            let touched = i
-                .events
-                .iter()
-                .any(|e| matches!(e, egui::Event::Touch { .. }));
-            let moved = i
-                .events
-                .iter()
-                .any(|e| matches!(e, egui::Event::PointerMoved(_)));
-            let pressed = i
-                .pointer
-                .any_pressed()
-                .then(|| i.pointer.press_origin())
-                .flatten();
-            (touched, moved, pressed, i.time)
-        });
-        // Browsers follow a tap with emulated mouse events: only a mouse moving a while after
-        // the last touch is a mouse.
-        if touched {
-            self.touch = true;
-            self.last_touch = now;
-        } else if moved && now - self.last_touch > 1.0 && !self.phone {
-            self.touch = false;
-        }
-        // egui decides who gets a drag from the widgets of the frame before: a plot drawn for a
-        // mouse senses drags, and would take a phone's first swipe from the page.
-        if self.phone {
-            self.touch = true;
-        }
-        if let (Some(p), Some((_, _, rect))) = (pressed, self.active) {
-            if !rect.contains(p) {
-                self.active = None;
-            }
-        }
-        if !self.touch {
-            self.active = None;
-        }
     }
 
     /// The hook's view of the plots.
@@ -249,6 +196,12 @@ impl PlotsPanel {
                 controllers: &runs.scenario.controllers,
                 desired: drawn.contains(&FigureId::Theta),
                 reference: !reference.is_empty(),
+                planes: (
+                    drawn.iter().any(|f| !f.figure().time_x()),
+                    drawn.contains(&FigureId::Phase),
+                ),
+                slope: (self.log_e && drawn.contains(&FigureId::E))
+                    .then(|| figures::slope::legend(&runs.scenario.smc.c, &self.joints)),
                 touch_active: self.active.is_some(),
             },
             &mut self.hidden,
@@ -261,7 +214,7 @@ impl PlotsPanel {
         let shared_time_axis = Present::of(ui.ctx()).on;
         let (columns, height, joints_across) = if shared_time_axis {
             let left = total_height - (ui.cursor().top() - top);
-            let a = stack::arrange(ui, left, drawn.len(), joints.len());
+            let a = stack::arrange(ui, left, &drawn, joints.len());
             (a.columns, a.height, a.joints_across)
         } else {
             let rows = (drawn.len().max(1) * joints.len()) as f32;
@@ -301,7 +254,14 @@ impl PlotsPanel {
                     ))
                     .clone()
             });
-            let Ok(mut cache) = cache.lock() else {
+            let planes: Arc<Mutex<PlaneCache>> = ui.ctx().memory_mut(|m| {
+                m.data
+                    .get_temp_mut_or_default::<Arc<Mutex<PlaneCache>>>(Id::unique(
+                        "smclab-plane-cache",
+                    ))
+                    .clone()
+            });
+            let (Ok(mut cache), Ok(mut planes)) = (cache.lock(), planes.lock()) else {
                 return;
             };
             if joints_across {
@@ -316,9 +276,13 @@ impl PlotsPanel {
             let split = drawn.len().div_ceil(columns);
             let parts: Vec<&[FigureId]> = drawn.chunks(split.max(1)).collect();
             let mut column = |ui: &mut Ui, part: &[FigureId]| {
+                // The column's time axis goes under its last time series (a phase portrait
+                // below it draws its own x axis).
+                let axis_at = part.iter().rposition(|f| f.figure().time_x());
                 for (k, id) in part.iter().enumerate() {
                     let last = k + 1 == part.len();
-                    let mut cx = common.cx(!shared_time_axis || last, &mut cache);
+                    let time_axis = !shared_time_axis || axis_at == Some(k);
+                    let mut cx = common.cx(time_axis, &mut cache, &mut planes);
                     self.figure(ui, *id, &mut cx, widgets, &mut actions);
                     if !last {
                         ui.add_space(4.0);
@@ -382,8 +346,9 @@ impl PlotsPanel {
                     self.focus = None;
                 }
             } else {
+                let about = f.about().map(|a| format!("{a}\n")).unwrap_or_default();
                 let t = ui.add(egui::Button::new(title).frame(false)).on_hover_text(format!(
-                    "Fill the plot area with this figure (key {key_no} with the pointer over the plots; Esc returns)"
+                    "{about}Fill the plot area with this figure (key {key_no} with the pointer over the plots; Esc returns)"
                 ));
                 widgets.add(ui, &format!("title:{}", f.key()), t.rect);
                 if t.clicked() {
@@ -405,6 +370,7 @@ impl PlotsPanel {
                     bounds: r.bounds,
                     traces: r.traces.clone(),
                     clipped: r.clipped.clone(),
+                    curves: r.curves.clone(),
                 },
             );
         }

@@ -1,10 +1,11 @@
 //! How the plots panel stacks its figures in presentation mode, where every figure must be
 //! whole on screen: the height of each plot row that makes the figures, their titles and one
-//! time axis per column fill the panel ([`fit_height`]), in one column or, where one would
-//! leave the plots too flat to read, two ([`arrange`]); and what every figure of a frame draws
-//! from ([`Common`]).
+//! time axis per column fill the panel ([`fit_height`]; a figure whose x is not time, e.g. the
+//! phase portrait, draws its own x axis in every row, counted too), in one column or, where one
+//! would leave the plots too flat to read, with several joints side by side or in two columns
+//! ([`arrange`]); and what every figure of a frame draws from ([`Common`]).
 
-use crate::figures::{ticks, FigureCx, Shown, TraceCache};
+use crate::figures::{ticks, FigureCx, FigureId, PlaneCache, Shown, TraceCache};
 use crate::present::Present;
 use crate::runs::Runs;
 use egui::{Id, Ui};
@@ -22,28 +23,40 @@ pub struct Arrangement {
     pub joints_across: bool,
 }
 
-/// The arrangement of `figures` figures of `joints` joints each in `left` points of height:
-/// one column of figures; else, for several joints, the joints side by side; else two columns
-/// of figures; whichever first leaves rows at least [`TWO_COLUMNS_BELOW`] high (else the one
-/// with the highest rows).
-pub fn arrange(ui: &Ui, left: f32, figures: usize, joints: usize) -> Arrangement {
+/// The arrangement of `figures` of `joints` joints each in `left` points of height: one
+/// column of figures; else, for several joints, the joints side by side; else two columns of
+/// figures (the first `figures.len().div_ceil(2)` in the first, as the plots panel splits
+/// them); whichever first leaves rows at least [`TWO_COLUMNS_BELOW`] high (else the one with
+/// the highest rows).
+pub fn arrange(ui: &Ui, left: f32, figures: &[FigureId], joints: usize) -> Arrangement {
     let width = ui.available_width();
+    let fit = |part: &[FigureId], joints: usize, left: f32| {
+        let own_axes = part.iter().filter(|f| !f.figure().time_x()).count();
+        fit_height(ui, left, part.len(), joints, own_axes)
+    };
     let mut options = vec![Arrangement {
         columns: 1,
-        height: fit_height(ui, left, figures, joints),
+        height: fit(figures, joints, left),
         joints_across: false,
     }];
     if joints > 1 && width >= joints as f32 * JOINT_COLUMN_MIN {
+        // One "joint k" header above the figures, each figure one row of plots.
+        let header = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
         options.push(Arrangement {
             columns: 1,
-            height: fit_across(ui, left, figures),
+            height: fit(figures, 1, left - header),
             joints_across: true,
         });
     }
-    if figures >= 3 && width >= 2.0 * COLUMN_MIN {
+    if figures.len() >= 3 && width >= 2.0 * COLUMN_MIN {
+        let split = figures.len().div_ceil(2);
+        let h = figures
+            .chunks(split)
+            .map(|part| fit(part, joints, left))
+            .fold(f32::INFINITY, f32::min);
         options.push(Arrangement {
             columns: 2,
-            height: fit_height(ui, left, figures.div_ceil(2), joints),
+            height: h,
             joints_across: false,
         });
     }
@@ -73,7 +86,12 @@ pub struct Common<'a> {
 }
 
 impl Common<'_> {
-    pub fn cx<'b>(&'b self, time_axis: bool, cache: &'b mut TraceCache) -> FigureCx<'b> {
+    pub fn cx<'b>(
+        &'b self,
+        time_axis: bool,
+        cache: &'b mut TraceCache,
+        planes: &'b mut PlaneCache,
+    ) -> FigureCx<'b> {
         FigureCx {
             runs: self.runs,
             shown: self.shown,
@@ -91,6 +109,7 @@ impl Common<'_> {
             link: Id::unique("smclab-plots"),
             dark: self.dark,
             cache,
+            planes,
         }
     }
 }
@@ -109,9 +128,10 @@ pub const FIT_MIN: f32 = 56.0;
 
 /// The height of each row (without its time axis) that makes `figures` figures of `joints`
 /// rows each, their titles and the one time axis at the bottom, fill `left` points: what the
-/// plots panel draws in presentation mode; below [`FIT_MIN`] when they do not fit (the panel
-/// then draws [`FIT_MIN`] and scrolls).
-pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize) -> f32 {
+/// plots panel draws in presentation mode; `own_axes` of the figures draw an x axis of their
+/// own in each of their rows. Below [`FIT_MIN`] when they do not fit (the panel then draws
+/// [`FIT_MIN`] and scrolls).
+pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize, own_axes: usize) -> f32 {
     let sp = ui.spacing().item_spacing.y;
     let (n, rows) = (
         figures.max(1) as f32,
@@ -128,13 +148,7 @@ pub fn fit_height(ui: &Ui, left: f32, figures: usize, joints: usize) -> f32 {
         0.0
     };
     let axis = ticks::x_thickness(true, Present::of(ui.ctx()).text);
-    let fixed = n * title + (n - 1.0) * gap + rows * (label + sp) + axis + 2.0;
+    let own = (own_axes * joints.max(1)) as f32 * axis;
+    let fixed = n * title + (n - 1.0) * gap + rows * (label + sp) + axis + own + 2.0;
     ((left - fixed) / rows).floor()
-}
-
-/// [`fit_height`] with the joints side by side: one "joint k" header row above the figures,
-/// each figure its title and one row of plots.
-pub fn fit_across(ui: &Ui, left: f32, figures: usize) -> f32 {
-    let header = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
-    fit_height(ui, left - header, figures, 1)
 }

@@ -215,7 +215,7 @@ pub fn ui(
             ),
             Some(p) => ui
                 .button(
-                    RichText::new(format!("● Stop ({:.0} %)", 100.0 * p)).color(colors::error(dark)),
+                    RichText::new(format!("Stop ({:.0} %)", 100.0 * p)).color(colors::error(dark)),
                 )
                 .on_hover_text("Recording: stop now and download what was recorded"),
         };
