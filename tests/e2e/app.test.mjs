@@ -362,20 +362,20 @@ for (const mode of modes) {
       await page.dispatchEvent("canvas", "mouseleave");
       await page.waitForTimeout(300);
       h = await settled(page);
-      const r0 = h.widgets["plot:e"];
-      assert.ok(r0 && r0[1] + r0[3] < 844 && r0[1] > 0, `Fig. 3 on screen: ${r0}`);
-      const b0 = h.plots.drawn["e:1"].bounds;
+      const r0 = h.widgets["plot:theta"];
+      assert.ok(r0 && r0[1] + r0[3] < 844 && r0[1] > 0, `Fig. 2 on screen: ${r0}`);
+      const b0 = h.plots.drawn["theta:1"].bounds;
       h = await swipe(r0[0] + r0[2] / 2, r0[1] + r0[3] / 2, r0[0] + r0[2] / 2 - 20, r0[1] + r0[3] / 2 - 250);
-      const r1 = h.widgets["plot:e"];
+      const r1 = h.widgets["plot:theta"];
       assert.ok(r1[1] < r0[1] - 100, `the page scrolled: plot top ${r0[1]} -> ${r1[1]}`);
-      assert.deepEqual(h.plots.drawn["e:1"].bounds, b0, "the swipe left the plot's axes as they were");
+      assert.deepEqual(h.plots.drawn["theta:1"].bounds, b0, "the swipe left the plot's axes as they were");
       assert.equal(h.plots.zoom, null);
       // A swipe over its y axis does not rescale it (it used to: ±200 rad).
       const ax = [r1[0] - 25, r1[1] + r1[3] / 2];
       h = await swipe(ax[0], ax[1], ax[0], ax[1] + 200);
-      const r2 = h.widgets["plot:e"];
+      const r2 = h.widgets["plot:theta"];
       t.diagnostic(`swipe over the y axis moved the page ${r2[1] - r1[1]} px`);
-      assert.deepEqual(h.plots.drawn["e:1"].bounds, b0, "the y axis did not rescale");
+      assert.deepEqual(h.plots.drawn["theta:1"].bounds, b0, "the y axis did not rescale");
       // A tap activates the plot (outlined; the legend says how to release it), a tap
       // elsewhere releases it. Its one-finger pan and pinch: crates/app/tests/plots.rs.
       const tap = async (x, y) => {
@@ -385,7 +385,7 @@ for (const mode of modes) {
         await page.waitForTimeout(400);
       };
       await tap(r2[0] + r2[2] / 2, r2[1] + r2[3] / 2);
-      h = await waitHook(page, (x) => x.plots.active === "e:1", "a tap activates Fig. 3", 20_000);
+      h = await waitHook(page, (x) => x.plots.active === "theta:1", "a tap activates Fig. 2", 20_000);
       await shot(page, `${mode}-phone-touch`);
       const lg = h.widgets.legend;
       await tap(lg[0] + 10, lg[1] + 10);
@@ -545,9 +545,9 @@ for (const mode of modes) {
       t.diagnostic(`${mode}: ${wall.toFixed(1)} s of playback recorded as ${duration.toFixed(2)} s of video (${bytes.length} bytes)`);
       assert.ok(Number.isFinite(duration) && duration > 0.5, `a duration: ${duration}`);
       assert.ok(Math.abs(duration - wall) < Math.max(1.5, 0.3 * wall), `the video lasts as long as the playback: ${duration} s vs ${wall} s`);
-      h = await hook(page);
+      // The status line says so from the frame after the download.
+      h = await waitHook(page, (x) => /downloaded smclab-paper\.webm/.test(x.status ?? ""), "the recording's status line", 20_000);
       assert.equal(h.recording, null, "the recording ended with the run");
-      assert.match(h.status ?? "", /downloaded smclab-paper\.webm/);
       assert.deepEqual(problems, []);
     });
 
