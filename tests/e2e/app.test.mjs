@@ -491,7 +491,8 @@ for (const mode of modes) {
       await click(page, "presentation");
       h = await waitHook(page, (x) => x.presentation, "Present on");
       await page.keyboard.press("PageDown");
-      h = await waitHook(page, (x) => x.lesson?.step === 2 && !x.busy && x.fragment.endsWith("lesson=paper-in-six-steps&step=2"), "step 2 in the link", 300_000);
+      // The step's scenario lands first, its view in the frame after (as a link's).
+      h = await waitHook(page, (x) => x.lesson?.step === 2 && !x.busy && x.view_link.includes("view.log_e=1") && x.fragment.endsWith("lesson=paper-in-six-steps&step=2"), "step 2 and its view in the link", 300_000);
       assert.equal(h.lesson.steps, 6);
       assert.ok(h.view_link.includes("view.log_e=1"), `step 2's view: log |e| (${h.view_link})`);
       h = await settled(page);
@@ -520,9 +521,15 @@ for (const mode of modes) {
       await page.setViewportSize({ width: 1280, height: 720 });
       await page.goto(`${baseUrl}#v=1&preset=paper&t_end=2`, { waitUntil: "load" });
       let h = await waitHook(page, (x) => x.ready && !x.busy && x.t_end === 2, "the runs", 300_000);
+      // The recording's own span, from the frame it starts to the frame it stops (the hook
+      // says so), not counting the click's and the download's frames.
+      const downloaded = page.waitForEvent("download", { timeout: 180_000 });
+      await click(page, "record");
+      await waitHook(page, (x) => x.recording != null, "the recording started", 30_000);
       const t0 = Date.now();
-      const [dl] = await Promise.all([page.waitForEvent("download", { timeout: 180_000 }), click(page, "record")]);
+      await waitHook(page, (x) => x.recording == null, "the recording ended", 180_000);
       const wall = (Date.now() - t0) / 1000;
+      const dl = await downloaded;
       assert.match(dl.suggestedFilename(), /^smclab-paper\.webm$/);
       const bytes = fs.readFileSync(await dl.path());
       assert.ok(bytes.length > 2000, `a non-empty video: ${bytes.length} bytes`);
@@ -544,7 +551,7 @@ for (const mode of modes) {
       }, bytes.toString("base64"));
       t.diagnostic(`${mode}: ${wall.toFixed(1)} s of playback recorded as ${duration.toFixed(2)} s of video (${bytes.length} bytes)`);
       assert.ok(Number.isFinite(duration) && duration > 0.5, `a duration: ${duration}`);
-      assert.ok(Math.abs(duration - wall) < Math.max(1.5, 0.3 * wall), `the video lasts as long as the playback: ${duration} s vs ${wall} s`);
+      assert.ok(Math.abs(duration - wall) < Math.max(1.5, 0.3 * wall), `the video lasts as long as the recording: ${duration} s vs ${wall} s`);
       // The status line says so from the frame after the download.
       h = await waitHook(page, (x) => /downloaded smclab-paper\.webm/.test(x.status ?? ""), "the recording's status line", 20_000);
       assert.equal(h.recording, null, "the recording ended with the run");
