@@ -190,6 +190,8 @@ pub fn ui(
             actions.push(Action::Export(ExportFormat::Json));
         }
         let g = ui.add_enabled_ui(!session.shot_pending(), |ui| {
+            // One line, or the next row: squeezed at a row's end on a phone it stood in a column.
+            ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Extend);
             ui.menu_button("PNG", |ui| {
                 for (part, label, key) in [
                     (PngPart::Window, "The whole window", "png:window"),
