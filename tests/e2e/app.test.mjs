@@ -569,6 +569,12 @@ for (const mode of modes) {
       h = await waitHook(page, (x) => x.palette === "colour-blind", "the palette");
       await page.keyboard.press("?");
       h = await waitHook(page, (x) => !x.widgets.help_window, "the window closed");
+      // At t = 0.4 s, where the arms are apart (they start together and converge later).
+      if (h.playing) await page.keyboard.press("Space");
+      await page.keyboard.press("Home");
+      for (let i = 0; i < 4; i++) await page.keyboard.press("Shift+ArrowRight");
+      await waitHook(page, (x) => Math.abs(x.t - 0.4) < 1e-6, "t = 0.4 s");
+      await page.waitForTimeout(800);
       h = await settled(page);
       const img = await shot(page, `${mode}-colour-blind`);
       for (const [c, rgb] of Object.entries(h.colours)) {
