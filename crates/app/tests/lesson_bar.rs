@@ -4,7 +4,7 @@
 //! opens the bar at that step with the link's own scenario; bad lesson keys are named.
 
 mod common;
-use common::settle;
+use common::{click_at, missing_math_glyphs, settle, widget as rect};
 use egui_kittest::Harness;
 use smclab_app::session::Session;
 use smclab_app::TunerApp;
@@ -24,27 +24,9 @@ fn harness(fragment: &str) -> Harness<'static, TunerApp> {
     h
 }
 
-fn rect(h: &Harness<'static, TunerApp>, name: &str) -> egui::Rect {
-    let r = h.state().hook().widgets.get(name).copied();
-    let r = r.unwrap_or_else(|| panic!("{name} not drawn"));
-    egui::Rect::from_min_size(egui::pos2(r[0], r[1]), egui::vec2(r[2], r[3]))
-}
-
 fn click(h: &mut Harness<'static, TunerApp>, name: &str) {
-    use egui::{Event, Modifiers, PointerButton};
     let p = rect(h, name).center();
-    for pressed in [None, Some(true), Some(false)] {
-        h.input_mut().events.push(Event::PointerMoved(p));
-        if let Some(pressed) = pressed {
-            h.input_mut().events.push(Event::PointerButton {
-                pos: p,
-                button: PointerButton::Primary,
-                pressed,
-                modifiers: Modifiers::NONE,
-            });
-        }
-        h.step();
-    }
+    click_at(h, p);
 }
 
 /// A few frames past the debounce, runs done.
@@ -155,11 +137,6 @@ fn a_link_with_lesson_keys_opens_the_bar_at_that_step_with_the_links_scenario() 
 
 #[test]
 fn every_lesson_text_is_drawable_in_the_math_font() {
-    let ctx = egui::Context::default();
-    ctx.set_fonts(smclab_app::fonts::definitions());
-    let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
-    out.textures_delta.clear();
-    let font = egui::FontId::new(14.0, smclab_app::fonts::math());
     for l in lesson::all() {
         let l = l.expect("a shipped lesson loads");
         let mut texts = vec![l.title.clone(), l.summary.clone()];
@@ -169,8 +146,7 @@ fn every_lesson_text_is_drawable_in_the_math_font() {
             texts.extend(st.try_this.as_ref().map(|t| t.text.clone()));
         }
         for t in texts {
-            let missing: Vec<char> =
-                ctx.fonts_mut(|f| t.chars().filter(|&c| !f.has_glyph(&font, c)).collect());
+            let missing = missing_math_glyphs(&t);
             assert!(missing.is_empty(), "{}: '{t}' lacks {missing:?}", l.name);
         }
     }

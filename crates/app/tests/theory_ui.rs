@@ -4,7 +4,7 @@
 //! undo step), and the Equations tab shows each law's numbered equations with live values.
 
 mod common;
-use common::settle;
+use common::{click_at as click, missing_math_glyphs, settle, widget as rect};
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::Harness;
 use smclab_app::TunerApp;
@@ -26,28 +26,6 @@ fn app(scn: Scenario) -> Harness<'static, TunerApp> {
     h.state_mut().playback.playing = false;
     h.step();
     h
-}
-
-fn rect(h: &Harness<'static, TunerApp>, name: &str) -> egui::Rect {
-    let r = h.state().hook().widgets.get(name).copied();
-    let r = r.unwrap_or_else(|| panic!("{name} not drawn"));
-    egui::Rect::from_min_size(egui::pos2(r[0], r[1]), egui::vec2(r[2], r[3]))
-}
-
-fn click(h: &mut Harness<'static, TunerApp>, p: egui::Pos2) {
-    use egui::{Event, Modifiers, PointerButton};
-    for pressed in [None, Some(true), Some(false)] {
-        h.input_mut().events.push(Event::PointerMoved(p));
-        if let Some(pressed) = pressed {
-            h.input_mut().events.push(Event::PointerButton {
-                pos: p,
-                button: PointerButton::Primary,
-                pressed,
-                modifiers: Modifiers::NONE,
-            });
-        }
-        h.step();
-    }
 }
 
 fn open_tab(h: &mut Harness<'static, TunerApp>, tab: &str) {
@@ -213,20 +191,10 @@ fn the_equations_tab_numbers_each_law_and_shows_live_values() {
 #[test]
 fn every_equation_is_drawable_in_the_math_font() {
     use smclab_core::controller::Controller;
-    let ctx = egui::Context::default();
-    ctx.set_fonts(smclab_app::fonts::definitions());
-    let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
-    out.textures_delta.clear();
-    let font = egui::FontId::new(14.0, smclab_app::fonts::math());
     let scn = Scenario::paper();
     for c in ControllerId::ALL {
         for eq in scn.controller(c).equations() {
-            let missing: Vec<char> = ctx.fonts_mut(|f| {
-                eq.text
-                    .chars()
-                    .filter(|&ch| !f.has_glyph(&font, ch))
-                    .collect()
-            });
+            let missing = missing_math_glyphs(eq.text);
             assert!(missing.is_empty(), "{c}: '{}' lacks {missing:?}", eq.text);
         }
     }

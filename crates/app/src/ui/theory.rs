@@ -95,31 +95,31 @@ impl TheoryPanel {
                         ui.strong(format!("joint {j}"));
                     }
                     ui.end_row();
-                    row(ui, "reaches s = 0 at", rc, |j| {
+                    row(ui, "reaches s = 0 at", |j| {
                         time(rc.joints[j].reaching_time).into()
                     });
-                    row(ui, "sliding afterwards", rc, |j| {
+                    row(ui, "sliding afterwards", |j| {
                         match rc.joints[j].sliding_fraction {
                             Some(f) => format!("{:.0} %", 100.0 * f),
                             None => "—".into(),
                         }
                         .into()
                     });
-                    row(ui, "converged from", rc, |j| {
+                    row(ui, "converged from", |j| {
                         time(rc.joints[j].converged_at).into()
                     });
                     if rc.joints.iter().any(|j| j.eq15.is_some()) {
                         eq15_row(ui, rc, dark);
                     }
                     if rc.joints.iter().any(|j| j.eq23.k_admissible.is_some()) {
-                        row(ui, "eq. 23: K* of Σ1, Σ2", rc, |j| {
+                        row(ui, "eq. 23: K* of Σ1, Σ2", |j| {
                             rc.joints[j]
                                 .eq23
                                 .k_admissible
                                 .map_or("—".into(), fmt_sig)
                                 .into()
                         });
-                        row(ui, "K the run met", rc, |j| {
+                        row(ui, "K the run met", |j| {
                             match &rc.joints[j].eq23.measured {
                                 Some(m) => fmt_sig(m.k),
                                 None => "—".into(),
@@ -157,7 +157,7 @@ impl TheoryPanel {
 }
 
 /// One row of the grid: its label, then one cell per joint.
-fn row(ui: &mut Ui, label: &str, _rc: &RunChecks, cell: impl Fn(usize) -> RichText) {
+fn row(ui: &mut Ui, label: &str, cell: impl Fn(usize) -> RichText) {
     ui.label(label);
     for j in 0..NJ {
         ui.label(cell(j).monospace());

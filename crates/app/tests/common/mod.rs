@@ -26,6 +26,40 @@ pub fn settle(h: &mut Harness<'static, TunerApp>) {
     panic!("runs never finished");
 }
 
+/// A widget's rectangle (points) from the hook; panics naming it when it was not drawn.
+pub fn widget(h: &Harness<'static, TunerApp>, name: &str) -> egui::Rect {
+    let r = h.state().hook().widgets.get(name).copied();
+    let r = r.unwrap_or_else(|| panic!("{name} not drawn"));
+    egui::Rect::from_min_size(egui::pos2(r[0], r[1]), egui::vec2(r[2], r[3]))
+}
+
+/// A mouse click at `p`: the pointer moves there, presses, releases, one frame each.
+pub fn click_at(h: &mut Harness<'static, TunerApp>, p: egui::Pos2) {
+    use egui::{Event, Modifiers, PointerButton};
+    for pressed in [None, Some(true), Some(false)] {
+        h.input_mut().events.push(Event::PointerMoved(p));
+        if let Some(pressed) = pressed {
+            h.input_mut().events.push(Event::PointerButton {
+                pos: p,
+                button: PointerButton::Primary,
+                pressed,
+                modifiers: Modifiers::NONE,
+            });
+        }
+        h.step();
+    }
+}
+
+/// The characters of `text` the app's math font family (`fonts::math`) cannot draw.
+pub fn missing_math_glyphs(text: &str) -> Vec<char> {
+    let ctx = egui::Context::default();
+    ctx.set_fonts(smclab_app::fonts::definitions());
+    let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
+    out.textures_delta.clear();
+    let font = egui::FontId::new(14.0, smclab_app::fonts::math());
+    ctx.fonts_mut(|f| text.chars().filter(|&c| !f.has_glyph(&font, c)).collect())
+}
+
 /// The non-ASCII characters of `text` that egui's default fonts cannot draw (sorted, unique).
 pub fn missing_glyphs(text: &str) -> Vec<char> {
     let ctx = egui::Context::default();
