@@ -15,6 +15,7 @@ pub mod ftsmc;
 pub mod gauss;
 pub mod hardware;
 pub mod integrator;
+pub mod job;
 pub mod joint;
 pub mod json;
 pub mod kinematics;

@@ -332,3 +332,26 @@ fn diverged_cells_are_flagged_without_a_value() {
         .unwrap();
     assert_eq!((r.status, r.value), (CellStatus::Undefined, None));
 }
+
+#[test]
+fn a_cell_from_a_workers_outcome_equals_the_cell_run_here() {
+    // What the browser's workers do: the cell's scenario as a fragment, run by `job::run`, its
+    // outcome carried as floats and read back, then the cell's result from it.
+    use smclab_core::job;
+    let s = Sweep::new(
+        axis("ftsmc.sigma1:10:100:3"),
+        axis("ftsmc.sigma2:10:100:2"),
+        Metric::parse("tv").unwrap(),
+    )
+    .unwrap();
+    let plan = Plan::new(&s, &short()).unwrap();
+    for &cell in plan.order() {
+        let (fragment, c) = job::request(&plan.scenario(cell), plan.controller);
+        let floats = job::run(&fragment, c).unwrap().to_floats();
+        let outcome = job::Outcome::from_floats(&floats).unwrap();
+        assert_eq!(
+            plan.result_from(cell, &outcome),
+            plan.evaluate(cell).unwrap()
+        );
+    }
+}

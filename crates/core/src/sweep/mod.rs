@@ -13,7 +13,7 @@ pub use axis::{numeric_key, Axis, Scale};
 pub use error::{ErrorKind, SweepError};
 pub use order::{coarse_to_fine, GridCell, Shard};
 
-use crate::metrics::Summary;
+use crate::job::Outcome;
 use crate::objective::Metric;
 use crate::params::{fmt_num, ParamError};
 use crate::registry::ControllerId;
@@ -157,14 +157,19 @@ impl Plan {
 
     /// The result of a cell from its finished (or diverged) run.
     pub fn result_of(&self, cell: GridCell, run: &Run) -> CellResult {
-        let summary = Summary::of(run);
-        let diverged_at = match (run.diverged(), &summary) {
-            (Some((t, _)), _) => Some(t),
+        self.result_from(cell, &Outcome::of(run))
+    }
+
+    /// The result of a cell from its run's [`Outcome`] (what a worker sends back).
+    pub fn result_from(&self, cell: GridCell, outcome: &Outcome) -> CellResult {
+        let summary = outcome.summary.as_ref();
+        let diverged_at = match (outcome.diverged_at, summary) {
+            (Some(t), _) => Some(t),
             (None, None) => Some(0.0),
             (None, Some(_)) => None,
         };
         let finished = summary.filter(|_| diverged_at.is_none());
-        let value = finished.as_ref().and_then(|s| self.sweep.metric.value(s));
+        let value = finished.and_then(|s| self.sweep.metric.value(s));
         let status = match (diverged_at, value) {
             (Some(_), _) => CellStatus::Diverged,
             (None, Some(_)) => CellStatus::Ok,
@@ -178,8 +183,8 @@ impl Plan {
             status,
             value,
             diverged_at,
-            mean_abs_error: finished.as_ref().map(|s| s.mean_abs_error),
-            torque_total_variation: finished.as_ref().map(|s| s.torque_total_variation),
+            mean_abs_error: finished.map(|s| s.mean_abs_error),
+            torque_total_variation: finished.map(|s| s.torque_total_variation),
         }
     }
 

@@ -9,6 +9,7 @@
 
 use super::robust::Perturbation;
 use super::{Aggregate, TuneSpec, MAX_BUDGET, MAX_PLANTS};
+use crate::job::Outcome;
 use crate::metrics::Summary;
 use crate::objective::Metric;
 use crate::params::{fmt_num, parse_joint, ParamError};
@@ -201,20 +202,36 @@ impl Problem {
 
     /// The cost of one run (see the module's doc).
     pub fn run_cost(&self, run: &Run) -> f64 {
+        self.outcome_cost(&Outcome::of(run)).0
+    }
+
+    /// The cost of one run from its [`Outcome`] (what a worker sends back) and whether it
+    /// diverged.
+    pub fn outcome_cost(&self, o: &Outcome) -> (f64, bool) {
         let w = self.spec.cost.total_weight();
         let t_end = self.base.steps() as f64 * self.base.dt;
-        match (run.diverged(), Summary::of(run)) {
+        let cost = match (o.diverged_at, &o.summary) {
             (None, Some(s)) => self
                 .spec
                 .cost
                 .terms
                 .iter()
                 .zip(&self.reference)
-                .map(|((m, wk), r)| wk * value_or_horizon(*m, &s, t_end) / r)
+                .map(|((m, wk), r)| wk * value_or_horizon(*m, s, t_end) / r)
                 .sum(),
-            (Some((t, _)), _) => w * DIVERGENCE_PENALTY * (2.0 - (t / t_end).clamp(0.0, 1.0)),
+            (Some(t), _) => w * DIVERGENCE_PENALTY * (2.0 - (t / t_end).clamp(0.0, 1.0)),
             (None, None) => w * DIVERGENCE_PENALTY * 2.0,
-        }
+        };
+        (cost, o.diverged_at.is_some())
+    }
+
+    /// The cost of a run that could not start (its scenario failed validation): Σ w_k · 300,
+    /// more than any divergence; it counts as diverged.
+    pub fn invalid_cost(&self) -> (f64, bool) {
+        (
+            self.spec.cost.total_weight() * DIVERGENCE_PENALTY * 3.0,
+            true,
+        )
     }
 
     /// The cost of one of a point's runs and whether it diverged. A scenario that failed
@@ -222,11 +239,8 @@ impl Problem {
     /// costs Σ w_k · 300, more than any divergence, and counts as diverged.
     pub fn outcome(&self, run: &Result<Run, Vec<ParamError>>) -> (f64, bool) {
         match run {
-            Ok(r) => (self.run_cost(r), r.diverged().is_some()),
-            Err(_) => (
-                self.spec.cost.total_weight() * DIVERGENCE_PENALTY * 3.0,
-                true,
-            ),
+            Ok(r) => self.outcome_cost(&Outcome::of(r)),
+            Err(_) => self.invalid_cost(),
         }
     }
 
