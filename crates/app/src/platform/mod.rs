@@ -6,6 +6,11 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native;
+pub mod pool;
+#[cfg(not(target_arch = "wasm32"))]
+mod pool_native;
+#[cfg(target_arch = "wasm32")]
+mod pool_web;
 #[cfg(target_arch = "wasm32")]
 mod record_web;
 #[cfg(target_arch = "wasm32")]
@@ -13,6 +18,10 @@ mod web;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub use native::*;
+#[cfg(not(target_arch = "wasm32"))]
+pub use pool_native::Pool;
+#[cfg(target_arch = "wasm32")]
+pub use pool_web::Pool;
 #[cfg(target_arch = "wasm32")]
 pub use record_web::Recorder;
 #[cfg(target_arch = "wasm32")]
