@@ -26,6 +26,8 @@ pub enum Why {
     Undo,
     /// A lesson step chosen (the lesson bar, the Lessons menu): one pushed entry.
     Lesson,
+    /// A gain map's cell (or the tuner's best gains) loaded: one pushed entry.
+    Sweep,
 }
 
 /// The part of the window a PNG export shows.
@@ -139,4 +141,10 @@ pub enum Action {
     PinReference,
     /// Drop the pinned reference.
     UnpinReference,
+    /// Open or close the gain map window.
+    ShowSweep(bool),
+    /// Compute this gain map on the running scenario (`sweeps/`).
+    StartSweep(smclab_core::sweep::Sweep),
+    /// Stop the gain map being computed (its cells stay).
+    CancelSweep,
 }

@@ -13,6 +13,8 @@
 //! Times are the frame time egui is given (`InputState::time`), so tests drive them.
 
 mod classroom;
+mod sweep;
+mod view;
 
 use crate::action::{Action, Why};
 use crate::history::History;
@@ -29,7 +31,6 @@ use crate::ui::plots::PlotsPanel;
 use crate::ui::presets::PresetsWindow;
 use crate::ui::qr_window::QrWindow;
 use crate::ui::{self, layout, View};
-use crate::view_link::ViewState;
 use crate::widgets::Widgets;
 use egui::Ui;
 use smclab_core::params::ParamError;
@@ -76,6 +77,9 @@ pub struct TunerApp {
     pub history: History,
     /// The runs pinned as a reference (`reference.rs`).
     pub compare: Compare,
+    /// The gain map: its window, and the pool of workers computing it (`sweeps/`).
+    pub sweep_window: crate::ui::sweep_window::SweepWindow,
+    pub sweeps: crate::sweeps::Sweeps,
 }
 
 impl TunerApp {
@@ -116,6 +120,8 @@ impl TunerApp {
             session,
             history: History::default(),
             compare: Compare::default(),
+            sweep_window: Default::default(),
+            sweeps: Default::default(),
         }
     }
 
@@ -187,6 +193,9 @@ impl TunerApp {
                     }
                 }
                 Action::UnpinReference => self.compare.unpin(),
+                a @ (Action::ShowSweep(_) | Action::StartSweep(_) | Action::CancelSweep) => {
+                    self.sweep_action(a, ctx, now)
+                }
                 a @ (Action::LessonStep { .. }
                 | Action::CloseLesson
                 | Action::ToggleHelp
@@ -226,40 +235,6 @@ impl TunerApp {
             Why::Reset(Some(c)) => self.gains.resync_controller(c),
             _ => self.gains.resync(),
         }
-    }
-
-    /// The view a share link carries (`view_link`): the plots' figures, joints, log |e|, focus
-    /// and window, the playback time when paused, whether a reference is pinned.
-    pub fn view_state(&self) -> ViewState {
-        ViewState {
-            figures: self.plots.figures.clone(),
-            joints: self.plots.joints,
-            log_e: self.plots.log_e,
-            focus: self.plots.focus,
-            zoom: self.plots.zoom,
-            t: (!self.playback.playing).then_some(self.playback.t),
-            reference: self.compare.is_on(),
-            lesson: self.lesson.as_ref().map(|(at, _)| at.clone()),
-        }
-    }
-
-    /// Shows a link's view (decoded and checked by `view_link`); without a time it plays.
-    fn apply_view(&mut self, v: ViewState) {
-        (self.plots.figures, self.plots.joints) = (v.figures, v.joints);
-        (self.plots.log_e, self.plots.focus, self.plots.zoom) = (v.log_e, v.focus, v.zoom);
-        match v.t {
-            Some(t) => self.playback.seek(t, self.edit.t_end),
-            None => self.playback.playing = true,
-        }
-        if v.reference != self.compare.is_on() {
-            if v.reference {
-                self.compare.pin_when_ready = true;
-            } else {
-                self.compare.unpin();
-            }
-        }
-        // The lesson bar stands where the link says (a link without lesson keys closes it).
-        self.lesson = v.lesson.and_then(|at| at.lesson().map(|l| (at, l)));
     }
 
     /// Checks the edited scenario; when valid and different, re-runs what it affects. Returns
@@ -341,6 +316,7 @@ impl TunerApp {
                 &self.history,
                 &self.compare,
                 &mut self.presets.open,
+                self.sweep_window.open,
                 self.recording.progress(),
                 now,
                 &mut self.widgets,
@@ -358,6 +334,13 @@ impl TunerApp {
         // The same link as the address bar and Copy link: the scenario and the view.
         let link = self.session.link(&self.runs.scenario);
         actions.extend(self.qr.ui(ui.ctx(), &link, &mut self.widgets));
+        let sw = &mut self.sweep_window;
+        actions.extend(sw.ui(
+            ui.ctx(),
+            &self.sweeps,
+            &self.runs.scenario,
+            &mut self.widgets,
+        ));
         if let Some(cb) = self.help.ui(ui.ctx(), &mut self.widgets) {
             actions.push(Action::SetColourBlind(cb));
         }
@@ -382,6 +365,7 @@ impl TunerApp {
         // (3) Actions, (4) runs, and the address bar and saved work follow them.
         let why = self.apply(actions, ui.ctx(), now);
         let sim_ms = self.recompute();
+        self.sweep_frame(ui.ctx(), now);
         self.compare.pin_if_asked(&self.runs);
         self.compare.follow(&self.runs.scenario);
         let view_link = self.view_state().encode();
@@ -417,6 +401,7 @@ impl TunerApp {
             history: &self.history,
             compare: &self.compare,
             presets_open: self.presets.open,
+            sweep: crate::ui::sweep_window::SweepHook::of(&self.sweep_window, &self.sweeps),
             arm_view,
             ui_ms: now_ms() - t0,
             sim_ms: sim_ms.unwrap_or(0.0),

@@ -134,6 +134,8 @@ pub struct Hook {
     pub reference_pinned: bool,
     pub reference_runs: usize,
     pub reference_notice: Option<String>,
+    /// The gain map (`ui/sweep_window.rs`).
+    pub sweep: crate::ui::sweep_window::SweepHook,
     /// Share link, presets, saved work, import/export (`session/`), at the top level.
     #[serde(flatten)]
     pub work: WorkHook,
@@ -223,6 +225,7 @@ pub struct Sources<'a> {
     pub compare: &'a Compare,
     /// Whether the presets window is open.
     pub presets_open: bool,
+    pub sweep: crate::ui::sweep_window::SweepHook,
     /// Which arm view drew (`wgpu`, `painter`).
     pub arm_view: &'a str,
     /// CPU time of this frame's UI code and of its simulation slice (ms).
@@ -418,6 +421,7 @@ impl Hook {
         self.reference_runs = s.compare.shown().len();
         self.reference_notice = s.compare.notice.clone();
         self.work = work_hook(s.session, &runs.scenario, s.presets_open);
+        self.sweep = s.sweep.clone();
     }
 
     /// Publishes the hook as `window.__smclab` (wasm) and mirrors a short status into the

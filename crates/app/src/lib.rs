@@ -31,6 +31,8 @@ pub mod runs;
 pub mod session;
 pub mod share;
 pub mod storage;
+pub mod sweep_link;
+pub mod sweeps;
 pub mod ui;
 pub mod view_link;
 pub mod widgets;

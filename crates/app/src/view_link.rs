@@ -40,6 +40,8 @@ pub struct ViewState {
     pub reference: bool,
     /// The lesson open in the lesson bar, and its step (`lesson=…&step=…`, `lesson_link`).
     pub lesson: Option<LessonAt>,
+    /// The gain map of the sweep window (`sweep.*`, `sweep_link`).
+    pub sweep: Option<smclab_core::sweep::Sweep>,
 }
 
 impl Default for ViewState {
@@ -54,6 +56,7 @@ impl Default for ViewState {
             t: None,
             reference: false,
             lesson: None,
+            sweep: None,
         }
     }
 }
@@ -126,6 +129,7 @@ impl ViewState {
             .map(|(k, v)| format!("{VIEW_PREFIX}{k}={}", percent_encode(v)))
             .collect();
         entries.extend(self.lesson.as_ref().map(LessonAt::encode));
+        entries.extend(self.sweep.as_ref().map(crate::sweep_link::encode));
         entries.join("&")
     }
 }
@@ -154,7 +158,12 @@ pub fn decode(entries: &[(String, String)], t_end: f64) -> (ViewState, Vec<Param
     let mut v = ViewState::default();
     let mut errs = Vec::new();
     let (mut lesson, mut step) = (None, None);
-    for (key, value) in entries {
+    let (map, entries): (Vec<_>, Vec<_>) = entries
+        .iter()
+        .cloned()
+        .partition(|(k, _)| crate::sweep_link::is_sweep_key(k));
+    v.sweep = crate::sweep_link::decode(&map, &mut errs);
+    for (key, value) in &entries {
         match key.as_str() {
             "lesson" => lesson = Some(value.as_str()),
             "step" => step = Some(value.as_str()),
@@ -315,6 +324,7 @@ mod tests {
                 name: "alpha".into(),
                 step: 1,
             }),
+            sweep: None,
         };
         let text = v.encode();
         assert_eq!(

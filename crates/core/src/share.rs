@@ -33,9 +33,13 @@ pub const VIEW_PREFIX: &str = "view.";
 /// the scenario, returned with the `view.*` entries.
 pub const LESSON_KEYS: [&str; 2] = ["lesson", "step"];
 
-/// Whether a link's key is view state (a `view.*` key or one of [`LESSON_KEYS`]).
+/// The prefix of a gain map's entries (`sweep::codec`): view state too, the map the page shows.
+pub const SWEEP_PREFIX: &str = "sweep.";
+
+/// Whether a link's key is view state (a `view.*` key, one of [`LESSON_KEYS`], or a
+/// `sweep.*` entry).
 pub fn is_view_key(k: &str) -> bool {
-    k.starts_with(VIEW_PREFIX) || LESSON_KEYS.contains(&k)
+    k.starts_with(VIEW_PREFIX) || LESSON_KEYS.contains(&k) || k.starts_with(SWEEP_PREFIX)
 }
 
 /// A decoded link: the scenario to run, what was rejected (empty for a clean link) and the
@@ -44,8 +48,8 @@ pub fn is_view_key(k: &str) -> bool {
 pub struct Decoded {
     pub scenario: Scenario,
     pub rejected: Vec<ParamError>,
-    /// The `view.*` and [`LESSON_KEYS`] entries (key with its prefix, value), in the link's
-    /// order; never applied to the scenario nor checked here.
+    /// The `view.*`, [`LESSON_KEYS`] and `sweep.*` entries (key with its prefix, value), in
+    /// the link's order; never applied to the scenario nor checked here.
     pub view: Vec<(String, String)>,
 }
 

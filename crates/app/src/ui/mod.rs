@@ -5,6 +5,7 @@ pub mod arm;
 pub mod banner;
 pub mod equations;
 pub mod gains;
+pub mod heatmap;
 pub mod help;
 pub mod layout;
 pub mod legend;
@@ -17,8 +18,10 @@ pub mod side;
 pub mod sigma_plane;
 pub mod stack;
 pub mod strip;
+pub mod sweep_window;
 pub mod theory;
 pub mod top;
+pub mod tradeoff;
 
 /// The section under the arm view (`side.rs`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -43,7 +43,8 @@ pub fn keys(ctx: &egui::Context) -> Vec<Action> {
     out
 }
 
-/// Draws the strip; `presets_open` is the presets window's toggle.
+/// Draws the strip; `presets_open` is the presets window's toggle, `sweep_open` whether the
+/// gain map's window is open.
 pub fn ui(
     ui: &mut Ui,
     session: &Session,
@@ -51,6 +52,7 @@ pub fn ui(
     history: &History,
     compare: &Compare,
     presets_open: &mut bool,
+    sweep_open: bool,
     recording: Option<f64>,
     now: f64,
     widgets: &mut Widgets,
@@ -170,6 +172,15 @@ pub fn ui(
             );
         widgets.add(ui, "presets_open", p.rect);
         actions.extend(super::lesson_bar::menu(ui, widgets));
+        let mut map = sweep_open;
+        let m = ui.toggle_value(&mut map, "Map").on_hover_text(
+            "Gain map: sweep two gains over a grid, see the metric as a map and the tracking vs \
+             chattering trade-off; click a cell to load it",
+        );
+        widgets.add(ui, "sweep_open", m.rect);
+        if map != sweep_open {
+            actions.push(Action::ShowSweep(map));
+        }
         ui.separator();
         // The export buttons name their format (their tooltips say what each holds).
         let c = ui

@@ -1,0 +1,45 @@
+//! `TunerApp::apply`'s part for the gain map: open or close its window, start a map on the
+//! running scenario, cancel it; and a link's map.
+
+use super::TunerApp;
+use crate::action::Action;
+use crate::sweeps::form::SweepForm;
+use smclab_core::sweep::Sweep;
+
+impl TunerApp {
+    pub(super) fn sweep_action(&mut self, a: Action, ctx: &egui::Context, now: f64) {
+        match a {
+            Action::ShowSweep(open) => self.sweep_window.open = open,
+            Action::StartSweep(s) => {
+                self.sweep_window.form = SweepForm::of(&s);
+                let base = self.runs.scenario.clone();
+                if let Err(e) = self.sweeps.start(&s, &base, ctx, now) {
+                    self.sweep_window.error = Some(e);
+                }
+            }
+            Action::CancelSweep => self.sweeps.cancel(),
+            _ => {}
+        }
+    }
+
+    /// A link's map: the window opens on it and, unless it is the map already shown, it is
+    /// computed (from the next frame, when the link's scenario runs).
+    pub(super) fn open_map(&mut self, s: Sweep) {
+        self.sweep_window.open = true;
+        self.sweep_window.form = SweepForm::of(&s);
+        if self.sweeps.job.as_ref().map(|j| j.sweep()) != Some(&s) {
+            self.sweep_window.pending = Some(s);
+        }
+    }
+
+    /// After the runs: a link's map starts once its scenario runs; the map takes what the
+    /// workers finished and hands them more.
+    pub(super) fn sweep_frame(&mut self, ctx: &egui::Context, now: f64) {
+        if self.sweep_window.pending.is_some() && self.edit == self.runs.scenario {
+            if let Some(s) = self.sweep_window.pending.take() {
+                self.sweep_action(Action::StartSweep(s), ctx, now);
+            }
+        }
+        self.sweeps.frame(now);
+    }
+}

@@ -1,0 +1,173 @@
+//! The gain map in the app (issue 9): the strip's Map button opens the window, Run computes the
+//! map on the pool (threads natively, Web Workers in the browser), every cell is the core's own
+//! cell, a click on a tile loads that cell's gains (one undo step) and the loaded run's E_j is
+//! the cell's; Cancel stops it with the computed cells kept; a link carries the map and opening
+//! it computes the map; a bad form names its field.
+
+mod common;
+use common::{click_at as click, settle, widget as rect};
+use egui_kittest::Harness;
+use smclab_app::session::Session;
+use smclab_app::TunerApp;
+use smclab_core::sweep::{codec, Plan};
+use smclab_core::{ControllerId, Scenario};
+
+fn short() -> Scenario {
+    let mut s = Scenario::paper();
+    s.t_end = 0.4;
+    s
+}
+
+fn harness(app: TunerApp) -> Harness<'static, TunerApp> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 900.0))
+        .with_accessibility_check(false)
+        .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app);
+    settle(&mut h);
+    h.state_mut().playback.playing = false;
+    h.step();
+    h
+}
+
+/// Steps (with a little real time for the threads) until the map is no longer running.
+fn finish(h: &mut Harness<'static, TunerApp>) {
+    for _ in 0..4000 {
+        h.step();
+        if h.state().hook().sweep.state != "running" {
+            h.step();
+            return;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    panic!("the map never finished");
+}
+
+fn open_and_run(h: &mut Harness<'static, TunerApp>, n: usize) {
+    let r = rect(h, "sweep_open");
+    click(h, r.center());
+    assert!(h.state().hook().sweep.open);
+    h.state_mut().sweep_window.form.x.n = n;
+    h.state_mut().sweep_window.form.y.n = n;
+    h.step();
+    let r = rect(h, "sweep_run");
+    click(h, r.center());
+    assert_eq!(h.state().hook().sweep.state, "running");
+}
+
+#[test]
+fn a_map_fills_in_and_a_click_loads_its_cell_whose_run_is_the_cell() {
+    let mut h = harness(TunerApp::with_scenario(short(), "test".into()));
+    open_and_run(&mut h, 4);
+    finish(&mut h);
+    let hook = h.state().hook().sweep.clone();
+    assert_eq!((hook.state, hook.done, hook.total), ("done", 16, 16));
+    assert!(hook.workers >= 1);
+    assert!(hook.coarse_ms.is_some() && hook.full_ms.is_some());
+    // Every cell is the core's cell of the same sweep on the same scenario (the CLI's).
+    let sweep = h.state().sweeps.job.as_ref().unwrap().sweep().clone();
+    let plan = Plan::new(&sweep, &short()).unwrap();
+    for &(ix, iy, value, _) in &hook.cells {
+        let cell = plan
+            .evaluate(smclab_core::sweep::GridCell { ix, iy })
+            .unwrap();
+        assert_eq!(value, cell.value, "cell ({ix}, {iy})");
+    }
+    // The address bar's view carries the map.
+    assert!(h.state().hook().view_link.contains(&codec::encode(&sweep)));
+
+    // A click on tile (2, 1): its gains load, one undo step.
+    let map = rect(&h, "sweep_map");
+    // The tiles fill the plot's frame minus its axes; find the tile's centre through the
+    // hook's bounds is not exposed, so aim by the loaded result instead: click, then check.
+    let p = egui::pos2(
+        map.left() + map.width() * 0.62,
+        map.top() + map.height() * 0.6,
+    );
+    click(&mut h, p);
+    settle(&mut h);
+    let edit = h.state().edit.clone();
+    assert_ne!(
+        edit.ftsmc.sigma1,
+        short().ftsmc.sigma1,
+        "a cell's gains loaded"
+    );
+    let (ix, iy) = (0..4)
+        .flat_map(|ix| (0..4).map(move |iy| (ix, iy)))
+        .find(|&(ix, iy)| {
+            edit.ftsmc.sigma1[0] == sweep.x.value(ix) && edit.ftsmc.sigma2[0] == sweep.y.value(iy)
+        })
+        .expect("the loaded gains are a cell's");
+    assert_eq!(
+        h.state().hook().undo_what.as_deref(),
+        Some("a gain map's cell")
+    );
+    let slot = h.state().runs.slot(ControllerId::Ftsmc);
+    let e = slot.summary.as_ref().expect("FTSMC ran").mean_abs_error;
+    let cell = plan
+        .evaluate(smclab_core::sweep::GridCell { ix, iy })
+        .unwrap();
+    assert_eq!(
+        Some(e),
+        cell.mean_abs_error,
+        "the loaded run is the cell ({ix}, {iy})"
+    );
+    // The other controllers still run.
+    assert_eq!(h.state().runs.scenario.controllers, short().controllers);
+}
+
+#[test]
+fn cancel_stops_the_map_and_keeps_its_cells() {
+    let mut s = short();
+    s.t_end = 3.0;
+    let mut h = harness(TunerApp::with_scenario(s, "test".into()));
+    open_and_run(&mut h, 32);
+    h.step();
+    let r = rect(&h, "sweep_cancel");
+    click(&mut h, r.center());
+    let hook = h.state().hook().sweep.clone();
+    assert_eq!(hook.state, "cancelled");
+    assert!(hook.done < hook.total);
+    let kept = hook.done;
+    for _ in 0..20 {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert_eq!(
+        h.state().hook().sweep.done,
+        kept,
+        "nothing arrives after a cancel"
+    );
+}
+
+#[test]
+fn a_link_with_a_map_opens_the_window_and_computes_it() {
+    let frag = "v=1&preset=paper&t_end=0.3&sweep.x=ftsmc.sigma1:20:80:3:lin\
+                &sweep.y=ftsmc.alpha:0.6:0.9:2:lin&sweep.metric=tv";
+    let (session, scn) = Session::startup(Box::new(smclab_app::storage::Memory::default()), frag);
+    assert_eq!(scn.t_end, 0.3);
+    let mut h = harness(TunerApp::with_session(scn, session, "test".into()));
+    finish(&mut h);
+    let hook = h.state().hook().sweep.clone();
+    assert!(hook.open);
+    assert_eq!((hook.state, hook.total), ("done", 6));
+    assert_eq!(
+        hook.text.as_deref(),
+        Some("sweep.x=ftsmc.sigma1:20:80:3:lin&sweep.y=ftsmc.alpha:0.6:0.9:2:lin&sweep.metric=tv")
+    );
+    assert!(h.state().hook().errors.is_empty());
+}
+
+#[test]
+fn a_bad_form_names_its_field_and_runs_nothing() {
+    let mut h = harness(TunerApp::with_scenario(short(), "test".into()));
+    let r = rect(&h, "sweep_open");
+    click(&mut h, r.center());
+    h.state_mut().sweep_window.form.y.lo = "-1".into();
+    h.step();
+    let r = rect(&h, "sweep_run");
+    click(&mut h, r.center());
+    let hook = h.state().hook().sweep.clone();
+    assert_eq!(hook.state, "none");
+    let e = hook.error.expect("an error");
+    assert!(e.starts_with("y"), "{e}");
+}
