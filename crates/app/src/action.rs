@@ -141,10 +141,10 @@ pub enum Action {
     PinReference,
     /// Drop the pinned reference.
     UnpinReference,
-    /// Open or close the gain map window.
-    ShowSweep(bool),
     /// Compute this gain map on the running scenario (`sweeps/`).
     StartSweep(smclab_core::sweep::Sweep),
     /// Stop the gain map being computed (its cells stay).
     CancelSweep,
+    /// Start, stop or resume the auto-tune (`sweeps/tune.rs`).
+    Tune(crate::sweeps::tune::TuneAsk),
 }

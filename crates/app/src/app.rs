@@ -193,7 +193,7 @@ impl TunerApp {
                     }
                 }
                 Action::UnpinReference => self.compare.unpin(),
-                a @ (Action::ShowSweep(_) | Action::StartSweep(_) | Action::CancelSweep) => {
+                a @ (Action::StartSweep(_) | Action::CancelSweep | Action::Tune(_)) => {
                     self.sweep_action(a, ctx, now)
                 }
                 a @ (Action::LessonStep { .. }
@@ -316,7 +316,7 @@ impl TunerApp {
                 &self.history,
                 &self.compare,
                 &mut self.presets.open,
-                self.sweep_window.open,
+                &mut self.view.show_sweep,
                 self.recording.progress(),
                 now,
                 &mut self.widgets,
@@ -334,13 +334,9 @@ impl TunerApp {
         // The same link as the address bar and Copy link: the scenario and the view.
         let link = self.session.link(&self.runs.scenario);
         actions.extend(self.qr.ui(ui.ctx(), &link, &mut self.widgets));
-        let sw = &mut self.sweep_window;
-        actions.extend(sw.ui(
-            ui.ctx(),
-            &self.sweeps,
-            &self.runs.scenario,
-            &mut self.widgets,
-        ));
+        let (sw, open) = (&mut self.sweep_window, &mut self.view.show_sweep);
+        let running = &self.runs.scenario;
+        actions.extend(sw.ui(ui.ctx(), open, &self.sweeps, running, &mut self.widgets));
         if let Some(cb) = self.help.ui(ui.ctx(), &mut self.widgets) {
             actions.push(Action::SetColourBlind(cb));
         }
@@ -401,7 +397,11 @@ impl TunerApp {
             history: &self.history,
             compare: &self.compare,
             presets_open: self.presets.open,
-            sweep: crate::ui::sweep_window::SweepHook::of(&self.sweep_window, &self.sweeps),
+            sweep: crate::ui::sweep_window::SweepHook::of(
+                &self.sweep_window,
+                self.view.show_sweep,
+                &self.sweeps,
+            ),
             arm_view,
             ui_ms: now_ms() - t0,
             sim_ms: sim_ms.unwrap_or(0.0),

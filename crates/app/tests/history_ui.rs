@@ -172,7 +172,7 @@ fn a_pinned_reference_shows_the_change_in_table_2_and_goes_with_the_horizon() {
     let mut h = harness();
     settle(&mut h);
     let e0 = e(&h, ControllerId::Ftsmc);
-    h.get_by_label("Pin as reference").click();
+    h.get_by_label("Pin reference").click();
     h.step();
     h.step();
     assert!(h.state().hook().reference_pinned);

@@ -171,3 +171,65 @@ fn a_bad_form_names_its_field_and_runs_nothing() {
     let e = hook.error.expect("an error");
     assert!(e.starts_with("y"), "{e}");
 }
+
+#[test]
+fn the_auto_tune_finds_the_clis_gains_for_its_seed_and_applies_them() {
+    use smclab_core::tune::nelder_mead::NelderMead;
+    use smclab_core::tune::Problem;
+    let mut h = harness(TunerApp::with_scenario(short(), "test".into()));
+    let r = rect(&h, "sweep_open");
+    click(&mut h, r.center());
+    h.step();
+    let r = rect(&h, "sweep_page:tune");
+    click(&mut h, r.center());
+    h.step();
+    assert_eq!(h.state().hook().sweep.page, "tune");
+    h.state_mut().sweep_window.tune_form.budget = 16;
+    h.state_mut().sweep_window.tune_form.robust = true;
+    h.state_mut().sweep_window.tune_form.plants = 2;
+    h.step();
+    let spec = h.state().sweep_window.tune_form.spec().unwrap();
+    let r = rect(&h, "tune_run");
+    click(&mut h, r.center());
+    for _ in 0..4000 {
+        h.step();
+        let t = h.state().hook().sweep.tune.clone().expect("a tune");
+        if !matches!(t.state, "starting" | "running") {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    let t = h.state().hook().sweep.tune.clone().unwrap();
+    assert_eq!(t.state, "done", "{:?}", t.error);
+    assert_eq!(t.evaluations, 16);
+    assert!(!t.history.is_empty());
+    // `smclab tune`'s loop on the same scenario and spec.
+    let p = Problem::new(&spec, &short()).unwrap();
+    let mut nm = NelderMead::new(&p.start(), p.options());
+    loop {
+        let pts = nm.ask();
+        if pts.is_empty() {
+            break;
+        }
+        let c: Vec<f64> = pts.iter().map(|u| p.evaluate(u).cost).collect();
+        nm.tell(&c);
+    }
+    let (u, cost) = nm.best().unwrap();
+    assert_eq!(t.best_cost, Some(cost));
+    let want: Vec<(String, f64)> = p.gains(u).into_iter().map(|(k, v)| (k.into(), v)).collect();
+    assert_eq!(t.best, want);
+    // Apply: the gains load, one undo step.
+    h.step();
+    let r = rect(&h, "tune_apply");
+    click(&mut h, r.center());
+    settle(&mut h);
+    let edit = &h.state().edit;
+    for (k, v) in &want {
+        let got = edit.get(k).unwrap();
+        assert_eq!(got, smclab_core::params::fmt_num(*v), "{k}");
+    }
+    assert_eq!(
+        h.state().hook().undo_what.as_deref(),
+        Some("a gain map's cell")
+    );
+}

@@ -26,6 +26,8 @@ pub struct Outcome {
     pub summary: Option<Summary>,
     /// The time of divergence, if the run diverged.
     pub diverged_at: Option<f64>,
+    /// The time of the last logged sample (`Run::t_last`).
+    pub t_last: f64,
 }
 
 impl Outcome {
@@ -33,10 +35,11 @@ impl Outcome {
         Outcome {
             summary: Summary::of(run),
             diverged_at: run.diverged().map(|(t, _)| t),
+            t_last: run.t_last(),
         }
     }
 
-    /// The flat form: `[version, has_summary, diverged?, diverged_at, fields…]` (see
+    /// The flat form: `[version, has_summary, diverged?, diverged_at, t_last, fields…]` (see
     /// [`FLOATS`]). A settling time that is `None` is NaN (a real one is never NaN), a
     /// `diverged_reason` is not carried (the views show only where, not why).
     pub fn to_floats(&self) -> Vec<f64> {
@@ -45,6 +48,7 @@ impl Outcome {
         v.push(if self.summary.is_some() { 1.0 } else { 0.0 });
         v.push(if self.diverged_at.is_some() { 1.0 } else { 0.0 });
         v.push(self.diverged_at.unwrap_or(0.0));
+        v.push(self.t_last);
         let zero = [0.0; NJ];
         let s = self.summary.as_ref();
         let arr = |f: fn(&Summary) -> [f64; NJ]| s.map_or(zero, f);
@@ -92,7 +96,8 @@ impl Outcome {
         };
         let has_summary = flag(1, "summary")?;
         let diverged_at = flag(2, "divergence")?.then_some(v[3]);
-        let mut at = 4;
+        let t_last = v[4];
+        let mut at = 5;
         let mut arr = || {
             let a = [v[at], v[at + 1], v[at + 2]];
             at += NJ;
@@ -130,12 +135,13 @@ impl Outcome {
         Ok(Outcome {
             summary,
             diverged_at,
+            t_last,
         })
     }
 }
 
-/// The length of [`Outcome::to_floats`]: 4 heads, 9 per-joint arrays, 6 scalars.
-pub const FLOATS: usize = 4 + 9 * NJ + 6;
+/// The length of [`Outcome::to_floats`]: 5 heads, 9 per-joint arrays, 6 scalars.
+pub const FLOATS: usize = 5 + 9 * NJ + 6;
 
 /// What a worker is asked: the scenario's fragment and the controller to run.
 pub fn request(scn: &Scenario, controller: ControllerId) -> (String, &'static str) {
@@ -201,6 +207,7 @@ mod tests {
             Outcome {
                 summary: None,
                 diverged_at: Some(0.25),
+                t_last: 0.25,
             },
         ] {
             let back = Outcome::from_floats(&o.to_floats()).unwrap();

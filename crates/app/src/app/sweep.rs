@@ -1,15 +1,15 @@
-//! `TunerApp::apply`'s part for the gain map: open or close its window, start a map on the
-//! running scenario, cancel it; and a link's map.
+//! `TunerApp::apply`'s part for the gain map and the auto-tune: open or close their window,
+//! start a map or a tune on the running scenario, cancel, stop, resume; and a link's map.
 
 use super::TunerApp;
 use crate::action::Action;
 use crate::sweeps::form::SweepForm;
+use crate::sweeps::tune::TuneAsk;
 use smclab_core::sweep::Sweep;
 
 impl TunerApp {
     pub(super) fn sweep_action(&mut self, a: Action, ctx: &egui::Context, now: f64) {
         match a {
-            Action::ShowSweep(open) => self.sweep_window.open = open,
             Action::StartSweep(s) => {
                 self.sweep_window.form = SweepForm::of(&s);
                 let base = self.runs.scenario.clone();
@@ -18,6 +18,18 @@ impl TunerApp {
                 }
             }
             Action::CancelSweep => self.sweeps.cancel(),
+            Action::Tune(TuneAsk::Start(spec)) => {
+                let base = self.runs.scenario.clone();
+                if let Err(e) = self.sweeps.start_tune(&spec, &base, ctx) {
+                    self.sweep_window.tune_error = Some(e);
+                }
+            }
+            Action::Tune(TuneAsk::Stop) => {
+                if let Some(t) = &mut self.sweeps.tune {
+                    t.stop();
+                }
+            }
+            Action::Tune(TuneAsk::Resume) => self.sweeps.resume_tune(),
             _ => {}
         }
     }
@@ -25,7 +37,7 @@ impl TunerApp {
     /// A link's map: the window opens on it and, unless it is the map already shown, it is
     /// computed (from the next frame, when the link's scenario runs).
     pub(super) fn open_map(&mut self, s: Sweep) {
-        self.sweep_window.open = true;
+        self.view.show_sweep = true;
         self.sweep_window.form = SweepForm::of(&s);
         if self.sweeps.job.as_ref().map(|j| j.sweep()) != Some(&s) {
             self.sweep_window.pending = Some(s);

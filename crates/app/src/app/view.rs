@@ -21,7 +21,7 @@ impl TunerApp {
                 .sweeps
                 .job
                 .as_ref()
-                .filter(|_| self.sweep_window.open)
+                .filter(|_| self.view.show_sweep)
                 .map(|j| j.sweep().clone()),
         }
     }

@@ -1,10 +1,15 @@
-//! Gain maps in the app, without UI: the form (`form.rs`), a map being computed by the pool of
-//! workers (`job.rs`), the tracking-vs-chattering trade-off of a map's cells (`pareto.rs`), and
-//! [`Sweeps`], which owns the pool and the map and advances it once per frame.
+//! Gain maps and the auto-tuner in the app, without UI: the map's form (`form.rs`), a map being
+//! computed by the pool of workers (`job.rs`), the tracking-vs-chattering trade-off of a map's
+//! cells (`pareto.rs`), an auto-tune on the same pool (`tune.rs`), and [`Sweeps`], which owns
+//! the pool, the map and the tune and advances them once per frame. One of the two computes at
+//! a time: starting one cancels the other's runs (a stopped tune sends its missing runs again
+//! when resumed).
 
 pub mod form;
 pub mod job;
 pub mod pareto;
+pub mod tune;
+pub mod tune_form;
 
 use crate::platform::Pool;
 use job::{State, SweepJob};
@@ -16,6 +21,7 @@ use smclab_core::Scenario;
 pub struct Sweeps {
     pool: Option<Pool>,
     pub job: Option<SweepJob>,
+    pub tune: Option<tune::TuneJob>,
     /// The first task id of the next map (ids never repeat, so a late result of an old map
     /// is never taken for a new one's).
     next_id: u64,
@@ -37,8 +43,41 @@ impl Sweeps {
         if let Some(old) = &mut self.job {
             old.cancel(pool);
         }
+        pool.cancel();
+        if let Some(t) = &mut self.tune {
+            t.interrupted();
+        }
         self.job = Some(job);
         Ok(())
+    }
+
+    /// Starts an auto-tune on `base` (the running scenario), stopping a map being computed.
+    pub fn start_tune(
+        &mut self,
+        spec: &smclab_core::tune::TuneSpec,
+        base: &Scenario,
+        ctx: &egui::Context,
+    ) -> Result<(), String> {
+        let pool = self.pool.get_or_insert_with(|| Pool::new(ctx));
+        if let Some(j) = &mut self.job {
+            j.cancel(pool);
+        }
+        pool.cancel();
+        self.tune = Some(tune::TuneJob::new(spec, base, pool)?);
+        Ok(())
+    }
+
+    /// Resumes a stopped tune (stopping a map being computed).
+    pub fn resume_tune(&mut self) {
+        if let (Some(t), Some(pool)) = (&mut self.tune, &mut self.pool) {
+            if let Some(j) = &mut self.job {
+                if j.state == State::Running {
+                    j.cancel(pool);
+                    t.interrupted();
+                }
+            }
+            t.resume();
+        }
     }
 
     /// Stops the map (its computed cells stay on screen).
@@ -53,14 +92,23 @@ impl Sweeps {
         self.job.as_ref().is_some_and(|j| j.state == State::Running)
     }
 
+    /// Whether a tune is being computed.
+    pub fn tuning(&self) -> bool {
+        use tune::TuneState::{Running, Starting};
+        self.tune
+            .as_ref()
+            .is_some_and(|t| matches!(t.state, Starting | Running))
+    }
+
     /// Once per frame: what the workers finished goes into the map, and they get more cells.
     pub fn frame(&mut self, now: f64) {
-        let (Some(job), Some(pool)) = (&mut self.job, &mut self.pool) else {
-            return;
-        };
+        let Some(pool) = &mut self.pool else { return };
         let finished = pool.poll();
-        if job.state == State::Running || !finished.is_empty() {
-            job.pump(pool, finished, now);
+        // The ids of the one computing: the map's when it runs, else the tune's.
+        match (&mut self.job, &mut self.tune) {
+            (Some(job), _) if job.state == State::Running => job.pump(pool, finished, now),
+            (_, Some(t)) => t.pump(pool, finished),
+            _ => {}
         }
     }
 

@@ -22,6 +22,7 @@ pub mod sweep_window;
 pub mod theory;
 pub mod top;
 pub mod tradeoff;
+pub mod tune_panel;
 
 /// The section under the arm view (`side.rs`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -44,6 +45,8 @@ pub struct View {
     pub dark: bool,
     /// The section under the arm view.
     pub side: SideTab,
+    /// The "Sweep and tune" window (`sweep_window.rs`).
+    pub show_sweep: bool,
 }
 
 impl Default for View {
@@ -54,6 +57,7 @@ impl Default for View {
             presentation: false,
             dark: true,
             side: SideTab::Table2,
+            show_sweep: false,
         }
     }
 }

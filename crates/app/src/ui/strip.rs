@@ -43,8 +43,11 @@ pub fn keys(ctx: &egui::Context) -> Vec<Action> {
     out
 }
 
-/// Draws the strip; `presets_open` is the presets window's toggle, `sweep_open` whether the
-/// gain map's window is open.
+/// The widest the running preset's label gets (points).
+const PRESET_LABEL_MAX: f32 = 140.0;
+
+/// Draws the strip; `presets_open` and `sweep_open` are the presets and the sweep-and-tune
+/// windows' toggles.
 pub fn ui(
     ui: &mut Ui,
     session: &Session,
@@ -52,7 +55,7 @@ pub fn ui(
     history: &History,
     compare: &Compare,
     presets_open: &mut bool,
-    sweep_open: bool,
+    sweep_open: &mut bool,
     recording: Option<f64>,
     now: f64,
     widgets: &mut Widgets,
@@ -111,8 +114,16 @@ pub fn ui(
                 modified::lines(&changes).join("\n")
             )
         };
+        // At most PRESET_LABEL_MAX wide (a long preset title would wrap the strip), the whole
+        // title in the tooltip.
+        let label = egui::Label::new(RichText::new(drawable(&modified::label(&title, &changes))).strong())
+            .truncate();
         let l = ui
-            .label(RichText::new(drawable(&modified::label(&title, &changes))).strong())
+            .scope(|ui| {
+                ui.set_max_width(PRESET_LABEL_MAX);
+                ui.add(label)
+            })
+            .inner
             .on_hover_text(drawable(&tip));
         widgets.add(ui, "preset_label", l.rect);
         for (name, what, act, keys) in [
@@ -144,7 +155,7 @@ pub fn ui(
             }
         } else {
             let b = ui
-                .add_enabled(!runs.busy(), egui::Button::new("Pin as reference"))
+                .add_enabled(!runs.busy(), egui::Button::new("Pin reference"))
                 .on_hover_text(
                     "Keep these runs to compare with: after a change they are drawn faded and \
                      Table 2 shows each value's change (Δ and %)",
@@ -172,15 +183,12 @@ pub fn ui(
             );
         widgets.add(ui, "presets_open", p.rect);
         actions.extend(super::lesson_bar::menu(ui, widgets));
-        let mut map = sweep_open;
-        let m = ui.toggle_value(&mut map, "Map").on_hover_text(
-            "Gain map: sweep two gains over a grid, see the metric as a map and the tracking vs \
-             chattering trade-off; click a cell to load it",
+        let t = ui.toggle_value(sweep_open, "Tune").on_hover_text(
+            "Sweep and tune. Gain map: sweep two gains over a grid, see a metric as a map and \
+             the tracking vs chattering trade-off, click a cell to load it. Auto-tune: let a \
+             seeded optimiser find the gains",
         );
-        widgets.add(ui, "sweep_open", m.rect);
-        if map != sweep_open {
-            actions.push(Action::ShowSweep(map));
-        }
+        widgets.add(ui, "sweep_open", t.rect);
         ui.separator();
         // The export buttons name their format (their tooltips say what each holds).
         let c = ui

@@ -24,10 +24,21 @@ pub enum Tab {
     Tradeoff,
 }
 
+/// The window's two pages.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Page {
+    #[default]
+    Map,
+    Tune,
+}
+
 #[derive(Default)]
 pub struct SweepWindow {
-    pub open: bool,
+    pub page: Page,
     pub form: SweepForm,
+    pub tune_form: crate::sweeps::tune_form::TuneForm,
+    /// Why the last tune was refused.
+    pub tune_error: Option<String>,
     pub tab: Tab,
     /// The map's colours on a log10 scale.
     pub log_colour: bool,
@@ -57,10 +68,13 @@ pub struct SweepHook {
     /// The best cell's indices.
     pub best: Option<(usize, usize)>,
     pub tab: &'static str,
+    /// `map` or `tune`.
+    pub page: &'static str,
+    pub tune: Option<super::tune_panel::TuneHook>,
 }
 
 impl SweepHook {
-    pub fn of(w: &SweepWindow, s: &Sweeps) -> SweepHook {
+    pub fn of(w: &SweepWindow, open: bool, s: &Sweeps) -> SweepHook {
         let job = s.job.as_ref();
         let state = job.map_or("none", |j| match j.state {
             State::Running => "running",
@@ -70,7 +84,7 @@ impl SweepHook {
         });
         let (done, total) = job.map_or((0, 0), SweepJob::progress);
         SweepHook {
-            open: w.open,
+            open,
             state,
             done,
             total,
@@ -92,6 +106,11 @@ impl SweepHook {
                 Tab::Map => "map",
                 Tab::Tradeoff => "tradeoff",
             },
+            page: match w.page {
+                Page::Map => "map",
+                Page::Tune => "tune",
+            },
+            tune: s.tune.as_ref().map(super::tune_panel::TuneHook::of),
         }
     }
 }
@@ -113,19 +132,19 @@ impl SweepWindow {
     pub fn ui(
         &mut self,
         ctx: &egui::Context,
+        open: &mut bool,
         sweeps: &Sweeps,
         running: &Scenario,
         widgets: &mut Widgets,
     ) -> Vec<Action> {
         let mut actions = Vec::new();
-        if !self.open {
+        if !*open {
             return actions;
         }
-        let mut open = true;
         let screen = ctx.content_rect();
         let width = (screen.width() - 16.0).min(760.0);
-        let r = egui::Window::new("Gain map")
-            .open(&mut open)
+        let r = egui::Window::new("Sweep and tune")
+            .open(open)
             .default_width(width)
             .default_height(screen.height() - 90.0)
             .default_pos([(screen.center().x - width / 2.0).max(4.0), 70.0])
@@ -136,9 +155,6 @@ impl SweepWindow {
             });
         if let Some(r) = r {
             widgets.add_zoomed(ctx.zoom_factor(), "sweep_window", r.response.rect);
-        }
-        if !open {
-            actions.push(Action::ShowSweep(false));
         }
         actions
     }
@@ -151,6 +167,21 @@ impl SweepWindow {
         widgets: &mut Widgets,
         actions: &mut Vec<Action>,
     ) {
+        ui.horizontal(|ui| {
+            for (p, label, key) in [
+                (Page::Map, "Gain map", "map"),
+                (Page::Tune, "Auto-tune", "tune"),
+            ] {
+                let r = ui.selectable_value(&mut self.page, p, RichText::new(label).strong());
+                widgets.add(ui, &format!("sweep_page:{key}"), r.rect);
+            }
+        });
+        ui.separator();
+        if self.page == Page::Tune {
+            let (form, err) = (&mut self.tune_form, &mut self.tune_error);
+            super::tune_panel::ui(ui, form, err, sweeps, widgets, actions);
+            return;
+        }
         axis_row(ui, "x", &mut self.form.x);
         axis_row(ui, "y", &mut self.form.y);
         ui.horizontal_wrapped(|ui| {

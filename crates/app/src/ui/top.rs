@@ -115,6 +115,7 @@ fn toggles(
         .toggle_value(&mut view.show_metrics, "Metrics")
         .on_hover_text("Show / hide the metrics table");
     widgets.add(ui, "metrics_toggle", m.rect);
+
     let theme = ui
         .button(if view.dark { "Light" } else { "Dark" })
         .on_hover_text("Light / dark theme");

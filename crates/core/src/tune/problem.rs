@@ -53,6 +53,15 @@ impl Problem {
     /// Checks the spec against the base and runs the starting scenario for the reference values
     /// (one run, on the calling thread).
     pub fn new(spec: &TuneSpec, base: &Scenario) -> Result<Problem, SweepError> {
+        let (p, start) = Problem::prepare(spec, base)?;
+        let run = crate::sim::simulate(&start, p.controller).map_err(|e| invalid(&e))?;
+        p.with_start(&Outcome::of(&run))
+    }
+
+    /// [`Problem::new`] in two halves, for a caller that runs the starting scenario elsewhere
+    /// (the browser's workers): everything checked, and the scenario to run for the reference
+    /// values; then [`Problem::with_start`] with its outcome.
+    pub fn prepare(spec: &TuneSpec, base: &Scenario) -> Result<(Problem, Scenario), SweepError> {
         let err = |field: &str, kind| Err(SweepError::new(field, kind));
         if spec.free.is_empty() {
             return err(
@@ -121,8 +130,13 @@ impl Problem {
         }
         let start = p.scenario(&p.start());
         start.validate().map_err(|e| invalid(&e))?;
-        let run = crate::sim::simulate(&start, controller).map_err(|e| invalid(&e))?;
-        let summary = match (Summary::of(&run), run.diverged()) {
+        Ok((p, start))
+    }
+
+    /// The problem with its reference values, from the outcome of the starting scenario's run.
+    pub fn with_start(mut self, start: &Outcome) -> Result<Problem, SweepError> {
+        let err = |field: &str, kind| Err(SweepError::new(field, kind));
+        let summary = match (&start.summary, start.diverged_at) {
             (Some(s), None) => s,
             _ => {
                 return err(
@@ -135,8 +149,9 @@ impl Problem {
                 )
             }
         };
-        for (m, _) in &p.spec.cost.terms {
-            let v = value_or_horizon(*m, &summary, run.t_last());
+        self.reference.clear();
+        for (m, _) in &self.spec.cost.terms {
+            let v = value_or_horizon(*m, summary, start.t_last);
             if !(v > 0.0 && v.is_finite()) {
                 return err(
                     "cost",
@@ -146,9 +161,9 @@ impl Problem {
                     )),
                 );
             }
-            p.reference.push(v);
+            self.reference.push(v);
         }
-        Ok(p)
+        Ok(self)
     }
 
     /// The point of the base's gains (a per-joint key: its first joint's value), clamped into

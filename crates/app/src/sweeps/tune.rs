@@ -1,0 +1,411 @@
+//! An auto-tune being computed: the core's `Problem` (checked up front; its starting run on the
+//! pool first, for the reference values) and its seeded Nelder–Mead, asked for a batch of
+//! points, each point's runs (one per plant) handed to the pool, the batch's costs told back
+//! when all are in. Stop keeps the state (a batch already out still lands); Resume asks on. The
+//! same costs reach the optimiser as in `smclab tune` (the same outcomes, aggregated by the
+//! same `Problem`), so the same seed gives the same gains. No UI.
+
+use crate::platform::pool::{Done, Task};
+use crate::platform::Pool;
+use smclab_core::params::fmt_num;
+use smclab_core::tune::nelder_mead::NelderMead;
+use smclab_core::tune::{Evaluation, Problem, TuneSpec};
+use smclab_core::{job, Scenario};
+use std::collections::HashMap;
+
+/// What the tune panel asks the app for.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TuneAsk {
+    Start(smclab_core::tune::TuneSpec),
+    Stop,
+    Resume,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TuneState {
+    /// The starting run is out (for the reference values).
+    Starting,
+    Running,
+    Stopped,
+    Done,
+    Failed,
+}
+
+/// A batch of points being evaluated: each point's outcomes, one per plant.
+struct Batch {
+    points: Vec<Vec<f64>>,
+    outcomes: Vec<Vec<Option<(f64, bool)>>>,
+    missing: usize,
+}
+
+pub struct TuneJob {
+    /// Before the starting run landed: the problem without reference values.
+    problem: Problem,
+    nm: Option<NelderMead>,
+    batch: Option<Batch>,
+    /// Task id → (point, plant) of the batch.
+    in_flight: HashMap<u64, (usize, usize)>,
+    next_id: u64,
+    /// The pool dropped the batch's runs (a map was started meanwhile): sent again on resume.
+    resend: bool,
+    /// The scenario a best point is loaded into (every controller of the running one).
+    pub base: Scenario,
+    /// The best cost after each batch (a generation).
+    pub history: Vec<f64>,
+    pub evaluations: Vec<Evaluation>,
+    pub state: TuneState,
+    pub error: Option<String>,
+}
+
+/// The id of the starting run.
+const START: u64 = u64::MAX;
+
+impl TuneJob {
+    /// Checks the spec on `base` and sends its starting run to the pool.
+    pub fn new(spec: &TuneSpec, base: &Scenario, pool: &mut Pool) -> Result<TuneJob, String> {
+        let (problem, start) = Problem::prepare(spec, base).map_err(|e| e.to_string())?;
+        let (fragment, controller) = job::request(&start, problem.controller);
+        pool.submit(vec![Task {
+            id: START,
+            fragment,
+            controller,
+        }]);
+        Ok(TuneJob {
+            problem,
+            nm: None,
+            batch: None,
+            in_flight: HashMap::new(),
+            next_id: 0,
+            resend: false,
+            base: base.clone(),
+            history: Vec::new(),
+            evaluations: Vec::new(),
+            state: TuneState::Starting,
+            error: None,
+        })
+    }
+
+    /// The free keys, their bounds and the budget.
+    pub fn spec(&self) -> &TuneSpec {
+        &self.problem.spec
+    }
+
+    /// Takes what the pool finished; tells a complete batch; asks for the next one.
+    pub fn pump(&mut self, pool: &mut Pool, finished: Vec<Done>) {
+        for d in finished {
+            self.receive(d);
+        }
+        if let Some(f) = pool.failure() {
+            if matches!(self.state, TuneState::Starting | TuneState::Running) {
+                self.fail(f);
+            }
+            return;
+        }
+        self.tell_if_complete();
+        if self.state != TuneState::Running {
+            return;
+        }
+        if self.resend {
+            self.resend = false;
+            self.send_missing(pool);
+            return;
+        }
+        if self.batch.is_some() {
+            return;
+        }
+        let Some(nm) = &mut self.nm else { return };
+        let points = nm.ask();
+        if points.is_empty() {
+            self.state = TuneState::Done;
+            return;
+        }
+        let outcomes: Vec<Vec<Option<(f64, bool)>>> = points
+            .iter()
+            .map(|u| vec![None; self.problem.scenarios(u).len()])
+            .collect();
+        let missing = outcomes.iter().map(Vec::len).sum();
+        self.batch = Some(Batch {
+            points,
+            outcomes,
+            missing,
+        });
+        self.send_missing(pool);
+    }
+
+    /// Sends the batch's runs that have no outcome yet.
+    fn send_missing(&mut self, pool: &mut Pool) {
+        let Some(b) = &self.batch else { return };
+        let mut tasks = Vec::new();
+        for (i, u) in b.points.iter().enumerate() {
+            for (k, s) in self.problem.scenarios(u).iter().enumerate() {
+                if b.outcomes[i][k].is_some() {
+                    continue;
+                }
+                let (fragment, controller) = job::request(s, self.problem.controller);
+                let id = self.next_id;
+                self.next_id += 1;
+                self.in_flight.insert(id, (i, k));
+                tasks.push(Task {
+                    id,
+                    fragment,
+                    controller,
+                });
+            }
+        }
+        pool.submit(tasks);
+    }
+
+    /// The pool dropped every task (a map started): the starting run or the batch's missing
+    /// runs are sent again when the tune goes on.
+    pub fn interrupted(&mut self) {
+        self.in_flight.clear();
+        match self.state {
+            TuneState::Failed | TuneState::Done => {}
+            TuneState::Starting => {
+                self.state = TuneState::Failed;
+                self.error = Some("interrupted by a gain map: run it again".into());
+            }
+            TuneState::Running | TuneState::Stopped => {
+                self.state = TuneState::Stopped;
+                self.resend = self.batch.is_some();
+            }
+        }
+    }
+
+    fn receive(&mut self, d: Done) {
+        if d.id == START && self.state == TuneState::Starting {
+            let started = d.outcome.and_then(|o| {
+                self.problem
+                    .clone()
+                    .with_start(&o)
+                    .map_err(|e| e.to_string())
+            });
+            match started {
+                Ok(p) => {
+                    self.nm = Some(NelderMead::new(&p.start(), p.options()));
+                    self.problem = p;
+                    self.state = TuneState::Running;
+                }
+                Err(e) => self.fail(e),
+            }
+            return;
+        }
+        let Some((i, k)) = self.in_flight.remove(&d.id) else {
+            return;
+        };
+        let Some(b) = &mut self.batch else { return };
+        // A run that could not start (an invalid scenario between valid bounds) costs what the
+        // CLI gives it.
+        let o = match &d.outcome {
+            Ok(o) => self.problem.outcome_cost(o),
+            Err(_) => self.problem.invalid_cost(),
+        };
+        if b.outcomes[i][k].replace(o).is_none() {
+            b.missing -= 1;
+        }
+    }
+
+    fn tell_if_complete(&mut self) {
+        if self.batch.as_ref().is_none_or(|b| b.missing != 0) {
+            return;
+        }
+        let (Some(b), Some(nm)) = (self.batch.take(), &mut self.nm) else {
+            return;
+        };
+        let evals: Vec<Evaluation> = b
+            .outcomes
+            .iter()
+            .map(|o| {
+                self.problem
+                    .aggregate(&o.iter().flatten().copied().collect::<Vec<_>>())
+            })
+            .collect();
+        nm.tell(&evals.iter().map(|e| e.cost).collect::<Vec<_>>());
+        self.evaluations.extend(evals);
+        if let Some((_, c)) = nm.best() {
+            self.history.push(c);
+        }
+        if nm.is_done() {
+            self.state = TuneState::Done;
+        }
+    }
+
+    fn fail(&mut self, why: String) {
+        self.state = TuneState::Failed;
+        self.error = Some(why);
+    }
+
+    /// Stops asking (a batch already out still lands).
+    pub fn stop(&mut self) {
+        if self.state == TuneState::Running {
+            self.state = TuneState::Stopped;
+        }
+    }
+
+    /// Goes on after a stop.
+    pub fn resume(&mut self) {
+        if self.state == TuneState::Stopped {
+            self.state = TuneState::Running;
+        }
+    }
+
+    /// Evaluations done, of the budget.
+    pub fn progress(&self) -> (usize, usize) {
+        (self.evaluations.len(), self.problem.spec.budget)
+    }
+
+    /// The best gains so far and their cost.
+    pub fn best(&self) -> Option<(Vec<(&'static str, f64)>, f64)> {
+        let (u, c) = self.nm.as_ref()?.best()?;
+        Some((self.problem.gains(u), c))
+    }
+
+    /// The running scenario with the best gains, as `--set KEY=VALUE` sets them.
+    pub fn best_scenario(&self) -> Option<Scenario> {
+        let (gains, _) = self.best()?;
+        let mut s = self.base.clone();
+        for (k, v) in gains {
+            // Inside the bounds the problem checked: cannot fail.
+            let _ = s.set(k, &fmt_num(v));
+        }
+        Some(s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use smclab_core::tune::{Aggregate, Cost, Free};
+
+    fn spec(robust: Option<usize>) -> TuneSpec {
+        TuneSpec {
+            free: vec![
+                Free::parse("free", "ftsmc.sigma1", "10:100").unwrap(),
+                Free::parse("free", "ftsmc.sigma2", "10:100").unwrap(),
+            ],
+            cost: Cost::parse("cost", "e=1,tv=0.1").unwrap(),
+            seed: 7,
+            budget: 12,
+            robust,
+            aggregate: Aggregate::Worst,
+        }
+    }
+
+    fn base() -> Scenario {
+        let mut s = Scenario::paper();
+        s.t_end = 0.3;
+        s
+    }
+
+    /// The CLI's loop (`smclab tune`), on this thread.
+    fn reference(spec: &TuneSpec) -> (Vec<f64>, Vec<(&'static str, f64)>) {
+        let p = Problem::new(spec, &base()).unwrap();
+        let mut nm = NelderMead::new(&p.start(), p.options());
+        let mut costs = Vec::new();
+        loop {
+            let pts = nm.ask();
+            if pts.is_empty() {
+                break;
+            }
+            let c: Vec<f64> = pts.iter().map(|u| p.evaluate(u).cost).collect();
+            costs.extend(&c);
+            nm.tell(&c);
+        }
+        let (u, _) = nm.best().unwrap();
+        (costs, p.gains(u))
+    }
+
+    fn run(job: &mut TuneJob, pool: &mut Pool) {
+        for _ in 0..20_000 {
+            let got = pool.poll();
+            job.pump(pool, got);
+            if matches!(
+                job.state,
+                TuneState::Done | TuneState::Failed | TuneState::Stopped
+            ) {
+                return;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        panic!("the tune did not finish");
+    }
+
+    #[test]
+    fn the_pool_finds_the_gains_the_cli_finds_for_a_seed() {
+        for robust in [None, Some(3)] {
+            let s = spec(robust);
+            let (costs, gains) = reference(&s);
+            let mut pool = Pool::new(&egui::Context::default());
+            let mut job = TuneJob::new(&s, &base(), &mut pool).unwrap();
+            assert_eq!(job.state, TuneState::Starting);
+            run(&mut job, &mut pool);
+            assert_eq!(job.state, TuneState::Done, "{:?}", job.error);
+            let got: Vec<f64> = job.evaluations.iter().map(|e| e.cost).collect();
+            assert_eq!(got, costs, "robust {robust:?}");
+            assert_eq!(job.best().unwrap().0, gains);
+            // The best cost never rises from one generation to the next.
+            assert!(job.history.windows(2).all(|w| w[1] <= w[0]));
+            let scn = job.best_scenario().unwrap();
+            assert_eq!(scn.controllers, base().controllers);
+            assert_eq!(scn.ftsmc.sigma1[0], gains[0].1);
+        }
+    }
+
+    #[test]
+    fn stop_and_resume_reach_the_same_result() {
+        let s = spec(None);
+        let (costs, _) = reference(&s);
+        let mut pool = Pool::new(&egui::Context::default());
+        let mut job = TuneJob::new(&s, &base(), &mut pool).unwrap();
+        // Run until the first batch has been told, then stop.
+        while job.history.is_empty() {
+            let got = pool.poll();
+            job.pump(&mut pool, got);
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        job.stop();
+        for _ in 0..50 {
+            let got = pool.poll();
+            job.pump(&mut pool, got);
+            std::thread::sleep(std::time::Duration::from_millis(2));
+        }
+        assert_eq!(job.state, TuneState::Stopped);
+        let held = job.evaluations.len();
+        assert!(held < costs.len());
+        job.resume();
+        run(&mut job, &mut pool);
+        let got: Vec<f64> = job.evaluations.iter().map(|e| e.cost).collect();
+        assert_eq!(got, costs);
+    }
+
+    #[test]
+    fn a_tune_interrupted_mid_batch_sends_the_missing_runs_again_on_resume() {
+        let s = spec(Some(2));
+        let (costs, _) = reference(&s);
+        let mut pool = Pool::new(&egui::Context::default());
+        let mut job = TuneJob::new(&s, &base(), &mut pool).unwrap();
+        while job.state == TuneState::Starting {
+            let got = pool.poll();
+            job.pump(&mut pool, got);
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        job.pump(&mut pool, Vec::new());
+        assert!(job.batch.is_some(), "a batch is out");
+        pool.cancel();
+        job.interrupted();
+        assert_eq!(job.state, TuneState::Stopped);
+        job.resume();
+        run(&mut job, &mut pool);
+        let got: Vec<f64> = job.evaluations.iter().map(|e| e.cost).collect();
+        assert_eq!(got, costs);
+    }
+
+    #[test]
+    fn a_spec_the_core_refuses_is_named() {
+        let mut s = spec(None);
+        s.free.clear();
+        let mut pool = Pool::new(&egui::Context::default());
+        let e = TuneJob::new(&s, &base(), &mut pool).err().unwrap();
+        assert!(e.contains("free"), "{e}");
+    }
+}
