@@ -5,6 +5,7 @@
 
 use smclab_core::params::ParamError;
 use smclab_core::share::SWEEP_PREFIX;
+use crate::sweeps::form::MAX_N;
 use smclab_core::sweep::{codec, Sweep};
 
 /// Whether a view entry belongs to the map.
@@ -18,6 +19,16 @@ pub fn decode(entries: &[(String, String)], errs: &mut Vec<ParamError>) -> Optio
         return None;
     }
     match codec::decode_entries(entries) {
+        // The window computes at most 64 × 64 cells (the CLI goes to 256 per axis): a link
+        // may not start more on a visitor's machine.
+        Ok(s) if s.x.n > MAX_N || s.y.n > MAX_N => {
+            let (key, n) = if s.x.n > MAX_N { ("sweep.x", s.x.n) } else { ("sweep.y", s.y.n) };
+            errs.push(ParamError::new(
+                key,
+                format!("{n} values: the tuner maps at most {MAX_N} per axis (smclab sweep goes to 256)"),
+            ));
+            None
+        }
         Ok(s) => Some(s),
         Err(e) => {
             errs.push(ParamError::new(e.field.clone(), e.to_string()));

@@ -224,6 +224,8 @@ pub fn ui(
                 }
             });
         widgets.add(ui, "sweep_map", resp.response.rect);
+        // The tiles' area: tile (ix, iy) is the (ix, iy)-th of nx × ny, y up.
+        widgets.add(ui, "sweep_map_tiles", *resp.transform.frame());
         let cell_at = |pos: egui::Pos2| {
             let v = resp.transform.value_from_position(pos);
             let (ix, iy) = (v.x.floor(), v.y.floor());
@@ -294,7 +296,12 @@ fn colour_bar(ui: &mut Ui, scale: Option<ColourScale>, height: f32, widgets: &mu
             ui.allocate_exact_size(egui::vec2(88.0, height - 66.0), egui::Sense::hover());
         widgets.add(ui, "sweep_colour_bar", rect);
         let p = ui.painter_at(rect.expand(2.0));
-        let bar = egui::Rect::from_min_size(rect.min, egui::vec2(16.0, rect.height()));
+        // Inset by half a label's height, so the end labels are whole.
+        let inset = ui.text_style_height(&egui::TextStyle::Small) * 0.6;
+        let bar = egui::Rect::from_min_max(
+            rect.min + egui::vec2(0.0, inset),
+            egui::pos2(rect.left() + 16.0, rect.bottom() - inset),
+        );
         let steps = 48;
         for k in 0..steps {
             let f0 = k as f32 / steps as f32;

@@ -1,0 +1,164 @@
+// Browser tests of the gain map and the auto-tune (issue 9), in WebGPU and WebGL2 modes: a
+// link's map opens the "Sweep and tune" window and fills in coarse to fine on the workers while
+// frames keep coming; its cells equal `smclab sweep`'s for the same link bit for bit; a click on
+// a tile loads that cell's gains and the loaded run's E_j is the cell's; Cancel stops a map and
+// keeps its cells; diverged cells are drawn in their own red; the tracking-vs-chattering view
+// draws the cells; an auto-tune finds the gains `smclab tune` finds for its seed. Timings
+// (first 8 × 8 map, whole map) are written to tests/e2e/out/sweep-timings.json for
+// docs/benchmarks.md, never asserted.
+import { test, describe, before, after } from "node:test";
+import assert from "node:assert/strict";
+import fs from "node:fs";
+import path from "node:path";
+import { execFileSync } from "node:child_process";
+import { fileURLToPath } from "node:url";
+import { serveApp, openPage, hook, waitHook, centre, click, decodePng, countColour, CLI } from "./lib.mjs";
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+const OUT = path.join(HERE, "out");
+fs.mkdirSync(OUT, { recursive: true });
+
+const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
+// ui/heatmap.rs's colour of a diverged cell.
+const DIVERGED = [214, 39, 40];
+
+let app = null;
+before(async () => {
+  app = await serveApp();
+});
+after(() => app?.close());
+
+/** `smclab <args…> --json`, parsed. */
+function cli(args) {
+  return JSON.parse(execFileSync(CLI, [...args, "--json"], { encoding: "utf8", maxBuffer: 64 << 20 }));
+}
+
+const SCENARIO = "v=1&preset=paper&t_end=2";
+const MAP = "sweep.x=ftsmc.sigma1:10:100:8:log&sweep.y=ftsmc.sigma2:10:100:8:log&sweep.metric=e";
+
+/** Opens a link and waits for its map to finish, sampling the frame counter meanwhile. */
+async function openMap(page, fragment) {
+  await page.goto(`${app.url}#${fragment}`, { waitUntil: "load" });
+  await waitHook(page, (h) => h.sweep && h.sweep.open && h.sweep.state !== "none", "the link's map to start", 300_000);
+  const frames = [];
+  const h = await waitHook(page, (h) => {
+    frames.push(h.frame);
+    return h.sweep.state !== "running";
+  }, "the map to finish", 600_000);
+  return { h, frames };
+}
+
+/** The screen centre of tile (ix, iy) of an nx × ny map (y up). */
+function tile(h, ix, iy, nx, ny) {
+  const [x, y, w, hh] = h.widgets.sweep_map_tiles;
+  return { x: x + ((ix + 0.5) / nx) * w, y: y + hh - ((iy + 0.5) / ny) * hh };
+}
+
+for (const mode of modes) {
+  describe(`sweep and tune in ${mode} mode`, { timeout: 1_200_000 }, () => {
+    let browser, page;
+    const problems = [];
+
+    before(async () => {
+      ({ browser, page } = await openPage(mode, problems));
+    });
+    after(async () => {
+      await browser?.close();
+    });
+
+    test("a link's map fills in off the page's thread, frames keep coming, and its cells are the CLI's", async () => {
+      const { h, frames } = await openMap(page, `${SCENARIO}&${MAP}`);
+      assert.equal(h.sweep.state, "done", JSON.stringify(h.sweep.error));
+      assert.equal(h.sweep.total, 64);
+      assert.equal(h.sweep.done, 64);
+      assert.ok(h.sweep.workers >= 1, `workers: ${h.sweep.workers}`);
+      assert.equal(h.sweep.text, MAP);
+      // The page kept drawing while the workers computed.
+      assert.ok(frames.length >= 3 && frames[frames.length - 1] > frames[0], `frames while running: ${frames}`);
+      const want = cli(["sweep", "--url", SCENARIO, "--x", "ftsmc.sigma1=10:100:8:log", "--y", "ftsmc.sigma2=10:100:8:log", "--metric", "e"]);
+      const byCell = new Map(want.cells.map((c) => [`${c.ix},${c.iy}`, c.value]));
+      for (const [ix, iy, value] of h.sweep.cells) assert.equal(value, byCell.get(`${ix},${iy}`), `cell (${ix}, ${iy})`);
+      assert.ok(h.fragment.includes(MAP), `the address bar carries the map: ${h.fragment}`);
+      const img = decodePng(await page.screenshot({ path: path.join(OUT, `sweep-map-${mode}.png`) }));
+      // Viridis runs from purple to yellow: both ends are on screen.
+      const r = h.widgets.sweep_map_tiles;
+      assert.ok(countColour(img, r, [68, 1, 84], 60) + countColour(img, r, [253, 231, 37], 60) > 50, "the map is coloured");
+      assert.deepEqual(problems, []);
+    });
+
+    test("a click on a tile loads its gains, and the loaded run's E_j is the cell's", async () => {
+      let h = await hook(page);
+      const [ix, iy] = [5, 2];
+      const p = tile(h, ix, iy, 8, 8);
+      await page.mouse.move(p.x, p.y);
+      await page.waitForTimeout(200);
+      await page.mouse.click(p.x, p.y);
+      const v0 = h.controllers.ftsmc.version;
+      h = await waitHook(page, (x) => x.controllers.ftsmc.version > v0 && x.ready && !x.busy, "the cell's run");
+      assert.equal(h.undo_what, "a gain map's cell");
+      const cell = h.sweep.cells.find((c) => c[0] === ix && c[1] === iy);
+      const e = h.controllers.ftsmc.e;
+      assert.equal((e[0] + e[1] + e[2]) / 3, cell[2], "the loaded run is the cell");
+      assert.ok(h.fragment.includes("ftsmc.sigma1="), h.fragment);
+      assert.deepEqual(problems, []);
+    });
+
+    test("the tracking-vs-chattering view draws the cells and its Pareto front", async () => {
+      await click(page, "sweep_tab:tradeoff");
+      const h = await waitHook(page, (x) => x.sweep.tab === "tradeoff" && x.widgets.sweep_tradeoff, "the trade-off view");
+      const img = decodePng(await page.screenshot({ path: path.join(OUT, `sweep-tradeoff-${mode}.png`) }));
+      // FTSMC's colour (the front) is on the plot.
+      assert.ok(countColour(img, h.widgets.sweep_tradeoff, [30, 175, 70], 50) > 20, "the front is drawn");
+      await click(page, "sweep_tab:map");
+      await waitHook(page, (x) => x.sweep.tab === "map", "back to the map");
+    });
+
+    test("Cancel stops a map and keeps its cells", async () => {
+      await page.goto(`${app.url}#v=1&preset=paper&t_end=3&sweep.x=ftsmc.sigma1:10:100:32:log&sweep.y=ftsmc.sigma2:10:100:32:log&sweep.metric=tv`, { waitUntil: "load" });
+      await waitHook(page, (h) => h.sweep.state === "running" && h.sweep.done > 0, "a running map", 300_000);
+      await click(page, "sweep_cancel");
+      const h = await waitHook(page, (x) => x.sweep.state === "cancelled", "the cancel");
+      assert.ok(h.sweep.done < h.sweep.total, `${h.sweep.done} of ${h.sweep.total}`);
+      await page.waitForTimeout(1500);
+      const later = await hook(page);
+      assert.equal(later.sweep.done, h.sweep.done, "nothing lands after a cancel");
+      assert.deepEqual(problems, []);
+    });
+
+    test("diverged cells are marked in their own colour", async () => {
+      const frag = "v=1&preset=paper&t_end=1&dt=0.01&sweep.x=ftsmc.sigma1:10:1e5:4:log&sweep.y=ftsmc.sigma2:40:50:2:lin&sweep.metric=e";
+      const { h } = await openMap(page, frag);
+      assert.equal(h.sweep.state, "done");
+      const diverged = h.sweep.cells.filter((c) => c[3]);
+      assert.ok(diverged.length > 0 && diverged.length < h.sweep.total, `diverged: ${JSON.stringify(h.sweep.cells)}`);
+      const img = decodePng(await page.screenshot({ path: path.join(OUT, `sweep-diverged-${mode}.png`) }));
+      assert.ok(countColour(img, h.widgets.sweep_map_tiles, DIVERGED, 30) > 100, "red tiles");
+    });
+
+    test("an auto-tune finds the gains smclab tune finds for its seed", async () => {
+      await page.goto(`${app.url}#${SCENARIO}`, { waitUntil: "load" });
+      await waitHook(page, (h) => h.ready && !h.busy, "the runs");
+      await click(page, "sweep_open");
+      await click(page, "sweep_page:tune");
+      await click(page, "tune_run");
+      const h = await waitHook(page, (x) => x.sweep.tune && !["starting", "running"].includes(x.sweep.tune.state), "the tune", 600_000);
+      assert.equal(h.sweep.tune.state, "done", JSON.stringify(h.sweep.tune.error));
+      const want = cli(["tune", "--url", SCENARIO, "--free", "ftsmc.gamma1=0.1:10", "--free", "ftsmc.sigma1=5:200", "--free", "ftsmc.sigma2=5:200", "--cost", "e=1,tv=0.1", "--seed", "1", "--budget", "100"]);
+      assert.equal(h.sweep.tune.best_cost, want.best.cost.cost);
+      assert.deepEqual(Object.fromEntries(h.sweep.tune.best), want.best.gains);
+      await page.screenshot({ path: path.join(OUT, `sweep-tune-${mode}.png`) });
+      assert.deepEqual(problems, []);
+    });
+
+    if (process.env.SMCLAB_BENCH) {
+      test("timing: a 32 × 32 FTSMC map over 10 s", async () => {
+        const frag = "v=1&preset=paper&t_end=10&sweep.x=ftsmc.sigma1:10:100:32:log&sweep.y=ftsmc.sigma2:10:100:32:log&sweep.metric=e";
+        const { h, frames } = await openMap(page, frag);
+        const file = path.join(OUT, "sweep-timings.json");
+        const all = fs.existsSync(file) ? JSON.parse(fs.readFileSync(file, "utf8")) : {};
+        all[mode] = { workers: h.sweep.workers, coarse_ms: h.sweep.coarse_ms, full_ms: h.sweep.full_ms, frames: frames[frames.length - 1] - frames[0] };
+        fs.writeFileSync(file, JSON.stringify(all, null, 2));
+      });
+    }
+  });
+}
