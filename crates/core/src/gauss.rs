@@ -8,7 +8,9 @@
 //! stability across versions is not promised. Fifteen lines with a fixed sequence are the
 //! portable choice for a share link that must give the same run in the browser and the CLI.
 
-use crate::math::{ln, sin_cos};
+use crate::math::sin_cos;
+// ln through `libm` itself (not `math::ln`): the seeded sequences recorded in the tests stay.
+use libm::log as ln;
 
 /// SplitMix64 with a Box–Muller transform (two normals per pair of uniforms).
 #[derive(Clone, Debug, PartialEq)]

@@ -1,7 +1,9 @@
 //! The extensions beyond the paper (actuator limits, digital controller, measurement noise,
 //! boundary layer) are off by default and leave the runs bit for bit as they were before they
 //! existed: the fingerprints below were recorded from the code before the extensions (commit
-//! 5f36b9d), natively; the wasm32 build must give the same bits.
+//! 5f36b9d), natively; the wasm32 build must give the same bits. FTSMC's three were recorded
+//! again when its eˣ and ln x became `math`'s own table-driven functions (issue 9; within 1 ulp
+//! of `libm`'s, so its runs moved in their last bits): the code between is the same.
 
 #![allow(clippy::unwrap_used)]
 mod common;
@@ -16,10 +18,10 @@ wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
 const BEFORE: [(&str, ControllerId, u64); 9] = [
     ("paper", ControllerId::Smc, 0x4a2a_3c29_9755_33c8),
     ("paper", ControllerId::Nftsmc, 0x444e_eca2_8808_102f),
-    ("paper", ControllerId::Ftsmc, 0x18db_4448_29b1_83d0),
+    ("paper", ControllerId::Ftsmc, 0xb9e3_1cd2_e5fa_2c4c),
     ("chattering", ControllerId::Smc, 0xaf37_ff5a_e265_a604),
     ("chattering", ControllerId::Nftsmc, 0x866c_072c_1d21_f551),
-    ("chattering", ControllerId::Ftsmc, 0x18db_4448_29b1_83d0),
+    ("chattering", ControllerId::Ftsmc, 0xb9e3_1cd2_e5fa_2c4c),
     ("inertia-error-30", ControllerId::Smc, 0xcad7_55b3_a1e8_9d59),
     (
         "inertia-error-30",
@@ -29,7 +31,7 @@ const BEFORE: [(&str, ControllerId, u64); 9] = [
     (
         "inertia-error-30",
         ControllerId::Ftsmc,
-        0x1cdc_b49a_bf9c_0c38,
+        0x14dd_ee32_9bf6_88f6,
     ),
 ];
 

@@ -1,11 +1,25 @@
 //! Scalar helpers shared by the controllers and the plant.
 //!
-//! Every transcendental function the simulation evaluates goes through this module and the
-//! pure-Rust `libm` crate, never through `f64::sin` and friends, which call the platform's C
-//! library (glibc natively, another implementation in the browser) and may differ in the last
-//! bit. With basic arithmetic being IEEE-exact everywhere, a scenario gives the same run, bit
-//! for bit, natively and in wasm32: a share link opened in the browser reproduces the CLI's
-//! numbers digit for digit.
+//! Every transcendental function the simulation evaluates goes through this module, never
+//! through `f64::sin` and friends, which call the platform's C library (glibc natively,
+//! another implementation in the browser) and may differ in the last bit. With basic
+//! arithmetic being IEEE-exact everywhere (and Rust never fusing a·b + c into one rounding
+//! unless asked), a scenario gives the same run, bit for bit, natively and in wasm32: a share
+//! link opened in the browser reproduces the CLI's numbers digit for digit.
+//!
+//! sin, cos and pow are the pure-Rust `libm` crate's; eˣ and ln x, which FTSMC evaluates four
+//! times per joint and stage, are this project's own table-driven versions ([`exp()`] in
+//! `exp.rs`, [`ln()`] in `ln.rs`, their tables written by `scripts/math-tables.py`), within
+//! 1 ulp of `libm`'s at a fraction of the cost; cbrt is the classic algorithm below.
+
+#[cfg(test)]
+mod accuracy;
+mod exp;
+mod exp_table;
+mod ln;
+mod ln_table;
+pub use exp::exp;
+pub use ln::ln;
 
 /// sin x
 #[inline]
@@ -17,18 +31,6 @@ pub fn sin(x: f64) -> f64 {
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     libm::sincos(x)
-}
-
-/// eˣ
-#[inline]
-pub fn exp(x: f64) -> f64 {
-    libm::exp(x)
-}
-
-/// ln x
-#[inline]
-pub fn ln(x: f64) -> f64 {
-    libm::log(x)
 }
 
 /// xʸ
