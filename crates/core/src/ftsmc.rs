@@ -222,7 +222,8 @@ impl Controller for Ftsmc {
             let (l2, q2) = logistic_pair(x2);
             let a = 2.0 * g1 * l1;
             let b = 2.0 * g2 * l2;
-            // |e|^α as exp(α ln|e|): within a few ulps of pow and half its cost (0 at e = 0)
+            // |e|^α as exp(α ln|e|) with math's table-driven exp and ln (each within 1 ulp of
+            // libm's): within a few ulps of pow at a fraction of its cost (0 at e = 0)
             let ea = if ae > 0.0 { exp(alpha * ln(ae)) } else { 0.0 };
             // s = ė + A e + B |e|^α sgn(e)                                        (eq. 8)
             let s = dei + a * ei + b * ea * se;
