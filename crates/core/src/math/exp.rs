@@ -32,6 +32,7 @@ const C5: f64 = 1.0 / 120.0;
 /// eˣ, within 1 ulp of `libm::exp` (module docs).
 #[inline]
 pub fn exp(x: f64) -> f64 {
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN takes this branch too, in one comparison
     if !(x.abs() < 708.0) {
         return outside(x);
     }
