@@ -5,7 +5,7 @@ Exact arithmetic with the standard library's decimal module (60 digits); float(D
 repr(float) are correctly rounded, so every table entry is the double nearest its exact value
 and prints as a literal that Rust parses back to the same bits.
 
-    python3 scripts/math-tables.py        # rewrites both files
+    python3 scripts/math-tables.py && cargo fmt   # rewrites both files (rustfmt lays them out)
 """
 from decimal import Decimal, getcontext
 import os
