@@ -19,6 +19,11 @@ use crate::{share, NJ};
 /// (a cached old worker beside a new page). Bump it with any change to the messages.
 pub const PROTOCOL: u32 = 1;
 
+/// This build of the core: a hash of its sources, the files compiled into it and the lock file
+/// (`build.rs`). A worker reports it on start; the page refuses one of another build (the
+/// numbers of a changed core could differ even when the protocol is the same).
+pub const BUILD: &str = env!("SMCLAB_BUILD_ID");
+
 /// How one run ended, reduced to what sweeps and the tuner read.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Outcome {
@@ -226,6 +231,12 @@ mod tests {
         assert!(o.diverged_at.unwrap() > 0.0);
         let back = Outcome::from_floats(&o.to_floats()).unwrap();
         assert_eq!(back.diverged_at, o.diverged_at);
+    }
+
+    #[test]
+    fn the_build_id_is_a_hash_of_sixteen_hex_digits() {
+        assert_eq!(BUILD.len(), 16);
+        assert!(BUILD.bytes().all(|b| b.is_ascii_hexdigit()), "{BUILD}");
     }
 
     #[test]
