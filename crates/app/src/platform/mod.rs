@@ -1,8 +1,11 @@
 //! The platform glue, behind this one `cfg`: in the browser (`web.rs`) the address bar
 //! (`location.hash`, `history.pushState/replaceState`, `hashchange`/`popstate`), the clipboard,
-//! downloads, `localStorage`, the file picker, the clock, publishing the test hook and the
-//! error box of the page; natively (`native.rs`) the same functions over files, egui's
-//! clipboard and a pretend address bar. Nothing else in the crate mentions `target_arch`.
+//! downloads, `localStorage`, the file picker, the clock, publishing the test hook (and taking
+//! the pool probe's tasks) and the error box of the page; natively (`native.rs`) the same
+//! functions over files, egui's clipboard and a pretend address bar. The pool of workers
+//! (`pool.rs`: its contract) is threads natively (`pool_native.rs`) and Web Workers of
+//! `crates/worker` in the browser (`pool_web.rs`). Nothing else in the crate mentions
+//! `target_arch`.
 
 #[cfg(not(target_arch = "wasm32"))]
 mod native;

@@ -11,6 +11,8 @@
 //! - `failure()`: why the pool cannot run (a worker of another version, one that failed to
 //!   load), in words for the user; tasks submitted meanwhile are returned as errors.
 
+use smclab_core::job::{BUILD, PROTOCOL};
+
 /// One run for a worker.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Task {
@@ -33,9 +35,74 @@ pub fn worker_count(cores: usize) -> usize {
     cores.saturating_sub(1).clamp(1, 8)
 }
 
+/// What the page makes of a worker's hello (`crates/worker`: its `job::PROTOCOL` and
+/// `job::BUILD`, `None` for a field it did not send): a worker of this very build is taken;
+/// any other is refused with a sentence for the user (a cached old worker beside a new page).
+pub fn hello_verdict(protocol: Option<f64>, build: Option<&str>) -> Result<(), String> {
+    let which = match (protocol, build) {
+        (Some(p), Some(b)) if p == f64::from(PROTOCOL) && b == BUILD => return Ok(()),
+        (Some(p), _) if p != f64::from(PROTOCOL) => {
+            format!("it speaks protocol {p}, this page {PROTOCOL}")
+        }
+        (Some(_), Some(b)) => format!("build {}, this page {BUILD}", clip(b)),
+        _ => "it does not say which".to_string(),
+    };
+    Err(format!(
+        "The sweep worker is from another build of SMC Lab ({which}); reload the page."
+    ))
+}
+
+/// The sentence for a worker that did not start (its script or its wasm did not load).
+pub fn load_failure(detail: &str) -> String {
+    format!(
+        "The sweep worker did not start ({}); reload the page.",
+        clip(detail)
+    )
+}
+
+/// A worker's text in a message: at most 120 characters, control characters dropped.
+fn clip(s: &str) -> String {
+    let t: String = s.chars().filter(|c| !c.is_control()).take(120).collect();
+    if t.chars().count() < s.chars().count() {
+        format!("{t}…")
+    } else {
+        t
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_worker_of_this_build_is_taken_any_other_is_refused_in_words() {
+        assert_eq!(
+            hello_verdict(Some(f64::from(PROTOCOL)), Some(BUILD)),
+            Ok(())
+        );
+        let old = hello_verdict(Some(f64::from(PROTOCOL)), Some("0123456789abcdef")).unwrap_err();
+        assert!(old.contains("another build of SMC Lab"), "{old}");
+        assert!(
+            old.contains("0123456789abcdef") && old.contains(BUILD),
+            "{old}"
+        );
+        assert!(old.ends_with("reload the page."), "{old}");
+        let proto = hello_verdict(Some(f64::from(PROTOCOL) + 1.0), Some(BUILD)).unwrap_err();
+        assert!(
+            proto.contains(&format!("protocol {}", PROTOCOL + 1)),
+            "{proto}"
+        );
+        let mute = hello_verdict(None, None).unwrap_err();
+        assert!(mute.contains("does not say"), "{mute}");
+        let long = hello_verdict(Some(f64::from(PROTOCOL)), Some(&"x\n".repeat(200))).unwrap_err();
+        assert!(long.len() < 300 && !long.contains('\n'), "{long}");
+    }
+
+    #[test]
+    fn a_worker_that_did_not_start_says_why() {
+        let m = load_failure("NetworkError: 404");
+        assert!(m.contains("did not start (NetworkError: 404)"), "{m}");
+    }
 
     #[test]
     fn one_core_stays_with_the_page_and_at_least_one_worker_runs() {

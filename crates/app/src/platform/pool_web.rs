@@ -1,58 +1,373 @@
-//! The pool in the browser. For now the tasks run on the page's thread, a few per frame (a
-//! frame spends at most `BUDGET_MS` on them); the Web Workers replace this.
+//! The pool in the browser: `worker_count(navigator.hardwareConcurrency)` Web Workers
+//! (`crates/worker`, each its own wasm build of the core), started at the first `submit`. The
+//! page keeps the queue and hands each worker one task at a time, so the order of submission
+//! (a sweep's coarse-to-fine) is kept and a cancel is prompt: it drops the queue, and the
+//! results of tasks already running come back under an older epoch and are ignored. The
+//! workers' `onmessage` closures put results into `Inner::done`, hand the worker its next task
+//! and ask for a repaint; `poll` drains `done` each frame. Nothing runs on the page's thread.
+//!
+//! A worker first says hello with its protocol and build (`pool::hello_verdict`); one of
+//! another build, or one that does not load, stops the pool: `failure()` says why in words
+//! and every task, queued or submitted later, comes back as an error. See `pool.rs` for the
+//! contract.
 
-use super::pool::{Done, Task};
+use super::pool::{hello_verdict, load_failure, worker_count, Done, Task};
+use smclab_core::job::Outcome;
+use std::cell::RefCell;
 use std::collections::VecDeque;
+use std::rc::{Rc, Weak};
+use wasm_bindgen::closure::Closure;
+use wasm_bindgen::{JsCast as _, JsValue};
 
-const BUDGET_MS: f64 = 30.0;
+/// The worker's start script (web/smclab-worker_loader.js), relative to the page.
+const SCRIPT: &str = "smclab-worker_loader.js";
+
+type OnMessage = Closure<dyn FnMut(web_sys::MessageEvent)>;
+type OnError = Closure<dyn FnMut(web_sys::Event)>;
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum State {
+    /// Spawned, no hello yet.
+    Starting,
+    Ready,
+    /// Terminated (the pool failed).
+    Gone,
+}
+
+/// The task a worker runs: the number sent with it, the caller's id, its epoch.
+struct Busy {
+    seq: u64,
+    id: u64,
+    epoch: u64,
+}
+
+struct Slot {
+    worker: web_sys::Worker,
+    state: State,
+    busy: Option<Busy>,
+    handlers: (OnMessage, OnError),
+}
+
+struct Inner {
+    ctx: egui::Context,
+    slots: Vec<Slot>,
+    queue: VecDeque<Task>,
+    done: Vec<Done>,
+    epoch: u64,
+    seq: u64,
+    failure: Option<String>,
+    /// The handlers of replaced workers, dropped in `poll` (never inside their own call).
+    retired: Vec<(OnMessage, OnError)>,
+}
 
 pub struct Pool {
-    ctx: egui::Context,
-    queue: VecDeque<Task>,
+    inner: Rc<RefCell<Inner>>,
+    pending: usize,
 }
 
 impl Pool {
     pub fn new(ctx: &egui::Context) -> Pool {
         Pool {
-            ctx: ctx.clone(),
-            queue: VecDeque::new(),
+            inner: Rc::new(RefCell::new(Inner {
+                ctx: ctx.clone(),
+                slots: Vec::new(),
+                queue: VecDeque::new(),
+                done: Vec::new(),
+                epoch: 0,
+                seq: 0,
+                failure: None,
+                retired: Vec::new(),
+            })),
+            pending: 0,
         }
     }
 
     pub fn workers(&self) -> usize {
-        1
+        let cores = web_sys::window().map_or(1.0, |w| w.navigator().hardware_concurrency());
+        worker_count(if cores.is_finite() && cores > 0.0 {
+            cores as usize
+        } else {
+            1
+        })
     }
 
     pub fn submit(&mut self, tasks: Vec<Task>) {
-        self.queue.extend(tasks);
-        self.ctx.request_repaint();
+        self.pending += tasks.len();
+        let n = self.workers();
+        let Ok(mut inner) = self.inner.try_borrow_mut() else {
+            return;
+        };
+        inner.queue.extend(tasks);
+        if inner.slots.is_empty() && inner.failure.is_none() {
+            for i in 0..n {
+                match spawn(&self.inner, i) {
+                    Ok(slot) => inner.slots.push(slot),
+                    Err(e) => {
+                        inner.fail(load_failure(&e));
+                        break;
+                    }
+                }
+            }
+        }
+        if let Some(why) = inner.failure.clone() {
+            inner.refuse_queue(&why);
+        }
+        for i in 0..inner.slots.len() {
+            inner.dispatch(i);
+        }
+        if !inner.done.is_empty() {
+            // Refused at once: the caller's next frame returns them.
+            inner.ctx.request_repaint();
+        }
     }
 
     pub fn poll(&mut self) -> Vec<Done> {
-        let start = super::now_ms();
-        let mut out = Vec::new();
-        while let Some(t) = self.queue.pop_front() {
-            let outcome = smclab_core::job::run(&t.fragment, t.controller);
-            out.push(Done { id: t.id, outcome });
-            if super::now_ms() - start > BUDGET_MS {
-                break;
-            }
-        }
-        if !self.queue.is_empty() {
-            self.ctx.request_repaint();
-        }
+        let Ok(mut inner) = self.inner.try_borrow_mut() else {
+            return Vec::new();
+        };
+        inner.retired.clear();
+        let out: Vec<Done> = inner.done.drain(..).collect();
+        self.pending = self.pending.saturating_sub(out.len());
         out
     }
 
     pub fn cancel(&mut self) {
-        self.queue.clear();
+        self.pending = 0;
+        if let Ok(mut inner) = self.inner.try_borrow_mut() {
+            inner.epoch += 1;
+            inner.queue.clear();
+            inner.done.clear();
+        }
     }
 
     pub fn pending(&self) -> usize {
-        self.queue.len()
+        self.pending
     }
 
+    /// Why the pool cannot run, in words for the user; `None` while it can (or has not
+    /// started).
     pub fn failure(&self) -> Option<String> {
-        None
+        self.inner.try_borrow().ok().and_then(|i| i.failure.clone())
+    }
+}
+
+impl Drop for Pool {
+    fn drop(&mut self) {
+        if let Ok(mut inner) = self.inner.try_borrow_mut() {
+            for i in 0..inner.slots.len() {
+                inner.stop(i);
+            }
+        }
+    }
+}
+
+/// A new worker for slot `index`, its handlers holding the pool weakly.
+fn spawn(inner: &Rc<RefCell<Inner>>, index: usize) -> Result<Slot, String> {
+    let worker = web_sys::Worker::new(SCRIPT).map_err(|e| js_text(&e))?;
+    let weak: Weak<RefCell<Inner>> = Rc::downgrade(inner);
+    let on_message = Closure::<dyn FnMut(web_sys::MessageEvent)>::new({
+        let weak = weak.clone();
+        move |ev: web_sys::MessageEvent| {
+            with_inner(&weak, |inner, _| inner.on_message(index, &ev.data()));
+        }
+    });
+    let on_error = Closure::<dyn FnMut(web_sys::Event)>::new(move |ev: web_sys::Event| {
+        // An uncaught error inside the worker: not the page's too.
+        ev.prevent_default();
+        let what = ev
+            .dyn_ref::<web_sys::ErrorEvent>()
+            .map(|e| e.message())
+            .filter(|m| !m.is_empty())
+            .unwrap_or_else(|| format!("its script {SCRIPT} did not load"));
+        with_inner(&weak, |inner, rc| inner.on_error(index, &what, rc));
+    });
+    worker.set_onmessage(Some(on_message.as_ref().unchecked_ref()));
+    worker.set_onerror(Some(on_error.as_ref().unchecked_ref()));
+    Ok(Slot {
+        worker,
+        state: State::Starting,
+        busy: None,
+        handlers: (on_message, on_error),
+    })
+}
+
+/// Runs `f` on the pool if it still exists, then asks for a repaint (outside the borrow).
+fn with_inner(weak: &Weak<RefCell<Inner>>, f: impl FnOnce(&mut Inner, &Rc<RefCell<Inner>>)) {
+    let Some(rc) = weak.upgrade() else { return };
+    let ctx = {
+        let Ok(mut inner) = rc.try_borrow_mut() else {
+            return;
+        };
+        f(&mut inner, &rc);
+        inner.ctx.clone()
+    };
+    ctx.request_repaint();
+}
+
+fn js_text(v: &JsValue) -> String {
+    v.as_string()
+        .or_else(|| {
+            v.dyn_ref::<js_sys::Error>()
+                .map(|e| String::from(e.message()))
+        })
+        .unwrap_or_else(|| format!("{v:?}"))
+}
+
+fn get(data: &JsValue, key: &str) -> JsValue {
+    js_sys::Reflect::get(data, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
+}
+
+impl Inner {
+    fn on_message(&mut self, i: usize, data: &JsValue) {
+        if self.slots.get(i).is_none_or(|s| s.state == State::Gone) {
+            return;
+        }
+        let hello = get(data, "hello");
+        if !hello.is_undefined() {
+            let verdict = if hello.as_bool() == Some(true) {
+                hello_verdict(
+                    get(data, "protocol").as_f64(),
+                    get(data, "build").as_string().as_deref(),
+                )
+            } else {
+                Err(load_failure(
+                    &get(data, "error")
+                        .as_string()
+                        .unwrap_or_else(|| "no reason given".into()),
+                ))
+            };
+            match verdict {
+                Ok(()) => {
+                    self.slots[i].state = State::Ready;
+                    self.dispatch(i);
+                }
+                Err(why) => self.fail(why),
+            }
+            return;
+        }
+        let Some(busy) = self.slots[i].busy.take() else {
+            return;
+        };
+        if busy.epoch == self.epoch {
+            let outcome = if get(data, "id").as_f64() != Some(busy.seq as f64) {
+                Err("the sweep worker answered another task".to_string())
+            } else if let Some(floats) = get(data, "floats").dyn_ref::<js_sys::Float64Array>() {
+                Outcome::from_floats(&floats.to_vec())
+            } else {
+                Err(get(data, "error")
+                    .as_string()
+                    .unwrap_or_else(|| "the sweep worker's answer has no outcome".into()))
+            };
+            self.done.push(Done {
+                id: busy.id,
+                outcome,
+            });
+        }
+        self.dispatch(i);
+    }
+
+    /// An error event: a worker that never started stops the pool (the others load the same
+    /// files); one that stopped in a task returns that task as an error and is replaced.
+    fn on_error(&mut self, i: usize, what: &str, rc: &Rc<RefCell<Inner>>) {
+        let Some(state) = self.slots.get(i).map(|s| s.state) else {
+            return;
+        };
+        match state {
+            State::Gone => {}
+            State::Starting => self.fail(load_failure(what)),
+            State::Ready => {
+                if let Some(b) = self.slots[i].busy.take() {
+                    if b.epoch == self.epoch {
+                        self.done.push(Done {
+                            id: b.id,
+                            outcome: Err(format!("the sweep worker stopped: {what}")),
+                        });
+                    }
+                }
+                self.stop(i);
+                match spawn(rc, i) {
+                    Ok(fresh) => {
+                        let old = std::mem::replace(&mut self.slots[i], fresh);
+                        // This very handler is one of them: dropped later, in `poll`.
+                        self.retired.push(old.handlers);
+                    }
+                    Err(e) => self.fail(load_failure(&e)),
+                }
+            }
+        }
+    }
+
+    /// Hands slot `i` the next queued task if it is ready and idle.
+    fn dispatch(&mut self, i: usize) {
+        while self.failure.is_none() {
+            let Some(slot) = self.slots.get_mut(i) else {
+                return;
+            };
+            if slot.state != State::Ready || slot.busy.is_some() {
+                return;
+            }
+            let Some(task) = self.queue.pop_front() else {
+                return;
+            };
+            self.seq += 1;
+            let msg = js_sys::Object::new();
+            for (k, v) in [
+                ("id", JsValue::from_f64(self.seq as f64)),
+                ("fragment", JsValue::from_str(&task.fragment)),
+                ("controller", JsValue::from_str(task.controller)),
+            ] {
+                let _ = js_sys::Reflect::set(&msg, &JsValue::from_str(k), &v);
+            }
+            match slot.worker.post_message(&msg) {
+                Ok(()) => {
+                    slot.busy = Some(Busy {
+                        seq: self.seq,
+                        id: task.id,
+                        epoch: self.epoch,
+                    })
+                }
+                Err(e) => self.done.push(Done {
+                    id: task.id,
+                    outcome: Err(format!("the sweep worker took no task: {}", js_text(&e))),
+                }),
+            }
+        }
+    }
+
+    /// Stops the pool: every worker terminated, every task of this epoch returned as an error.
+    fn fail(&mut self, why: String) {
+        if self.failure.is_some() {
+            return;
+        }
+        log::warn!("{why}");
+        for i in 0..self.slots.len() {
+            if let Some(b) = self.slots[i].busy.take() {
+                if b.epoch == self.epoch {
+                    self.done.push(Done {
+                        id: b.id,
+                        outcome: Err(why.clone()),
+                    });
+                }
+            }
+            self.stop(i);
+        }
+        self.refuse_queue(&why);
+        self.failure = Some(why);
+    }
+
+    fn refuse_queue(&mut self, why: &str) {
+        let refused = self.queue.drain(..).map(|t| Done {
+            id: t.id,
+            outcome: Err(why.to_string()),
+        });
+        self.done.extend(refused);
+    }
+
+    fn stop(&mut self, i: usize) {
+        let slot = &mut self.slots[i];
+        slot.worker.set_onmessage(None);
+        slot.worker.set_onerror(None);
+        slot.worker.terminate();
+        slot.state = State::Gone;
     }
 }
