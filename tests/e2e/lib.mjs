@@ -41,9 +41,10 @@ export async function serveApp({ prefix = "/", port = 0, dir = null } = {}) {
 }
 
 /** A new browser in `mode` and its page; console errors and uncaught page errors are pushed
- *  onto `problems` (tests assert it stays empty). */
-export async function openPage(mode, problems) {
-  const browser = await launch(mode);
+ *  onto `problems` (tests assert it stays empty). `options`: more of the context's options
+ *  (`{ serviceWorkers: "block" }` for a test that routes requests itself). */
+export async function openPage(mode, problems, options = {}) {
+  const browser = await launch(mode, options);
   const page = browser.context.pages()[0] ?? (await browser.context.newPage());
   page.on("console", (msg) => {
     if (msg.type() === "error") problems.push(`console error: ${msg.text()}`);
@@ -74,7 +75,7 @@ export const MODES = {
 };
 
 /** Launches Debian's Chromium headless in a mode, with a fresh profile directory. */
-export async function launch(mode) {
+export async function launch(mode, options = {}) {
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), `smclab-${mode}-`));
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: CHROMIUM,
@@ -82,6 +83,7 @@ export async function launch(mode) {
     args: [...COMMON, ...MODES[mode]],
     viewport: { width: 1280, height: 720 },
     deviceScaleFactor: 1,
+    ...options,
   });
   const close = async () => {
     await context.close();

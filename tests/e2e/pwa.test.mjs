@@ -152,6 +152,16 @@ describe(`the classroom build under ${PREFIX}, offline and updated (${mode} mode
     let h = await settled(page, (h) => h.scenario_diff.includes("smc.c=3"), "the tuner offline");
     for (const c of ["smc", "nftsmc", "ftsmc"]) assert.equal(h.controllers[c].status, "finished");
     assert.equal(await marker(page), "A");
+    // The Web Worker of sweeps and tuning starts offline too (its files are in the cache).
+    const hello = await page.evaluate(
+      () =>
+        new Promise((resolve, reject) => {
+          const w = new Worker("smclab-worker_loader.js");
+          w.onmessage = (e) => (w.terminate(), resolve(e.data));
+          w.onerror = () => reject(new Error("the Web Worker did not load offline"));
+        }),
+    );
+    assert.deepEqual([hello.hello, hello.build], [true, h.build], JSON.stringify(hello));
     // Another scenario, by a fresh load of a new link (not a fragment change), still offline.
     const loaded = page.waitForEvent("load");
     await page.evaluate(() => {

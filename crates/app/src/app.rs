@@ -66,6 +66,7 @@ pub struct TunerApp {
     backend: String,
     widgets: Widgets,
     hook: Hook,
+    probe: crate::probe::Probe,
     frame: u64,
     layout_init: bool,
     /// The layout of the last frame (its kind decides whether the gains start open).
@@ -110,6 +111,7 @@ impl TunerApp {
             backend,
             widgets: Widgets::default(),
             hook: Hook::default(),
+            probe: Default::default(),
             frame: 0,
             layout_init: false,
             layout: None,
@@ -398,6 +400,7 @@ impl TunerApp {
 
         // (5) The test hook (the theory checks of runs that landed this frame first).
         self.theory.update(&self.runs);
+        self.probe.frame(ui.ctx());
         self.hook.fill(&Sources {
             frame: self.frame,
             now_ms: now_ms(),
@@ -416,6 +419,7 @@ impl TunerApp {
             session: &self.session,
             history: &self.history,
             compare: &self.compare,
+            probe: &self.probe,
             presets_open: self.presets.open,
             arm_view,
             ui_ms: now_ms() - t0,

@@ -70,6 +70,10 @@ pub struct Hook {
     pub busy: bool,
     /// "webgpu", "webgl2" (browser) or the native wgpu backend name.
     pub backend: String,
+    /// The core's build id (`job::BUILD`): a Web Worker of the pool must report the same.
+    pub build: &'static str,
+    /// The pool's probe (`probe.rs`): its state and what returned.
+    pub pool: crate::probe::PoolHook,
     /// Frames drawn so far.
     pub frame: u64,
     /// When the first frame was drawn (ms since the page's navigation start in the browser).
@@ -221,6 +225,7 @@ pub struct Sources<'a> {
     pub session: &'a Session,
     pub history: &'a History,
     pub compare: &'a Compare,
+    pub probe: &'a crate::probe::Probe,
     /// Whether the presets window is open.
     pub presets_open: bool,
     /// Which arm view drew (`wgpu`, `painter`).
@@ -307,6 +312,8 @@ impl Hook {
         self.ui_ms = s.ui_ms;
         self.sim_ms = s.sim_ms;
         self.backend = s.backend.to_string();
+        self.build = smclab_core::job::BUILD;
+        self.pool = s.probe.hook();
         let (runs, t) = (s.runs, s.playback.t);
         self.t = t;
         self.playing = s.playback.playing;

@@ -24,6 +24,7 @@ pub mod playback;
 pub mod png;
 pub mod polyline;
 pub mod present;
+pub mod probe;
 pub mod qr;
 pub mod recording;
 pub mod reference;

@@ -70,6 +70,11 @@ pub fn read_dropped(
 /// Publishes the test hook (nothing natively: tests read the app's state).
 pub fn publish_hook(_json: &str, _ready: bool) {}
 
+/// Natively no page script asks the pool's probe for anything (`probe.rs`).
+pub fn take_pool_probe() -> Vec<(u64, String, String)> {
+    Vec::new()
+}
+
 /// No file picker natively: the presets window's path field does the job.
 #[derive(Default)]
 pub struct FilePicker {}

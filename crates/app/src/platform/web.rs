@@ -186,6 +186,37 @@ pub fn read_dropped(
 
 /// Publishes the test hook's JSON as `window.__smclab` (keeping a panic message written by the
 /// panic hook) and mirrors a short status into the page title.
+/// The tasks a page script left in `window.__smclab_pool_probe` (`[{id, fragment,
+/// controller}]`; `probe.rs`), removed as they are taken; an entry without the three is skipped.
+pub fn take_pool_probe() -> Vec<(u64, String, String)> {
+    let Some(window) = web_sys::window() else {
+        return Vec::new();
+    };
+    let key = JsValue::from_str("__smclab_pool_probe");
+    let Ok(asked) = js_sys::Reflect::get(&window, &key) else {
+        return Vec::new();
+    };
+    if asked.is_undefined() {
+        return Vec::new();
+    }
+    let _ = js_sys::Reflect::delete_property(&window, &key);
+    if !js_sys::Array::is_array(&asked) {
+        return Vec::new();
+    }
+    let get = |v: &JsValue, k: &str| js_sys::Reflect::get(v, &JsValue::from_str(k)).ok();
+    js_sys::Array::from(&asked)
+        .iter()
+        .filter_map(|t| {
+            let id = get(&t, "id")?.as_f64().filter(|x| *x >= 0.0)?;
+            Some((
+                id as u64,
+                get(&t, "fragment")?.as_string()?,
+                get(&t, "controller")?.as_string()?,
+            ))
+        })
+        .collect()
+}
+
 pub fn publish_hook(text: &str, ready: bool) {
     let Some(window) = web_sys::window() else {
         return;
