@@ -92,11 +92,11 @@ impl Pool {
     }
 
     pub fn submit(&mut self, tasks: Vec<Task>) {
-        self.pending += tasks.len();
         let n = self.workers();
         let Ok(mut inner) = self.inner.try_borrow_mut() else {
             return;
         };
+        self.pending += tasks.len();
         inner.queue.extend(tasks);
         if inner.slots.is_empty() && inner.failure.is_none() {
             for i in 0..n {
