@@ -195,10 +195,18 @@ impl TuneJob {
         };
         let Some(b) = &mut self.batch else { return };
         // A run that could not start (an invalid scenario between valid bounds) costs what the
-        // CLI gives it.
+        // CLI gives it; any other error (a worker that failed) stops the tune.
         let o = match &d.outcome {
             Ok(o) => self.problem.outcome_cost(o),
-            Err(_) => self.problem.invalid_cost(),
+            Err(e) => {
+                let scn = &self.problem.scenarios(&b.points[i])[k];
+                if scn.validate().is_ok() {
+                    let e = e.clone();
+                    self.fail(e);
+                    return;
+                }
+                self.problem.invalid_cost()
+            }
         };
         if b.outcomes[i][k].replace(o).is_none() {
             b.missing -= 1;
