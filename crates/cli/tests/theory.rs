@@ -106,6 +106,7 @@ fn the_keys_beyond_the_paper_are_listed_set_and_linked() {
     let out = stdout(&smclab(&["params"]));
     for key in [
         "actuator.tau_max",
+        "actuator.rate_max",
         "control.sample_time",
         "noise.theta ",
         "noise.theta_dot",
@@ -123,6 +124,8 @@ fn the_keys_beyond_the_paper_are_listed_set_and_linked() {
         "--set",
         "actuator.tau_max=40",
         "--set",
+        "actuator.rate_max=2000",
+        "--set",
         "noise.theta=1e-4",
         "--set",
         "noise.seed=3",
@@ -138,7 +141,9 @@ fn the_keys_beyond_the_paper_are_listed_set_and_linked() {
     assert!(peak.iter().all(|p| p.as_f64().unwrap() <= 40.0), "{peak:?}");
     let frag = doc["fragment"].as_str().unwrap();
     assert!(
-        frag.contains("actuator.tau_max=40") && frag.contains("noise.seed=3"),
+        frag.contains("actuator.tau_max=40")
+            && frag.contains("actuator.rate_max=2000")
+            && frag.contains("noise.seed=3"),
         "{frag}"
     );
     // The link carries them: running it gives the same numbers, digit for digit.

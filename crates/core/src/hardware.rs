@@ -1,5 +1,6 @@
 //! What the paper idealises away, as scenario data (keys `actuator.*`, `control.*`, `noise.*`):
-//! actuator torque limits, a digital controller with its own sample time, and measurement noise.
+//! actuator torque and torque-rate limits, a digital controller with its own sample time, and
+//! measurement noise.
 //! Every default is "off", i.e. the paper: no limit, the law evaluated at every ode3 stage,
 //! exact measurements. The simulation reads them in `sim` (the general closed loop is in
 //! `sim::realistic`).
@@ -8,13 +9,18 @@ use crate::value::{check, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
 
-/// Actuator limits between controller and plant (key `actuator.tau_max`).
+/// Actuator limits between controller and plant (keys `actuator.tau_max`, `actuator.rate_max`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Actuator {
     /// |τ_i| ≤ τmax_i (N·m); 0 = no limit (the paper).
     #[serde(with = "crate::joint")]
     pub tau_max: [f64; NJ],
+    /// |τ_i(t_k) − τ_i(t_{k−1})| ≤ rmax_i h (N·m/s), after the saturation; 0 = no limit (the
+    /// paper). A rate-limited actuator has a state, the torque it applies: see
+    /// `sim::realistic::Extras::at_step` for when it is updated.
+    #[serde(with = "crate::joint")]
+    pub rate_max: [f64; NJ],
 }
 
 /// The controller's sampling (key `control.sample_time`).
@@ -46,7 +52,12 @@ pub const MAX_SEED: f64 = 9_007_199_254_740_992.0;
 
 impl Actuator {
     pub fn is_off(&self) -> bool {
-        self.tau_max.iter().all(|&x| x == 0.0)
+        self.tau_max.iter().all(|&x| x == 0.0) && !self.is_rate_limited()
+    }
+
+    /// Whether a joint's torque rate is limited (`actuator.rate_max` not all 0).
+    pub fn is_rate_limited(&self) -> bool {
+        self.rate_max.iter().any(|&x| x != 0.0)
     }
 
     pub fn validate(&self, errs: &mut Vec<ParamError>) {
@@ -57,6 +68,26 @@ impl Actuator {
             |x| (0.0..=1e6).contains(&x),
             "must be in [0, 1e6] N·m (0 = no limit)",
         );
+        check(
+            errs,
+            "actuator.rate_max",
+            &self.rate_max,
+            |x| (0.0..=1e9).contains(&x),
+            "must be in [0, 1e9] N·m/s (0 = no limit)",
+        );
+    }
+}
+
+/// The rate limit of one joint over one step h: the applied torque moves from `prev` towards
+/// `target` (the saturated command) by at most `rate_max`·h; `rate_max` = 0 means no limit
+/// (`target` itself).
+#[inline]
+pub fn rate_limit(prev: f64, target: f64, rate_max: f64, h: f64) -> f64 {
+    if rate_max > 0.0 {
+        let d = rate_max * h;
+        prev + (target - prev).clamp(-d, d)
+    } else {
+        target
     }
 }
 

@@ -84,6 +84,7 @@ const SCENARIO_KEYS: &[ParamSpec] = &[
     p("plant.inertia_scale", "k_I", "", K::Scalar, G::Plant, (0.5, 2.0), false, "True plant inertias = nominal × this; the controllers keep the nominal model (ΔM, ΔQ)."),
     p("plant.gravity_scale", "k_G", "", K::Scalar, G::Plant, (0.5, 2.0), false, "True plant gravity constants = nominal × this (ΔG)."),
     p("actuator.tau_max", "τmax", "N·m", K::Joint, G::Hardware, (0.0, 300.0), false, "Actuator limit |τ_i| ≤ τmax_i between controller and plant; 0 = no limit (the paper). The torque plot shows the applied torque, the CSV also the commanded one."),
+    p("actuator.rate_max", "rmax", "N·m/s", K::Joint, G::Hardware, (0.0, 20000.0), false, "Actuator rate limit |τ_i(t) − τ_i(t − h)| ≤ rmax_i h after the torque limit, the applied torque updated once per step h and held over its ode3 stages; 0 = no limit (the paper)."),
     p("control.sample_time", "Ts", "s", K::Scalar, G::Hardware, (0.0, 0.02), false, "Digital controller: the law is evaluated every Ts (a multiple of h) and held in between (zero-order hold); 0 = at every ode3 stage (the paper)."),
     p("noise.theta", "σθ", "rad", K::Joint, G::Hardware, (0.0, 1e-3), false, "Standard deviation of Gaussian noise on θ as the controller measures it (drawn at each controller sample); 0 = exact (the paper)."),
     p("noise.theta_dot", "σθ̇", "rad/s", K::Joint, G::Hardware, (0.0, 0.05), false, "Standard deviation of Gaussian noise on θ̇ as the controller measures it; 0 = exact."),
@@ -156,8 +157,8 @@ mod tests {
         keys.sort_unstable();
         keys.dedup();
         assert_eq!(keys.len(), n);
-        // 16 of the paper, 5 beyond it (actuator, control, noise)
-        assert_eq!(SCENARIO_KEYS.len(), 21);
+        // 16 of the paper, 6 beyond it (actuator ×2, control, noise ×3)
+        assert_eq!(SCENARIO_KEYS.len(), 22);
     }
 
     #[test]

@@ -119,6 +119,7 @@ impl Scenario {
             "plant.inertia_scale" => F::Number(&mut self.plant.inertia_scale),
             "plant.gravity_scale" => F::Number(&mut self.plant.gravity_scale),
             "actuator.tau_max" => F::Joint(&mut self.actuator.tau_max),
+            "actuator.rate_max" => F::Joint(&mut self.actuator.rate_max),
             "control.sample_time" => F::Number(&mut self.control.sample_time),
             "noise.theta" => F::Joint(&mut self.noise.theta),
             "noise.theta_dot" => F::Joint(&mut self.noise.theta_dot),

@@ -30,6 +30,7 @@ fn off_values_set_explicitly_leave_the_paper_run_bit_identical() {
         10.0,
         &[
             ("actuator.tau_max", "0"),
+            ("actuator.rate_max", "0"),
             ("control.sample_time", "0"),
             ("noise.theta", "0"),
             ("noise.theta_dot", "0"),
@@ -89,6 +90,65 @@ fn saturation_bounds_the_applied_torque_and_passes_it_below_the_limit() {
             );
         }
     }
+}
+
+#[test]
+fn the_rate_limit_bounds_each_step_of_the_applied_torque() {
+    // Joint 3 not rate limited (0), joints 1 and 2 at 1000 N·m/s after a 150 N·m limit.
+    let scn = paper(
+        2.0,
+        &[
+            ("actuator.tau_max", "150"),
+            ("actuator.rate_max", "1000,1000,0"),
+        ],
+    );
+    let (r, h, max) = ([1000.0, 1000.0, 0.0], scn.dt, 150.0);
+    for id in ControllerId::ALL {
+        let run = simulate(&scn, id).unwrap();
+        assert_eq!(run.stride, 1);
+        let mut bound = 0;
+        for k in 0..run.len() {
+            for j in 0..3 {
+                // independent: the saturated command, then at most r·h away from the last step
+                let target = run.tau_cmd[k][j].max(-max).min(max);
+                let want = if k == 0 || r[j] == 0.0 {
+                    target
+                } else {
+                    let prev = run.tau[k - 1][j];
+                    let step = (target - prev).max(-r[j] * h).min(r[j] * h);
+                    prev + step
+                };
+                let got = run.tau[k][j];
+                assert_eq!(got.to_bits(), want.to_bits(), "{id} t {} j {j}", run.t[k]);
+                if k > 0 && r[j] > 0.0 {
+                    assert!((got - run.tau[k - 1][j]).abs() <= r[j] * h * (1.0 + 1e-12));
+                    bound += (got != target) as usize;
+                }
+            }
+        }
+        assert!(bound > 0, "{id}: the rate limit never acts");
+    }
+    // A limit nothing reaches leaves SMC's and NFTSMC's E_j within 2 % of the paper's (1.0 %
+    // for SMC's E2): the applied torque is then the command at the major step held over the
+    // step's stages, not the command of each stage.
+    let loose = paper(5.0, &[("actuator.rate_max", "1e9")]);
+    let base = paper(5.0, &[]);
+    for id in [ControllerId::Smc, ControllerId::Nftsmc] {
+        let a = error_stats(&simulate(&loose, id).unwrap(), 0.0, 5.0).unwrap();
+        let b = error_stats(&simulate(&base, id).unwrap(), 0.0, 5.0).unwrap();
+        for j in 0..3 {
+            assert!(
+                (a.mean_abs[j] - b.mean_abs[j]).abs() < 2e-2 * b.mean_abs[j],
+                "{id} E{}: {} vs {}",
+                j + 1,
+                a.mean_abs[j],
+                b.mean_abs[j]
+            );
+        }
+    }
+    let mut bad = Scenario::paper();
+    bad.set("actuator.rate_max", "-1").unwrap();
+    assert_eq!(bad.validate().unwrap_err()[0].key, "actuator.rate_max");
 }
 
 /// The command of the law at a logged sample, computed here: w from the law, τ = M̂w + ĥ + Ĝ.
@@ -263,6 +323,7 @@ fn the_new_keys_travel_in_share_links() {
         10.0,
         &[
             ("actuator.tau_max", "50,60,20"),
+            ("actuator.rate_max", "500,0,250"),
             ("control.sample_time", "0.01"),
             ("noise.theta", "1e-4"),
             ("noise.theta_dot", "2e-3"),
@@ -274,6 +335,7 @@ fn the_new_keys_travel_in_share_links() {
     let frag = share::encode(&scn);
     for part in [
         "actuator.tau_max=50,60,20",
+        "actuator.rate_max=500,0,250",
         "control.sample_time=0.01",
         "noise.theta=0.0001",
         "noise.theta_dot=0.002",

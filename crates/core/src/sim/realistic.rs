@@ -1,11 +1,22 @@
 //! The closed loop with what the paper idealises away (`hardware`): the controller sees noisy
 //! measurements, may be sampled and held (zero-order hold), and its torque passes an actuator
-//! limit before the true plant. Used by `sim` only when one of them is on; with all of them off
-//! the simulation takes the paper's path, bit for bit as before they existed.
+//! limit and an optional rate limit before the true plant. Used by `sim` only when one of them
+//! is on; with all of them off the simulation takes the paper's path, bit for bit as before
+//! they existed.
+//!
+//! The rate limit (`actuator.rate_max`) is the one extension with a state of its own, the
+//! torque the actuator applies. It is updated once per integration step h, at the major step
+//! (`Extras::at_step`): τ_i(t_k) = τ_i(t_{k−1}) + clamp(sat(τ_c,i(t_k)) − τ_i(t_{k−1}), ±rmax_i h),
+//! with τ_c the command at (t_k, y_k) (the held one for a digital controller), and held over
+//! the step's ode3 stages, so |τ_i(t_k) − τ_i(t_{k−1})| ≤ rmax_i h exactly, step by step. The
+//! first step applies sat(τ_c(0)) itself: the arm is taken as held at its initial state before
+//! t = 0. The controller itself is unchanged (continuous: evaluated at every stage, its state
+//! integrated by ode3; digital: sampled and held); a joint with rmax_i = 0 is not rate limited.
 
 use super::{Aux, ClosedLoop, State};
 use crate::controller::Controller;
 use crate::gauss::Gauss;
+use crate::hardware::rate_limit;
 use crate::model::{solve_sym3, Trig};
 use crate::plant::friction_and_disturbance;
 use crate::scenario::Scenario;
@@ -33,6 +44,12 @@ pub struct Extras {
     pub held: Option<Held>,
     /// Integration steps per controller sample (1 when continuous).
     pub steps_per_sample: usize,
+    /// The torque the rate-limited actuator applies over the current step (`Some` from the
+    /// first step on when `actuator.rate_max` is on).
+    pub applied: Option<[f64; NJ]>,
+    rate_max: [f64; NJ],
+    rate_limited: bool,
+    dt: f64,
     digital: bool,
     sigma: [f64; 2 * NJ],
     rng: Option<Gauss>,
@@ -49,6 +66,10 @@ impl Extras {
             noise: [0.0; 2 * NJ],
             held: None,
             steps_per_sample: scn.control.steps_per_sample(scn.dt),
+            applied: None,
+            rate_max: scn.actuator.rate_max,
+            rate_limited: scn.actuator.is_rate_limited(),
+            dt: scn.dt,
             digital: !scn.control.is_off(),
             sigma: [
                 n.theta[0],
@@ -64,11 +85,29 @@ impl Extras {
 
     /// Called at the start of every integration step k (before its first stage): at a
     /// controller sample (k a multiple of the steps per sample) draws the sample's noise and,
-    /// for a digital controller, evaluates the law at (t_k, y_k) and holds it.
+    /// for a digital controller, evaluates the law at (t_k, y_k) and holds it; then, with a
+    /// rate limit, moves the applied torque towards the saturated command at (t_k, y_k) by at
+    /// most rmax·h and holds it over the step (the module's doc).
     pub fn at_step(&mut self, k: usize, cl: &ClosedLoop, des: &Desired, y: &State) {
-        if !k.is_multiple_of(self.steps_per_sample) {
-            return;
+        if k.is_multiple_of(self.steps_per_sample) {
+            self.at_sample(cl, des, y);
         }
+        if self.rate_limited {
+            let tau_c = match &self.held {
+                Some(h) => h.tau,
+                None => cl.control(des, y, &self.noise).0,
+            };
+            let target: [f64; NJ] = std::array::from_fn(|i| saturate(tau_c[i], cl.tau_max[i]));
+            self.applied = Some(match self.applied {
+                None => target,
+                Some(p) => {
+                    std::array::from_fn(|i| rate_limit(p[i], target[i], self.rate_max[i], self.dt))
+                }
+            });
+        }
+    }
+
+    fn at_sample(&mut self, cl: &ClosedLoop, des: &Desired, y: &State) {
         if let Some(rng) = &mut self.rng {
             for (n, s) in self.noise.iter_mut().zip(&self.sigma) {
                 *n = s * rng.normal();
@@ -108,7 +147,8 @@ impl ClosedLoop {
     }
 
     /// ẏ = f(t, y) with the extensions: τ_c from the controller (now, or held), the applied
-    /// torque τ = sat(τ_c) with |τ_i| ≤ τmax_i, then the true plant (eq. 1)
+    /// torque τ = sat(τ_c) with |τ_i| ≤ τmax_i (or, on a rate-limited joint, the torque the
+    /// actuator holds over the step, `Extras::applied`), then the true plant (eq. 1)
     /// k_I M̂ θ̈ = τ − k_I ĥ − k_G Ĝ − fr − δd at the true state.
     pub(crate) fn eval_real(
         &self,
@@ -124,7 +164,10 @@ impl ClosedLoop {
                 (tau, cmd.s, cmd.dz)
             }
         };
-        let tau: [f64; NJ] = std::array::from_fn(|i| saturate(tau_c[i], self.tau_max[i]));
+        let tau: [f64; NJ] = std::array::from_fn(|i| match ex.applied {
+            Some(a) if ex.rate_max[i] > 0.0 => a[i],
+            _ => saturate(tau_c[i], self.tau_max[i]),
+        });
         let q = [y[0], y[1], y[2]];
         let dq = [y[3], y[4], y[5]];
         let trig = Trig::new(&q);
