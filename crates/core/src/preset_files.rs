@@ -38,6 +38,10 @@ pub const FILES: &[(&str, &str)] = &[
         include_str!("../../../assets/presets/torque-limit-40.json"),
     ),
     (
+        "torque-rate-limit-1000",
+        include_str!("../../../assets/presets/torque-rate-limit-1000.json"),
+    ),
+    (
         "digital-10ms",
         include_str!("../../../assets/presets/digital-10ms.json"),
     ),

@@ -56,6 +56,35 @@ fn torque_limit_40_ftsmc_winds_up_on_joint_2() {
 }
 
 #[test]
+fn torque_rate_limit_1000_slews_the_switching_laws_and_ftsmc_loses_the_arm() {
+    let (scn, [smc, nft, ft]) = preset("torque-rate-limit-1000");
+    assert_eq!(scn.actuator.rate_max, [1000.0; 3]);
+    assert_eq!(scn.actuator.tau_max, [0.0; 3], "no torque limit");
+    let [_, p_nft, _] = paper();
+    // At the limit nearly all the time: above 90 % of 1000 N·m/s × 30 s.
+    for s in [&smc, &nft] {
+        assert!(
+            s.torque_total_variation.iter().all(|&tv| tv > 0.9 * 1000.0 * 30.0),
+            "{:?}",
+            s.torque_total_variation
+        );
+    }
+    assert!(smc.mean_abs_error.iter().all(|&e| e < 0.02), "{:?}", smc.mean_abs_error);
+    let grows = nft.mean_abs_error[1] / p_nft.mean_abs_error[1];
+    assert!((15.0..25.0).contains(&grows), "NFTSMC's E2 ×{grows}");
+    assert!(ft.mean_abs_error.iter().all(|&e| e > 10.0), "{:?}", ft.mean_abs_error);
+    assert!(!ft.diverged, "a lost arm, not a diverged simulation");
+    // At 5000 N·m/s FTSMC is the best again on every joint.
+    let mut fast = scn.clone();
+    fast.set("actuator.rate_max", "5000").unwrap();
+    let [smc, nft, ft] = summaries(&fast);
+    for j in 0..3 {
+        let e = ft.mean_abs_error[j];
+        assert!(e < smc.mean_abs_error[j] && e < nft.mean_abs_error[j], "joint {}", j + 1);
+    }
+}
+
+#[test]
 fn digital_10ms_widens_every_band_and_ftsmc_stays_best() {
     let (_, got) = preset("digital-10ms");
     let p = paper();
