@@ -1,4 +1,5 @@
-//! Fig. 3: the tracking error e = θ − θd, optionally as log10 |e|.
+//! Fig. 3: the tracking error e = θ − θd, optionally as log10 |e|, with each run's reaching and
+//! convergence times and eq. 15's bound T_s marked (`marks.rs`).
 
 use super::time_series::TimeSeries;
 use smclab_core::Run;
@@ -16,4 +17,6 @@ pub static FIGURE: TimeSeries = TimeSeries {
     reference: None,
     log_abs: true,
     log_slope: true,
+    theory_marks: true,
+    commanded: None,
 };

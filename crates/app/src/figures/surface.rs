@@ -16,4 +16,6 @@ pub static FIGURE: TimeSeries = TimeSeries {
     reference: None,
     log_abs: false,
     log_slope: false,
+    theory_marks: false,
+    commanded: None,
 };

@@ -20,4 +20,6 @@ pub static FIGURE: TimeSeries = TimeSeries {
     reference: Some(("θd", desired)),
     log_abs: false,
     log_slope: false,
+    theory_marks: false,
+    commanded: None,
 };

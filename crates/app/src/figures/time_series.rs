@@ -6,17 +6,19 @@
 //! visible data with robust limits (a spike is clipped and marked with its value, see
 //! `limits.rs`), readable ticks (`ticks.rs`), a diverged run marked where it stopped, and a
 //! click that moves the playback there; Fig. 3's log mode with a reference line of exponential
-//! convergence (`slope.rs`). No egui_plot legend: the plots panel draws one shared
-//! legend outside the plots.
+//! convergence (`slope.rs`) and its marks of the paper's times (`marks.rs`); Fig. 5's commanded
+//! torque dashed where the actuator limited it. No egui_plot legend: the plots panel draws one
+//! shared legend outside the plots.
 
 use super::limits::{self, YLimits};
+use super::marks;
 use super::ticks;
 use super::{Figure, FigureCx, FigureOut, RowOut, Shown};
 use crate::colors;
 use crate::controllers;
 use crate::decimate::{min_max, visible_range};
 use egui::{Sense, Ui};
-use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoint, Points, Text, VLine};
+use egui_plot::{Line, LineStyle, Plot, VLine};
 use smclab_core::{ControllerId, Run};
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -40,6 +42,11 @@ pub struct TimeSeries {
     /// In log mode, the reference line of exponential convergence at SMC's rate c
     /// (`slope::exponential`; Fig. 3).
     pub log_slope: bool,
+    /// The marks of each run's reaching and convergence times and eq. 15's bound (Fig. 3).
+    pub theory_marks: bool,
+    /// A second quantity of each run drawn thinner and dashed where it differs from `value`
+    /// anywhere in the window (Fig. 5: the commanded torque beside the applied one).
+    pub commanded: Option<Series>,
 }
 
 /// Floor of |y| on a log plot (|y| = 0 would be −∞).
@@ -51,6 +58,7 @@ enum Trace {
     Desired,
     Run(ControllerId),
     Reference(ControllerId),
+    Commanded(ControllerId),
 }
 
 /// (figure key, joint, trace, log).
@@ -67,6 +75,8 @@ pub struct TraceCache {
     /// Decimations computed (not served from the cache) so far: tests check that playback
     /// does not recompute them.
     pub computed: u64,
+    /// The theory checks behind the marks, per run version.
+    checks: marks::ChecksCache,
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -205,6 +215,13 @@ impl TimeSeries {
         let dark = cx.dark;
         let t_play = cx.t_play;
         let (shown, reference) = (cx.shown, cx.reference);
+        let theory_marks: Vec<marks::Mark> = match self.theory_marks {
+            true => (cx.shown.iter())
+                .flat_map(|s| marks::of_checks(&cx.cache.checks.get(cx.runs, s), j))
+                .collect(),
+            false => Vec::new(),
+        };
+        let commanded = self.commanded;
         let cache = &mut *cx.cache;
         let value = self.value;
         let desired = self.reference;
@@ -231,8 +248,15 @@ impl TimeSeries {
                 };
                 let pts = cache.get((key, j, trace, log), ident, |buf| {
                     let range = visible_range(r.len(), r.dt, x0, x1);
-                    let f: Series = match (trace, desired) {
-                        (Trace::Desired, Some((_, d))) => d,
+                    let f: Series = match (trace, desired, commanded) {
+                        (Trace::Desired, Some((_, d)), _) => d,
+                        (Trace::Commanded(_), _, Some(c)) => {
+                            // Nothing unless the limit acted somewhere in the window.
+                            if !range.clone().any(|k| c(r, k, j) != value(r, k, j)) {
+                                return;
+                            }
+                            c
+                        }
                         _ => value,
                     };
                     if log && trace != Trace::Desired {
@@ -253,6 +277,12 @@ impl TimeSeries {
                 _ => None,
             };
             let mut runs: Vec<Drawn> = shown.iter().map(|s| get(Trace::Run(s.0), s)).collect();
+            let cmd: Vec<Drawn> = match commanded {
+                Some(_) => (shown.iter().map(|s| get(Trace::Commanded(s.0), s)))
+                    .filter(|d| !d.pts.is_empty())
+                    .collect(),
+                None => Vec::new(),
+            };
             // Roughest first (beneath), and wider the lower it lies: a trace under another
             // still shows on both sides of it.
             runs.sort_by(|a, b| roughness(&b.pts).total_cmp(&roughness(&a.pts)));
@@ -261,6 +291,7 @@ impl TimeSeries {
                 .iter()
                 .chain(desired_trace.iter())
                 .chain(runs.iter())
+                .chain(cmd.iter())
                 .flat_map(|d| d.pts.iter().map(|p| p[1]))
                 .collect();
             let lim = limits::robust(&mut ys).unwrap_or(YLimits {
@@ -299,29 +330,36 @@ impl TimeSeries {
                     );
                 }
             }
-            clipped_marks(pu, &runs, &lim, dark, (self.unit, log), mark_size);
-            for (c, r, _) in shown {
-                if let Some((t, _)) = r.diverged() {
-                    pu.vline(
-                        VLine::new(format!("{} diverged", c.label()), t)
-                            .color(controllers::color(*c))
-                            .style(LineStyle::Dashed { length: 4.0 })
-                            .width(2.0),
-                    );
-                    pu.text(
-                        Text::new(
-                            format!("{} diverged", c.label()),
-                            PlotPoint::new(t, lim.hi),
-                            format!("× {} diverged at {t:.3} s", c.label()),
-                        )
-                        .color(colors::error(dark))
-                        .anchor(egui::Align2::RIGHT_TOP),
+            for d in &cmd {
+                if let Trace::Commanded(c) = d.trace {
+                    pu.line(
+                        Line::new(format!("{} commanded", c.label()), d.pts.to_vec())
+                            .color(controllers::color(c))
+                            .width(1.0 * lw)
+                            .style(LineStyle::Dashed { length: 5.0 }),
                     );
                 }
             }
+            let traces = runs.iter().filter_map(|d| match d.trace {
+                Trace::Run(c) => Some((c, &d.pts[..])),
+                _ => None,
+            });
+            marks::clipped(pu, traces, &lim, dark, (self.unit, log), mark_size);
+            marks::diverged(pu, shown, lim.hi, dark);
             let mut curves = std::collections::BTreeMap::new();
             if let Some(line) = slope_line {
                 super::slope::draw(pu, line, slope_color, 1.6 * lw, &mut curves);
+            }
+            let frame = marks::Frame {
+                x: [x0, x1],
+                y: [lim.lo, lim.hi],
+                size: pu.response().rect.size(),
+                text: mark_size,
+                line: lw,
+            };
+            marks::draw(pu, &theory_marks, &frame, &mut curves);
+            if !cmd.is_empty() {
+                marks::commanded_note(pu, &frame, slope_color);
             }
             pu.vline(
                 VLine::new("", t_play)
@@ -331,9 +369,11 @@ impl TimeSeries {
             let names = faded
                 .iter()
                 .chain(runs.iter())
+                .chain(cmd.iter())
                 .filter_map(|d| match d.trace {
                     Trace::Run(c) => Some(c.as_str().to_string()),
                     Trace::Reference(c) => Some(format!("reference:{}", c.as_str())),
+                    Trace::Commanded(c) => Some(format!("commanded:{}", c.as_str())),
                     Trace::Desired => None,
                 })
                 .collect::<Vec<_>>();
@@ -380,70 +420,5 @@ impl TimeSeries {
             clipped,
             curves,
         });
-    }
-}
-
-/// Marks a value clipped by the robust limits: a triangle at the edge, at the time of the
-/// extreme, with the value beside it, in the colour of the run it belongs to.
-fn clipped_marks(
-    pu: &mut egui_plot::PlotUi<'_>,
-    runs: &[Drawn],
-    lim: &YLimits,
-    dark: bool,
-    (unit, log): (&str, bool),
-    text_size: f32,
-) {
-    for (value, edge, up) in [(lim.above, lim.hi, true), (lim.below, lim.lo, false)] {
-        let Some(v) = value else { continue };
-        // The run and time of the extreme.
-        let mut best: Option<(ControllerId, [f64; 2])> = None;
-        for d in runs {
-            if let Trace::Run(c) = d.trace {
-                for p in d.pts.iter() {
-                    if p[1] == v {
-                        best = Some((c, *p));
-                    }
-                }
-            }
-        }
-        let (color, t) = match best {
-            Some((c, p)) => (controllers::color(c), p[0]),
-            None => (colors::error(dark), f64::NAN),
-        };
-        if !t.is_finite() {
-            continue;
-        }
-        let span = lim.hi - lim.lo;
-        let y = if up {
-            edge - 0.03 * span
-        } else {
-            edge + 0.03 * span
-        };
-        pu.points(
-            Points::new("clipped", vec![[t, y]])
-                .shape(if up {
-                    MarkerShape::Up
-                } else {
-                    MarkerShape::Down
-                })
-                .filled(true)
-                .radius(5.0)
-                .color(color),
-        );
-        let shown = if log { 10f64.powf(v) } else { v };
-        let text = format!("{} {unit}", crate::format::fmt_sig(shown));
-        pu.text(
-            Text::new(
-                "clipped value",
-                PlotPoint::new(t, y),
-                egui::RichText::new(text).size(text_size),
-            )
-            .color(color)
-            .anchor(if up {
-                egui::Align2::LEFT_TOP
-            } else {
-                egui::Align2::LEFT_BOTTOM
-            }),
-        );
     }
 }
