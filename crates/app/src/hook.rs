@@ -108,6 +108,9 @@ pub struct Hook {
     /// `smclab theory --json` prints them), and the side column's tab (`table2`, `theory`,
     /// `equations`).
     pub theory: Vec<smclab_core::checks::RunChecks>,
+    /// The Theory tab's (Σ1, Σ2) plane's view when last drawn, [log10 Σ1 min, max, log10 Σ2
+    /// min, max], over the widget `sigma_plane`.
+    pub sigma_plane: Option<[f64; 4]>,
     pub side_tab: &'static str,
     /// The lesson bar: the lesson's name and title, the step shown (from 1) and how many.
     pub lesson: Option<crate::ui::lesson_bar::LessonHook>,
@@ -389,6 +392,7 @@ impl Hook {
         self.widgets = s.widgets.0.clone();
         self.plots = s.plots.hook();
         self.theory = s.theory.checks();
+        self.sigma_plane = s.theory.plane;
         self.recording = s.recording.progress();
         self.recording_started_ms = s.recording.started_ms();
         self.palette = if crate::controllers::colour_blind() {

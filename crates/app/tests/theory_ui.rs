@@ -199,3 +199,66 @@ fn every_equation_is_drawable_in_the_math_font() {
         }
     }
 }
+
+/// One mouse event per frame: move to `p`, with the button `pressed` or released.
+fn mouse(h: &mut Harness<'static, TunerApp>, p: egui::Pos2, pressed: Option<bool>) {
+    h.input_mut().events.push(egui::Event::PointerMoved(p));
+    if let Some(pressed) = pressed {
+        h.input_mut().events.push(egui::Event::PointerButton {
+            pos: p,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+    }
+    h.step();
+}
+
+#[test]
+fn a_drag_on_the_sigma_plane_keeps_its_view_and_sets_the_values_under_the_pointer() {
+    let mut scn = Scenario::paper();
+    scn.t_end = 2.0;
+    let mut h = app(scn);
+    open_tab(&mut h, "theory");
+    let before = h.state().runs.scenario.clone();
+    let plane = rect(&h, "sigma_plane");
+    let [x0, x1, y0, y1] = h.state().hook().sigma_plane.expect("the plane's view");
+    let (lx, ly) = (before.ftsmc.sigma1[0].log10(), before.ftsmc.sigma2[0].log10());
+    let at = |lx: f64, ly: f64| {
+        egui::pos2(
+            plane.left() + ((lx - x0) / (x1 - x0)) as f32 * plane.width(),
+            plane.top() + ((y1 - ly) / (y1 - y0)) as f32 * plane.height(),
+        )
+    };
+    let start = at(lx, ly);
+    // Half a decade up and right of the point (the view has a decade of margin around it).
+    let end = at(lx + 0.5, ly + 0.5);
+    assert!(plane.contains(end), "{end:?} in {plane:?}");
+    mouse(&mut h, start, None);
+    mouse(&mut h, start, Some(true));
+    for i in 1..=8 {
+        mouse(&mut h, start + (end - start) * (i as f32 / 8.0), None);
+        // The view does not follow the point while the drag lasts.
+        assert_eq!(h.state().hook().sigma_plane, Some([x0, x1, y0, y1]), "step {i}");
+    }
+    mouse(&mut h, end, Some(false));
+    settle(&mut h);
+    let after = h.state().runs.scenario.clone();
+    // The values under the release point in the view the drag started in (to a pixel).
+    let want_x = x0 + ((end.x - plane.left()) / plane.width()) as f64 * (x1 - x0);
+    let want_y = y1 - ((end.y - plane.top()) / plane.height()) as f64 * (y1 - y0);
+    let px = ((x1 - x0) / plane.width() as f64, (y1 - y0) / plane.height() as f64);
+    for j in 0..3 {
+        let (s1, s2) = (after.ftsmc.sigma1[j], after.ftsmc.sigma2[j]);
+        assert!((s1.log10() - want_x).abs() < px.0 + 0.003, "Σ1 {s1} vs 10^{want_x}");
+        assert!((s2.log10() - want_y).abs() < px.1 + 0.003, "Σ2 {s2} vs 10^{want_y}");
+    }
+    // One undo step for the whole drag.
+    assert_eq!(
+        h.state().hook().undo_what.as_deref(),
+        Some("edit of ftsmc.sigma1, ftsmc.sigma2")
+    );
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+    settle(&mut h);
+    assert_eq!(h.state().runs.scenario, before);
+}

@@ -3,11 +3,13 @@
 //! current gains as a point that can be dragged (or clicked to): the drag edits
 //! `ftsmc.sigma1`/`ftsmc.sigma2` like their sliders (every joint when they share a value, else
 //! the joint shown), one undo step. Both axes are logarithmic, since the K of a run with friction
-//! is hundreds of times the paper's K* (≈ 0.48).
+//! is hundreds of times the paper's K* (≈ 0.48). During a drag the view stays where the drag
+//! started (it would otherwise recentre on the moving point under the pointer), so the point
+//! follows the pointer and the gains set are the values under it.
 
 use crate::widgets::Widgets;
 use egui::{Color32, Ui};
-use egui_plot::{Line, Plot, PlotPoints, Points, Polygon};
+use egui_plot::{Line, Plot, PlotBounds, PlotPoints, Points, Polygon};
 use smclab_core::{Scenario, NJ};
 
 /// The range the drag may set (Σ > 0 for a log axis; far beyond the sliders' 200).
@@ -30,15 +32,16 @@ fn set(values: &mut [f64; NJ], j: usize, v: f64) {
     }
 }
 
+/// The plane as drawn: the edited scenario when the point was dragged or the plane clicked,
+/// and the view's bounds [log10 Σ1 min, max, log10 Σ2 min, max] (the hook's `sigma_plane`,
+/// over the widget `sigma_plane`).
+pub struct Drawn {
+    pub edited: Option<Scenario>,
+    pub bounds: [f64; 4],
+}
+
 /// Draws the plane of joint `j` (0-based) for the measured `k` (None: no sliding sample).
-/// Returns the edited scenario when the point was dragged or the plane clicked.
-pub fn ui(
-    ui: &mut Ui,
-    edit: &Scenario,
-    j: usize,
-    k: Option<f64>,
-    widgets: &mut Widgets,
-) -> Option<Scenario> {
+pub fn ui(ui: &mut Ui, edit: &Scenario, j: usize, k: Option<f64>, widgets: &mut Widgets) -> Drawn {
     let (s1, s2) = (edit.ftsmc.sigma1[j], edit.ftsmc.sigma2[j]);
     ui.label(format!(
         "(Σ1, Σ2) of joint {}: the gains eq. 23 proves for the K the run met",
@@ -76,6 +79,9 @@ pub fn ui(
     } else {
         Color32::from_rgba_unmultiplied(20, 120, 30, 40)
     };
+    // The view frozen at the start of a drag, until it ends.
+    let view_id = egui::Id::unique(("sigma-plane-view", j));
+    let frozen: Option<[f64; 4]> = ui.data(|d| d.get_temp(view_id));
     let resp = Plot::new(("sigma-plane", j))
         .height(180.0)
         .allow_drag(false)
@@ -93,6 +99,9 @@ pub fn ui(
         .include_y(yhi)
         .sense(egui::Sense::click_and_drag())
         .show(ui, |pu| {
+            if let Some([x0, x1, y0, y1]) = frozen {
+                pu.set_plot_bounds(PlotBounds::from_min_max([x0, y0], [x1, y1]));
+            }
             if !curve.is_empty() {
                 // The admitted region: above the curve (to the top of the view).
                 let mut poly = curve.clone();
@@ -115,7 +124,9 @@ pub fn ui(
                     .color(crate::controllers::color(smclab_core::ControllerId::Ftsmc)),
             );
         });
-    widgets.add(ui, "sigma_plane", resp.response.rect);
+    widgets.add(ui, "sigma_plane", *resp.transform.frame());
+    let b = resp.transform.bounds();
+    let bounds = [b.min()[0], b.max()[0], b.min()[1], b.max()[1]];
     match k {
         Some(k) => ui.small(format!(
             "K met = {}: eq. 23 asks Σ1 > {} and Σ2 above the curve",
@@ -125,20 +136,26 @@ pub fn ui(
         None => ui.small("No sliding sample to measure K on: the region is not drawn."),
     };
     let r = &resp.response;
-    if !(r.dragged() || r.clicked()) {
-        return None;
+    if r.dragged() && frozen.is_none() {
+        ui.data_mut(|d| d.insert_temp(view_id, bounds));
+    } else if !r.dragged() && frozen.is_some() {
+        ui.data_mut(|d| d.remove::<[f64; 4]>(view_id));
     }
-    let pos = r.interact_pointer_pos()?;
-    let v = resp.transform.value_from_position(pos);
-    let clamp = |x: f64| 10f64.powf(x).clamp(SIGMA_RANGE.0, SIGMA_RANGE.1);
-    let (n1, n2) = (round(clamp(v.x)), round(clamp(v.y)));
-    if (n1, n2) == (s1, s2) {
-        return None;
-    }
-    let mut out = edit.clone();
-    set(&mut out.ftsmc.sigma1, j, n1);
-    set(&mut out.ftsmc.sigma2, j, n2);
-    Some(out)
+    let edited = (r.dragged() || r.clicked())
+        .then(|| r.interact_pointer_pos())
+        .flatten()
+        .and_then(|pos| {
+            let v = resp.transform.value_from_position(pos);
+            let clamp = |x: f64| 10f64.powf(x).clamp(SIGMA_RANGE.0, SIGMA_RANGE.1);
+            let (n1, n2) = (round(clamp(v.x)), round(clamp(v.y)));
+            ((n1, n2) != (s1, s2)).then(|| {
+                let mut out = edit.clone();
+                set(&mut out.ftsmc.sigma1, j, n1);
+                set(&mut out.ftsmc.sigma2, j, n2);
+                out
+            })
+        });
+    Drawn { edited, bounds }
 }
 
 /// Three significant digits: the values a drag sets read like typed ones.

@@ -26,6 +26,8 @@ use smclab_core::{ControllerId, Scenario, NJ};
 #[derive(Clone, Debug, Default)]
 pub struct TheoryPanel {
     cache: Vec<(ControllerId, u64, RunChecks)>,
+    /// The (Σ1, Σ2) plane's view when last drawn (`sigma_plane::Drawn::bounds`; the hook).
+    pub plane: Option<[f64; 4]>,
 }
 
 impl TheoryPanel {
@@ -143,7 +145,9 @@ impl TheoryPanel {
                 // Its eq. 23 plane, for the first joint shown.
                 let j = (0..NJ).find(|&j| joints[j]).unwrap_or(0);
                 let k = rc.joints[j].eq23.measured.map(|m| m.k);
-                if let Some(s) = sigma_plane::ui(ui, edit, j, k, widgets) {
+                let drawn = sigma_plane::ui(ui, edit, j, k, widgets);
+                self.plane = Some(drawn.bounds);
+                if let Some(s) = drawn.edited {
                     actions.push(Action::Load {
                         scenario: s,
                         why: crate::action::Why::Edit,
