@@ -35,7 +35,11 @@ fn marks_equal_the_checks(h: &Harness<'static, TunerApp>) -> usize {
     let mut eq15 = 0;
     for j in 0..3 {
         let row = &state.plots.drawn[&format!("e:{}", j + 1)];
-        let marks: Vec<&String> = row.curves.keys().filter(|k| k.starts_with("mark:")).collect();
+        let marks: Vec<&String> = row
+            .curves
+            .keys()
+            .filter(|k| k.starts_with("mark:"))
+            .collect();
         let mut want = 0;
         for c in ControllerId::ALL {
             let run = state.runs.slot(c).run.clone().expect("a run");
@@ -60,7 +64,11 @@ fn marks_equal_the_checks(h: &Harness<'static, TunerApp>) -> usize {
                     (t, p) => panic!("{key} joint {}: checks {t:?}, drawn {p:?}", j + 1),
                 }
             }
-            assert!(jc.reaching_time.is_some(), "{c} reaches s = 0 on joint {}", j + 1);
+            assert!(
+                jc.reaching_time.is_some(),
+                "{c} reaches s = 0 on joint {}",
+                j + 1
+            );
         }
         assert_eq!(marks.len(), want, "joint {}: {marks:?}", j + 1);
     }

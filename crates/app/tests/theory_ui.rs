@@ -223,7 +223,10 @@ fn a_drag_on_the_sigma_plane_keeps_its_view_and_sets_the_values_under_the_pointe
     let before = h.state().runs.scenario.clone();
     let plane = rect(&h, "sigma_plane");
     let [x0, x1, y0, y1] = h.state().hook().sigma_plane.expect("the plane's view");
-    let (lx, ly) = (before.ftsmc.sigma1[0].log10(), before.ftsmc.sigma2[0].log10());
+    let (lx, ly) = (
+        before.ftsmc.sigma1[0].log10(),
+        before.ftsmc.sigma2[0].log10(),
+    );
     let at = |lx: f64, ly: f64| {
         egui::pos2(
             plane.left() + ((lx - x0) / (x1 - x0)) as f32 * plane.width(),
@@ -239,7 +242,11 @@ fn a_drag_on_the_sigma_plane_keeps_its_view_and_sets_the_values_under_the_pointe
     for i in 1..=8 {
         mouse(&mut h, start + (end - start) * (i as f32 / 8.0), None);
         // The view does not follow the point while the drag lasts.
-        assert_eq!(h.state().hook().sigma_plane, Some([x0, x1, y0, y1]), "step {i}");
+        assert_eq!(
+            h.state().hook().sigma_plane,
+            Some([x0, x1, y0, y1]),
+            "step {i}"
+        );
     }
     mouse(&mut h, end, Some(false));
     settle(&mut h);
@@ -247,11 +254,20 @@ fn a_drag_on_the_sigma_plane_keeps_its_view_and_sets_the_values_under_the_pointe
     // The values under the release point in the view the drag started in (to a pixel).
     let want_x = x0 + ((end.x - plane.left()) / plane.width()) as f64 * (x1 - x0);
     let want_y = y1 - ((end.y - plane.top()) / plane.height()) as f64 * (y1 - y0);
-    let px = ((x1 - x0) / plane.width() as f64, (y1 - y0) / plane.height() as f64);
+    let px = (
+        (x1 - x0) / plane.width() as f64,
+        (y1 - y0) / plane.height() as f64,
+    );
     for j in 0..3 {
         let (s1, s2) = (after.ftsmc.sigma1[j], after.ftsmc.sigma2[j]);
-        assert!((s1.log10() - want_x).abs() < px.0 + 0.003, "Σ1 {s1} vs 10^{want_x}");
-        assert!((s2.log10() - want_y).abs() < px.1 + 0.003, "Σ2 {s2} vs 10^{want_y}");
+        assert!(
+            (s1.log10() - want_x).abs() < px.0 + 0.003,
+            "Σ1 {s1} vs 10^{want_x}"
+        );
+        assert!(
+            (s2.log10() - want_y).abs() < px.1 + 0.003,
+            "Σ2 {s2} vs 10^{want_y}"
+        );
     }
     // One undo step for the whole drag.
     assert_eq!(

@@ -64,15 +64,25 @@ fn torque_rate_limit_1000_slews_the_switching_laws_and_ftsmc_loses_the_arm() {
     // At the limit nearly all the time: above 90 % of 1000 N·m/s × 30 s.
     for s in [&smc, &nft] {
         assert!(
-            s.torque_total_variation.iter().all(|&tv| tv > 0.9 * 1000.0 * 30.0),
+            s.torque_total_variation
+                .iter()
+                .all(|&tv| tv > 0.9 * 1000.0 * 30.0),
             "{:?}",
             s.torque_total_variation
         );
     }
-    assert!(smc.mean_abs_error.iter().all(|&e| e < 0.02), "{:?}", smc.mean_abs_error);
+    assert!(
+        smc.mean_abs_error.iter().all(|&e| e < 0.02),
+        "{:?}",
+        smc.mean_abs_error
+    );
     let grows = nft.mean_abs_error[1] / p_nft.mean_abs_error[1];
     assert!((15.0..25.0).contains(&grows), "NFTSMC's E2 ×{grows}");
-    assert!(ft.mean_abs_error.iter().all(|&e| e > 10.0), "{:?}", ft.mean_abs_error);
+    assert!(
+        ft.mean_abs_error.iter().all(|&e| e > 10.0),
+        "{:?}",
+        ft.mean_abs_error
+    );
     assert!(!ft.diverged, "a lost arm, not a diverged simulation");
     // At 5000 N·m/s FTSMC is the best again on every joint.
     let mut fast = scn.clone();
@@ -80,7 +90,11 @@ fn torque_rate_limit_1000_slews_the_switching_laws_and_ftsmc_loses_the_arm() {
     let [smc, nft, ft] = summaries(&fast);
     for j in 0..3 {
         let e = ft.mean_abs_error[j];
-        assert!(e < smc.mean_abs_error[j] && e < nft.mean_abs_error[j], "joint {}", j + 1);
+        assert!(
+            e < smc.mean_abs_error[j] && e < nft.mean_abs_error[j],
+            "joint {}",
+            j + 1
+        );
     }
 }
 

@@ -7,10 +7,10 @@
 //! Theory tab gives the reason). The marks are thin dashed lines in the controller's colour
 //! with short labels along the plot's top edge, stacked in lanes where they would overlap.
 
+use super::limits::YLimits;
 use super::Shown;
 use crate::colors;
 use crate::controllers;
-use super::limits::YLimits;
 use egui_plot::{LineStyle, MarkerShape, PlotPoint, PlotUi, Points, Text, VLine};
 use smclab_core::checks::{run_checks, RunChecks};
 use smclab_core::theory::DEFAULT_SLIDING_TOL;
