@@ -3,9 +3,9 @@
 //! and computes it; a map that cannot be read is rejected whole, naming the entry, and the rest
 //! of the link applies.
 
+use crate::sweeps::form::MAX_N;
 use smclab_core::params::ParamError;
 use smclab_core::share::SWEEP_PREFIX;
-use crate::sweeps::form::MAX_N;
 use smclab_core::sweep::{codec, Sweep};
 
 /// Whether a view entry belongs to the map.
@@ -22,7 +22,11 @@ pub fn decode(entries: &[(String, String)], errs: &mut Vec<ParamError>) -> Optio
         // The window computes at most 64 × 64 cells (the CLI goes to 256 per axis): a link
         // may not start more on a visitor's machine.
         Ok(s) if s.x.n > MAX_N || s.y.n > MAX_N => {
-            let (key, n) = if s.x.n > MAX_N { ("sweep.x", s.x.n) } else { ("sweep.y", s.y.n) };
+            let (key, n) = if s.x.n > MAX_N {
+                ("sweep.x", s.x.n)
+            } else {
+                ("sweep.y", s.y.n)
+            };
             errs.push(ParamError::new(
                 key,
                 format!("{n} values: the tuner maps at most {MAX_N} per axis (smclab sweep goes to 256)"),

@@ -291,7 +291,6 @@ impl TimeSeries {
                 .iter()
                 .chain(desired_trace.iter())
                 .chain(runs.iter())
-                .chain(cmd.iter())
                 .flat_map(|d| d.pts.iter().map(|p| p[1]))
                 .collect();
             let lim = limits::robust(&mut ys).unwrap_or(YLimits {
@@ -320,6 +319,19 @@ impl TimeSeries {
                         .style(LineStyle::Dashed { length: 6.0 }),
                 );
             }
+            // The commanded torque beneath the applied one and fainter (a chattering command
+            // would hide the applied trace), outside the y-limits: the scale is the applied
+            // torque's, a command beyond it leaves the plot.
+            for d in &cmd {
+                if let Trace::Commanded(c) = d.trace {
+                    pu.line(
+                        Line::new(format!("{} commanded", c.label()), d.pts.to_vec())
+                            .color(controllers::color(c).gamma_multiply(0.6))
+                            .width(1.0 * lw)
+                            .style(LineStyle::Dashed { length: 5.0 }),
+                    );
+                }
+            }
             let n = runs.len();
             for (layer, d) in runs.iter().enumerate() {
                 if let Trace::Run(c) = d.trace {
@@ -327,16 +339,6 @@ impl TimeSeries {
                         Line::new(c.label(), d.pts.to_vec())
                             .color(controllers::color(c))
                             .width((1.4 + 1.0 * (n - 1 - layer) as f32) * lw),
-                    );
-                }
-            }
-            for d in &cmd {
-                if let Trace::Commanded(c) = d.trace {
-                    pu.line(
-                        Line::new(format!("{} commanded", c.label()), d.pts.to_vec())
-                            .color(controllers::color(c))
-                            .width(1.0 * lw)
-                            .style(LineStyle::Dashed { length: 5.0 }),
                     );
                 }
             }
@@ -368,8 +370,8 @@ impl TimeSeries {
             );
             let names = faded
                 .iter()
-                .chain(runs.iter())
                 .chain(cmd.iter())
+                .chain(runs.iter())
                 .filter_map(|d| match d.trace {
                     Trace::Run(c) => Some(c.as_str().to_string()),
                     Trace::Reference(c) => Some(format!("reference:{}", c.as_str())),
