@@ -36,10 +36,13 @@ function cli(args) {
 const SCENARIO = "v=1&preset=paper&t_end=2";
 const MAP = "sweep.x=ftsmc.sigma1:10:100:8:log&sweep.y=ftsmc.sigma2:10:100:8:log&sweep.metric=e";
 
-/** Opens a link and waits for its map to finish, sampling the frame counter meanwhile. */
+/** Opens a link and waits for its map to finish, sampling the frame counter meanwhile. A new
+ *  page each time (a fragment alone would navigate the page already open). */
 async function openMap(page, fragment) {
+  await page.goto("about:blank");
   await page.goto(`${app.url}#${fragment}`, { waitUntil: "load" });
-  await waitHook(page, (h) => h.sweep && h.sweep.open && h.sweep.state !== "none", "the link's map to start", 300_000);
+  const text = fragment.split("&").filter((e) => e.startsWith("sweep.")).join("&");
+  await waitHook(page, (h) => h.sweep && h.sweep.open && h.sweep.text === text, "the link's map to start", 300_000);
   const frames = [];
   const h = await waitHook(page, (h) => {
     frames.push(h.frame);
@@ -114,6 +117,7 @@ for (const mode of modes) {
     });
 
     test("Cancel stops a map and keeps its cells", async () => {
+      await page.goto("about:blank");
       await page.goto(`${app.url}#v=1&preset=paper&t_end=3&sweep.x=ftsmc.sigma1:10:100:32:log&sweep.y=ftsmc.sigma2:10:100:32:log&sweep.metric=tv`, { waitUntil: "load" });
       await waitHook(page, (h) => h.sweep.state === "running" && h.sweep.done > 0, "a running map", 300_000);
       await click(page, "sweep_cancel");
@@ -136,6 +140,7 @@ for (const mode of modes) {
     });
 
     test("an auto-tune finds the gains smclab tune finds for its seed", async () => {
+      await page.goto("about:blank");
       await page.goto(`${app.url}#${SCENARIO}`, { waitUntil: "load" });
       await waitHook(page, (h) => h.ready && !h.busy, "the runs");
       await click(page, "sweep_open");
