@@ -112,11 +112,12 @@ for (const mode of modes) {
 
       assert.equal(ok.id, 7, "the answer carries the request's id");
       assert.ok(ok.f64, "the outcome travels as a Float64Array");
-      assert.equal(ok.floats.length, 4 + 9 * 3 + 6);
+      assert.equal(ok.floats.length, 5 + 9 * 3 + 6);
       assert.equal(ok.floats[0], 1, "the first float is the protocol");
       assert.equal(ok.floats[1], 1, "a summary");
       assert.equal(ok.floats[2], 0, "not diverged");
-      assert.deepEqual(ok.floats.slice(4, 7), cli.results.ftsmc.mean_abs_error, "E_1..E_3 from the worker = smclab run");
+      assert.ok(Math.abs(ok.floats[4] - 1) < 1e-9, `the last sample's time is T = 1 s: ${ok.floats[4]}`);
+      assert.deepEqual(ok.floats.slice(5, 8), cli.results.ftsmc.mean_abs_error, "E_1..E_3 from the worker = smclab run");
       assert.equal(ok.error, undefined);
 
       assert.equal(unknownKey.id, 8);
