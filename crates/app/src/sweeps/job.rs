@@ -1,6 +1,7 @@
 //! A gain map being computed: the core's `Plan` (every cell's scenario checked up front), its
-//! cells handed to the pool coarse to fine a few at a time (so the map fills in progressively
-//! and a cancel drops little), their results as they come back. No UI.
+//! cells handed to the pool coarse to fine, [`LOOKAHEAD`] ahead of the results (so the map
+//! fills in progressively, the workers never wait for a frame, and a cancel drops little),
+//! their results as they come back. No UI.
 
 use crate::platform::pool::{Done, Task};
 use crate::platform::Pool;
@@ -8,6 +9,10 @@ use smclab_core::params::fmt_num;
 use smclab_core::sweep::{CellResult, GridCell, Plan, Sweep, SweepError};
 use smclab_core::{job, Scenario};
 use std::collections::HashMap;
+
+/// Cells handed to the pool ahead of the ones done (their fragments are a few hundred bytes
+/// each; a cancel drops them at once).
+pub const LOOKAHEAD: usize = 256;
 
 /// Where a map stands.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -85,7 +90,10 @@ impl SweepJob {
             self.fail(pool, f);
             return;
         }
-        let want = 2 * pool.workers() + 2;
+        // Far enough ahead that the workers never wait for a frame: the pool hands a free
+        // worker its next task from its own queue at once, but this tops the queue up only
+        // once a frame (a few frames a second in a background tab or a software renderer).
+        let want = (2 * pool.workers() + 2).max(LOOKAHEAD);
         let mut tasks = Vec::new();
         while self.in_flight.len() + tasks.len() < want && self.next < self.plan.order().len() {
             let i = self.next;
