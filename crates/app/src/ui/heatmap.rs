@@ -10,7 +10,7 @@ use crate::format::fmt_sig;
 use crate::sweeps::job::SweepJob;
 use crate::widgets::Widgets;
 use egui::{Color32, Ui};
-use egui_plot::{GridInput, GridMark, Heatmap, Plot, PlotPoint, Points};
+use egui_plot::{GridInput, GridMark, Heatmap, PlotPoint, Points};
 use smclab_core::sweep::{Axis, CellResult, CellStatus, Scale};
 
 /// Viridis at nine stops, low to high.
@@ -171,16 +171,9 @@ pub fn ui(
         let bar_w = 92.0;
         let plot_w = (ui.available_width() - bar_w - 8.0).max(120.0);
         let (xa, ya) = (s.x.clone(), s.y.clone());
-        let resp = Plot::new("gain-map")
+        let resp = super::fixed_plot("gain-map")
             .width(plot_w)
             .height(height)
-            .allow_drag(false)
-            .allow_zoom(false)
-            .allow_scroll(false)
-            .allow_boxed_zoom(false)
-            .allow_double_click_reset(false)
-            .show_x(false)
-            .show_y(false)
             .x_axis_label(s.x.key)
             .y_axis_label(s.y.key)
             .x_grid_spacer(spacer(nx))

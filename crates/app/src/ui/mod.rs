@@ -24,6 +24,20 @@ pub mod top;
 pub mod tradeoff;
 pub mod tune_panel;
 
+/// A plot whose view the app sets (no pan, zoom, scroll or reset by the pointer, no hover
+/// readout): the panels' own clicks and drags on it mean something else (the Σ plane, the
+/// gain map, the trade-off view).
+pub fn fixed_plot<'a>(id: impl egui::AsIdSalt) -> egui_plot::Plot<'a> {
+    egui_plot::Plot::new(id)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+        .show_x(false)
+        .show_y(false)
+}
+
 /// The section under the arm view (`side.rs`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum SideTab {

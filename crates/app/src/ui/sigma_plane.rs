@@ -9,7 +9,7 @@
 
 use crate::widgets::Widgets;
 use egui::{Color32, Ui};
-use egui_plot::{Line, Plot, PlotBounds, PlotPoints, Points, Polygon};
+use egui_plot::{Line, PlotBounds, PlotPoints, Points, Polygon};
 use smclab_core::{Scenario, NJ};
 
 /// The range the drag may set (Σ > 0 for a log axis; far beyond the sliders' 200).
@@ -82,15 +82,8 @@ pub fn ui(ui: &mut Ui, edit: &Scenario, j: usize, k: Option<f64>, widgets: &mut 
     // The view frozen at the start of a drag, until it ends.
     let view_id = egui::Id::unique(("sigma-plane-view", j));
     let frozen: Option<[f64; 4]> = ui.data(|d| d.get_temp(view_id));
-    let resp = Plot::new(("sigma-plane", j))
+    let resp = super::fixed_plot(("sigma-plane", j))
         .height(180.0)
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .allow_boxed_zoom(false)
-        .allow_double_click_reset(false)
-        .show_x(false)
-        .show_y(false)
         .x_axis_label("log10 Σ1")
         .y_axis_label("log10 Σ2")
         .include_x(xlo)

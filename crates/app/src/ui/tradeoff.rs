@@ -8,7 +8,7 @@ use crate::sweeps::job::SweepJob;
 use crate::sweeps::pareto;
 use crate::widgets::Widgets;
 use egui::Ui;
-use egui_plot::{Line, Plot, PlotPoints, Points};
+use egui_plot::{Line, PlotPoints, Points};
 
 /// Pick radius of a click or hover (points).
 const PICK_PX: f32 = 14.0;
@@ -47,14 +47,8 @@ pub fn ui(
     let pale = ui.visuals().weak_text_color().gamma_multiply(0.7);
     let front_pts: Vec<[f64; 2]> = front.iter().map(|&i| pts[i]).collect();
     let pow = |v: f64| fmt_sig(10f64.powf(v));
-    let resp = Plot::new("tradeoff")
+    let resp = super::fixed_plot("tradeoff")
         .height(height)
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .allow_boxed_zoom(false)
-        .show_x(false)
-        .show_y(false)
         .x_axis_label("tracking error E (rad, mean of the joints), log")
         .y_axis_label("chattering Σ|Δτ| (N·m), log")
         .x_axis_formatter(move |m, _| pow(m.value))
