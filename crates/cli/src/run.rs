@@ -6,11 +6,18 @@ use crate::output::outln;
 use smclab_core::metrics::Summary;
 use smclab_core::params::ParamError;
 use smclab_core::run::runs_to_csv;
-use smclab_core::{simulate, Run, Scenario};
+use smclab_core::sim::{simulate_logging, Logging};
+use smclab_core::{Run, Scenario};
 
 pub fn cmd_run(a: &RunArgs) -> Result<String, Fail> {
     let scn = crate::scenario::scenario(&a.scenario)?;
-    let runs = run_all(&scn, a.jobs)?;
+    // Without --trace only the metrics are printed: the runs log no more than they read.
+    let logging = if a.trace.is_some() {
+        Logging::Full
+    } else {
+        Logging::Metrics
+    };
+    let runs = run_all(&scn, a.jobs, logging)?;
     if let Some(path) = &a.trace {
         std::fs::write(path, runs_to_csv(&runs))
             .map_err(|e| Fail::output(format!("--trace {path}: {e}")))?;
@@ -48,7 +55,7 @@ fn json(scn: &Scenario, runs: &[Run]) -> String {
 
 /// Runs the scenario's controllers, in parallel on `jobs` threads (default: one thread per
 /// controller, which the OS time-slices evenly over the cores; the core has no threads).
-pub fn run_all(scn: &Scenario, jobs: Option<usize>) -> Result<Vec<Run>, Fail> {
+pub fn run_all(scn: &Scenario, jobs: Option<usize>, logging: Logging) -> Result<Vec<Run>, Fail> {
     use std::sync::atomic::{AtomicUsize, Ordering};
     let n = scn.controllers.len();
     let jobs = jobs.unwrap_or(n).clamp(1, n.max(1));
@@ -58,7 +65,7 @@ pub fn run_all(scn: &Scenario, jobs: Option<usize>) -> Result<Vec<Run>, Fail> {
             let mut mine = Vec::new();
             while let Some(&id) = scn.controllers.get(next.fetch_add(1, Ordering::Relaxed)) {
                 let i = scn.controllers.iter().position(|&c| c == id).unwrap_or(0);
-                mine.push((i, simulate(scn, id)));
+                mine.push((i, simulate_logging(scn, id, logging)));
             }
             mine
         };

@@ -5,6 +5,7 @@ use crate::fail::Fail;
 use crate::output::outln;
 use crate::run::run_all;
 use smclab_core::metrics::error_stats;
+use smclab_core::sim::Logging;
 use smclab_core::{paper, Run, Scenario};
 
 const HORIZONS: [u32; 2] = [10, 30];
@@ -37,10 +38,10 @@ fn min_rel(runs: &[Run]) -> f64 {
 
 pub fn cmd_table2(json: bool) -> Result<String, Fail> {
     let scn = Scenario::paper();
-    let runs = run_all(&scn, None)?;
+    let runs = run_all(&scn, None, Logging::Metrics)?;
     let mut fitted = scn.clone();
     fitted.q0 = paper::FITTED_Q0;
-    let fitted_runs = run_all(&fitted, None)?;
+    let fitted_runs = run_all(&fitted, None, Logging::Metrics)?;
     let mut out = String::new();
     if json {
         let mut rows = Vec::new();

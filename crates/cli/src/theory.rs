@@ -18,7 +18,7 @@ pub fn cmd_theory(a: &TheoryArgs) -> Result<String, Fail> {
         )));
     }
     let scn = crate::scenario::scenario(&a.scenario)?;
-    let runs = crate::run::run_all(&scn, a.jobs)?;
+    let runs = crate::run::run_all(&scn, a.jobs, smclab_core::sim::Logging::Full)?;
     let checks: Vec<RunChecks> = runs
         .iter()
         .map(|r| run_checks(&scn.controller(r.controller), r, a.tol))

@@ -9,7 +9,7 @@ use smclab_core::params::fmt_num;
 use smclab_core::sweep::SweepError;
 use smclab_core::tune::nelder_mead::NelderMead;
 use smclab_core::tune::{Aggregate, Cost, Evaluation, Free, Problem, TuneSpec};
-use smclab_core::{simulate, Scenario};
+use smclab_core::{simulate_metrics, Scenario};
 
 /// One evaluation: the point and its cost.
 struct Step {
@@ -51,7 +51,7 @@ pub fn cmd_tune(a: &TuneArgs) -> Result<String, Fail> {
             .flat_map(|(i, u)| problem.scenarios(u).into_iter().map(move |s| (i, s)))
             .collect();
         let outcomes = crate::pool::map(&work, jobs, None, |(_, s)| {
-            problem.outcome(&simulate(s, problem.controller))
+            problem.outcome(&simulate_metrics(s, problem.controller))
         })?;
         let mut per_point: Vec<Vec<(f64, bool)>> = vec![Vec::new(); points.len()];
         for ((i, _), o) in work.iter().zip(outcomes) {

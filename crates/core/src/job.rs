@@ -164,7 +164,7 @@ pub fn run(fragment: &str, controller: &str) -> Result<Outcome, String> {
     if let Some(e) = decoded.rejected.first() {
         return Err(format!("the job's scenario: {}: {}", e.key, e.message));
     }
-    let run = crate::sim::simulate(&decoded.scenario, id).map_err(|e| {
+    let run = crate::sim::simulate_metrics(&decoded.scenario, id).map_err(|e| {
         e.first().map_or_else(
             || "invalid scenario".to_string(),
             |e| format!("{}: {}", e.key, e.message),

@@ -53,7 +53,7 @@ pub use model::{Dynamics, Puma560};
 pub use registry::{AnyController, ControllerId, ControllerInfo, GainsMut, GainsRef};
 pub use run::{Run, RunStatus};
 pub use scenario::Scenario;
-pub use sim::{simulate, Simulator};
+pub use sim::{simulate, simulate_metrics, Simulator};
 
 /// Number of actuated joints of the model (PUMA560 joints 1–3; the wrist is locked at 0).
 pub const NJ: usize = 3;

@@ -19,7 +19,8 @@ pub enum RunStatus {
 
 /// Logged samples at every `stride`-th major step t = 0, k·h, 2k·h, … (columnar, one entry per
 /// sample). `stride` is 1 (every step) unless the horizon has more than `sim::MAX_SAMPLES`
-/// steps; [`Run::totals`] covers every step either way.
+/// steps; [`Run::totals`] covers every step either way. A run simulated with
+/// [`crate::sim::Logging::Metrics`] logs only `t` and `e` (its other columns are empty).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Run {
     pub controller: ControllerId,
@@ -57,8 +58,20 @@ pub struct Run {
 }
 
 impl Run {
-    pub(crate) fn with_capacity(controller: ControllerId, dt: f64, stride: usize, n: usize) -> Run {
-        let v = || Vec::with_capacity(n);
+    /// An empty run with room for `n` samples of what `logging` keeps.
+    pub(crate) fn with_capacity(
+        controller: ControllerId,
+        dt: f64,
+        stride: usize,
+        n: usize,
+        logging: crate::sim::Logging,
+    ) -> Run {
+        let full = if logging == crate::sim::Logging::Full {
+            n
+        } else {
+            0
+        };
+        let v = || Vec::with_capacity(full);
         Run {
             controller,
             dt,
@@ -69,7 +82,7 @@ impl Run {
             dqd: v(),
             q: v(),
             dq: v(),
-            e: v(),
+            e: Vec::with_capacity(n),
             de: v(),
             tau: v(),
             s: v(),

@@ -26,6 +26,19 @@ pub const ANGLE_LIMIT: f64 = 1e4;
 /// (30 001 samples) logs every step. Whole-run metrics cover every step ([`Run::totals`]).
 pub const MAX_SAMPLES: usize = 100_001;
 
+/// What a run logs at each of its samples.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Logging {
+    /// Every column of [`Run`]: for the views, the exports and the theory checks.
+    Full,
+    /// Only `t` and `e`, what [`crate::metrics::Summary::of`] reads besides the whole-run
+    /// totals; the other columns stay empty. For the callers that show metrics and no trace
+    /// (the CLI's tables, sweeps, the tuner, the browser's workers): a 30 s run keeps 1 MB
+    /// instead of 9 MB. What is integrated does not depend on it, so the metrics are the same
+    /// bits as [`Logging::Full`]'s (tested).
+    Metrics,
+}
+
 /// State y = (θ, θ̇, z).
 pub type State = [f64; 3 * NJ];
 
@@ -156,6 +169,7 @@ pub struct Simulator {
     rotations: StageRotations,
     /// Steps per logged sample.
     stride: usize,
+    logging: Logging,
     run: Run,
     /// The extensions beyond the paper (`None`: all off, the paper's path).
     extras: Option<Extras>,
@@ -173,6 +187,16 @@ impl Simulator {
         scn: &Scenario,
         id: ControllerId,
         cap: usize,
+    ) -> Result<Simulator, Vec<ParamError>> {
+        Self::with_logging(scn, id, cap, Logging::Full)
+    }
+
+    /// [`Simulator::with_sample_cap`] logging only what `logging` says.
+    pub fn with_logging(
+        scn: &Scenario,
+        id: ControllerId,
+        cap: usize,
+        logging: Logging,
     ) -> Result<Simulator, Vec<ParamError>> {
         scn.validate()?;
         let closed_loop = ClosedLoop::new(scn, id);
@@ -192,7 +216,14 @@ impl Simulator {
             phase: scn.traj.phase_at(0.0),
             rotations: StageRotations::new(&scn.traj, scn.dt),
             stride,
-            run: Run::with_capacity(id, scn.dt * stride as f64, stride, steps / stride + 1),
+            logging,
+            run: Run::with_capacity(
+                id,
+                scn.dt * stride as f64,
+                stride,
+                steps / stride + 1,
+                logging,
+            ),
             extras: Extras::new(scn),
         };
         if let Some(ex) = &mut sim.extras {
@@ -207,7 +238,7 @@ impl Simulator {
             &sim.y,
             &mut sim.k1,
             &mut sim.run,
-            true,
+            Some(logging),
         ) && steps == 0
         {
             sim.run.status = RunStatus::Finished;
@@ -253,7 +284,7 @@ impl Simulator {
                 &self.y,
                 &mut self.k1,
                 &mut self.run,
-                self.k.is_multiple_of(self.stride),
+                self.k.is_multiple_of(self.stride).then_some(self.logging),
             ) {
                 break;
             }
@@ -281,8 +312,8 @@ impl Simulator {
     }
 }
 
-/// Evaluates f at a major step, adds it to the run's totals, logs the sample when `keep` and
-/// keeps k1 for the next step. Returns false (and marks the run diverged) when the torque is
+/// Evaluates f at a major step, adds it to the run's totals, logs the sample when `keep` says
+/// what to log, and keeps k1 for the next step. Returns false (and marks the run diverged) when the torque is
 /// not finite.
 #[allow(clippy::too_many_arguments)]
 fn log_sample(
@@ -293,7 +324,7 @@ fn log_sample(
     y: &State,
     k1: &mut State,
     r: &mut Run,
-    keep: bool,
+    keep: Option<Logging>,
 ) -> bool {
     let des = cl.traj.from_phase(phase);
     let (dy, aux) = match extras {
@@ -312,15 +343,18 @@ fn log_sample(
     let dq = [y[3], y[4], y[5]];
     let e = std::array::from_fn(|i| q[i] - aux.qd[i]);
     r.totals.add(t, &e, &aux.tau);
-    if !keep {
+    let Some(logging) = keep else {
+        return true;
+    };
+    r.t.push(t);
+    r.e.push(e);
+    if logging == Logging::Metrics {
         return true;
     }
-    r.t.push(t);
     r.qd.push(aux.qd);
     r.dqd.push(aux.dqd);
     r.q.push(q);
     r.dq.push(dq);
-    r.e.push(e);
     r.de.push(std::array::from_fn(|i| dq[i] - aux.dqd[i]));
     r.tau.push(aux.tau);
     r.tau_cmd.push(aux.tau_cmd);
@@ -359,7 +393,22 @@ fn divergence(y: &State) -> Option<String> {
 
 /// Runs one controller over the whole horizon.
 pub fn simulate(scn: &Scenario, id: ControllerId) -> Result<Run, Vec<ParamError>> {
-    let mut sim = Simulator::new(scn, id)?;
+    simulate_logging(scn, id, Logging::Full)
+}
+
+/// [`simulate`], logging only what the metrics read ([`Logging::Metrics`]): the run's `t`, `e`
+/// and totals, and every metric of it the same as [`simulate`]'s.
+pub fn simulate_metrics(scn: &Scenario, id: ControllerId) -> Result<Run, Vec<ParamError>> {
+    simulate_logging(scn, id, Logging::Metrics)
+}
+
+/// [`simulate`] logging what `logging` says.
+pub fn simulate_logging(
+    scn: &Scenario,
+    id: ControllerId,
+    logging: Logging,
+) -> Result<Run, Vec<ParamError>> {
+    let mut sim = Simulator::with_logging(scn, id, MAX_SAMPLES, logging)?;
     sim.advance(usize::MAX);
     Ok(sim.into_run())
 }

@@ -191,7 +191,7 @@ impl Plan {
     /// Runs one cell (the whole horizon, on the calling thread). An error only if the cell's
     /// scenario is invalid, which `Plan::new` has ruled out.
     pub fn evaluate(&self, cell: GridCell) -> Result<CellResult, SweepError> {
-        let run = crate::sim::simulate(&self.scenario(cell), self.controller)
+        let run = crate::sim::simulate_metrics(&self.scenario(cell), self.controller)
             .map_err(|e| invalid("grid", &first(e), ""))?;
         Ok(self.result_of(cell, &run))
     }

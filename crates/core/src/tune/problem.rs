@@ -54,7 +54,7 @@ impl Problem {
     /// (one run, on the calling thread).
     pub fn new(spec: &TuneSpec, base: &Scenario) -> Result<Problem, SweepError> {
         let (p, start) = Problem::prepare(spec, base)?;
-        let run = crate::sim::simulate(&start, p.controller).map_err(|e| invalid(&e))?;
+        let run = crate::sim::simulate_metrics(&start, p.controller).map_err(|e| invalid(&e))?;
         p.with_start(&Outcome::of(&run))
     }
 
@@ -282,7 +282,7 @@ impl Problem {
         let outcomes: Vec<(f64, bool)> = self
             .scenarios(u)
             .iter()
-            .map(|s| self.outcome(&crate::sim::simulate(s, self.controller)))
+            .map(|s| self.outcome(&crate::sim::simulate_metrics(s, self.controller)))
             .collect();
         self.aggregate(&outcomes)
     }
