@@ -3,9 +3,9 @@
 // frames keep coming; its cells equal `smclab sweep`'s for the same link bit for bit; a click on
 // a tile loads that cell's gains and the loaded run's E_j is the cell's; Cancel stops a map and
 // keeps its cells; diverged cells are drawn in their own red; the tracking-vs-chattering view
-// draws the cells; an auto-tune finds the gains `smclab tune` finds for its seed. Timings
-// (first 8 × 8 map, whole map) are written to tests/e2e/out/sweep-timings.json for
-// docs/benchmarks.md, never asserted.
+// draws the cells; the open window starts the workers; an auto-tune finds the gains `smclab
+// tune` finds for its seed. Timings (first 8 × 8 map, whole map; from a link and from Run) are
+// written to tests/e2e/out/sweep-timings.json for docs/benchmarks.md, never asserted.
 import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
@@ -143,7 +143,10 @@ for (const mode of modes) {
       await page.goto("about:blank");
       await page.goto(`${app.url}#${SCENARIO}`, { waitUntil: "load" });
       await waitHook(page, (h) => h.ready && !h.busy, "the runs");
+      assert.equal((await hook(page)).sweep.started, false, "no worker before the window opens");
       await click(page, "sweep_open");
+      // The open window starts the workers ahead of a Run (they fetch and compile meanwhile).
+      await waitHook(page, (x) => x.sweep.started, "the workers' start when the window opens");
       await click(page, "sweep_page:tune");
       await click(page, "tune_run");
       const h = await waitHook(page, (x) => x.sweep.tune && !["starting", "running"].includes(x.sweep.tune.state), "the tune", 600_000);
@@ -159,9 +162,22 @@ for (const mode of modes) {
       test("timing: a 32 × 32 FTSMC map over 10 s", async () => {
         const frag = "v=1&preset=paper&t_end=10&sweep.x=ftsmc.sigma1:10:100:32:log&sweep.y=ftsmc.sigma2:10:100:32:log&sweep.metric=e";
         const { h, frames } = await openMap(page, frag);
+        // The same map again by its Run button, the window open and its workers started (the
+        // issue's "after pressing Run"); the link's map above includes the workers' start.
+        await click(page, "sweep_run");
+        await waitHook(page, (x) => x.sweep.state === "running" && x.sweep.done < x.sweep.total, "the map to start again");
+        const again = [];
+        const r = await waitHook(page, (x) => {
+          again.push(x.frame);
+          return x.sweep.state !== "running";
+        }, "the map to finish again", 600_000);
         const file = path.join(OUT, "sweep-timings.json");
         const all = fs.existsSync(file) ? JSON.parse(fs.readFileSync(file, "utf8")) : {};
-        all[mode] = { workers: h.sweep.workers, coarse_ms: h.sweep.coarse_ms, full_ms: h.sweep.full_ms, frames: frames[frames.length - 1] - frames[0] };
+        all[mode] = {
+          workers: h.sweep.workers,
+          link: { coarse_ms: h.sweep.coarse_ms, full_ms: h.sweep.full_ms, frames: frames[frames.length - 1] - frames[0] },
+          run: { coarse_ms: r.sweep.coarse_ms, full_ms: r.sweep.full_ms, frames: again[again.length - 1] - again[0] },
+        };
         fs.writeFileSync(file, JSON.stringify(all, null, 2));
       });
     }

@@ -43,9 +43,18 @@ fn finish(h: &mut Harness<'static, TunerApp>) {
 }
 
 fn open_and_run(h: &mut Harness<'static, TunerApp>, n: usize) {
+    assert!(
+        !h.state().hook().sweep.started,
+        "no worker before the window"
+    );
     let r = rect(h, "sweep_open");
     click(h, r.center());
     assert!(h.state().hook().sweep.open);
+    // The open window starts the workers before its Run (their start is not the map's).
+    assert!(
+        h.state().hook().sweep.started,
+        "the open window starts the workers"
+    );
     h.state_mut().sweep_window.form.x.n = n;
     h.state_mut().sweep_window.form.y.n = n;
     h.step();

@@ -44,9 +44,13 @@ impl TunerApp {
         }
     }
 
-    /// After the runs: a link's map starts once its scenario runs; the map takes what the
-    /// workers finished and hands them more.
+    /// After the runs: the workers start when the window is open (before its Run); a link's
+    /// map starts once its scenario runs; the map takes what the workers finished and hands
+    /// them more.
     pub(super) fn sweep_frame(&mut self, ctx: &egui::Context, now: f64) {
+        if self.view.show_sweep {
+            self.sweeps.warm(ctx);
+        }
         if self.sweep_window.pending.is_some() && self.edit == self.runs.scenario {
             if let Some(s) = self.sweep_window.pending.take() {
                 self.sweep_action(Action::StartSweep(s), ctx, now);

@@ -3,7 +3,8 @@
 //! itself is `pool_native.rs` (threads) or `pool_web.rs` (Web Workers, each with its own wasm
 //! build of the core), with the same methods:
 //!
-//! - `Pool::new(ctx)`: nothing starts until the first task;
+//! - `Pool::new(ctx)`: nothing starts until the first task or `warm()`, which starts the
+//!   workers ahead of it (`started()` tells whether they were);
 //! - `submit(tasks)`: queued in the given order, handed to workers as they are free;
 //! - `poll() -> Vec<Done>`: what finished since the last call (the caller's frame);
 //! - `cancel()`: the queue is dropped and the results of tasks already running are discarded;

@@ -38,9 +38,7 @@ impl Pool {
     }
 
     pub fn submit(&mut self, tasks: Vec<Task>) {
-        if self.threads.is_empty() {
-            self.start();
-        }
+        self.warm();
         self.pending += tasks.len();
         let (lock, cv) = &*self.shared;
         if let Ok(mut s) = lock.lock() {
@@ -49,13 +47,22 @@ impl Pool {
         cv.notify_all();
     }
 
-    fn start(&mut self) {
+    /// Starts the threads now, before any task (idempotent).
+    pub fn warm(&mut self) {
+        if !self.threads.is_empty() {
+            return;
+        }
         for _ in 0..self.workers() {
             let shared = Arc::clone(&self.shared);
             let ctx = self.ctx.clone();
             self.threads
                 .push(std::thread::spawn(move || work(&shared, &ctx)));
         }
+    }
+
+    /// Whether the threads were started (by a task or by `warm`).
+    pub fn started(&self) -> bool {
+        !self.threads.is_empty()
     }
 
     pub fn poll(&mut self) -> Vec<Done> {

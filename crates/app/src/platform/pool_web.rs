@@ -1,5 +1,6 @@
 //! The pool in the browser: `worker_count(navigator.hardwareConcurrency)` Web Workers
-//! (`crates/worker`, each its own wasm build of the core), started at the first `submit`. The
+//! (`crates/worker`, each its own wasm build of the core), started at the first `submit` or
+//! by `warm`. The
 //! page keeps the queue and hands each worker one task at a time, so the order of submission
 //! (a sweep's coarse-to-fine) is kept and a cancel is prompt: it drops the queue, and the
 //! results of tasks already running come back under an older epoch and are ignored. The
@@ -98,17 +99,7 @@ impl Pool {
         };
         self.pending += tasks.len();
         inner.queue.extend(tasks);
-        if inner.slots.is_empty() && inner.failure.is_none() {
-            for i in 0..n {
-                match spawn(&self.inner, i) {
-                    Ok(slot) => inner.slots.push(slot),
-                    Err(e) => {
-                        inner.fail(load_failure(&e));
-                        break;
-                    }
-                }
-            }
-        }
+        inner.start(&self.inner, n);
         if let Some(why) = inner.failure.clone() {
             inner.refuse_queue(&why);
         }
@@ -119,6 +110,20 @@ impl Pool {
             // Refused at once: the caller's next frame returns them.
             inner.ctx.request_repaint();
         }
+    }
+
+    /// Starts the workers now, before any task: the sweep window does when it opens, so the
+    /// first cells of a map do not wait for the workers to fetch and compile their wasm.
+    pub fn warm(&mut self) {
+        let n = self.workers();
+        if let Ok(mut inner) = self.inner.try_borrow_mut() {
+            inner.start(&self.inner, n);
+        }
+    }
+
+    /// Whether the workers were started (by a task or by `warm`).
+    pub fn started(&self) -> bool {
+        self.inner.try_borrow().is_ok_and(|i| !i.slots.is_empty())
     }
 
     pub fn poll(&mut self) -> Vec<Done> {
@@ -218,6 +223,22 @@ fn get(data: &JsValue, key: &str) -> JsValue {
 }
 
 impl Inner {
+    /// Spawns the `n` workers unless they were spawned (or the pool failed).
+    fn start(&mut self, rc: &Rc<RefCell<Inner>>, n: usize) {
+        if !self.slots.is_empty() || self.failure.is_some() {
+            return;
+        }
+        for i in 0..n {
+            match spawn(rc, i) {
+                Ok(slot) => self.slots.push(slot),
+                Err(e) => {
+                    self.fail(load_failure(&e));
+                    break;
+                }
+            }
+        }
+    }
+
     fn on_message(&mut self, i: usize, data: &JsValue) {
         if self.slots.get(i).is_none_or(|s| s.state == State::Gone) {
             return;

@@ -112,6 +112,17 @@ impl Sweeps {
         }
     }
 
+    /// Starts the workers ahead of the first map or tune (the window is open: a Run is
+    /// likely), so its first cells do not wait for the workers' start.
+    pub fn warm(&mut self, ctx: &egui::Context) {
+        self.pool.get_or_insert_with(|| Pool::new(ctx)).warm();
+    }
+
+    /// Whether the workers were started.
+    pub fn started(&self) -> bool {
+        self.pool.as_ref().is_some_and(Pool::started)
+    }
+
     /// How many workers compute (0 before the first map).
     pub fn workers(&self) -> usize {
         self.pool.as_ref().map_or(0, Pool::workers)

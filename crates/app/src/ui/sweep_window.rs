@@ -57,6 +57,8 @@ pub struct SweepHook {
     pub done: usize,
     pub total: usize,
     pub workers: usize,
+    /// Whether the workers were started (the window opening starts them).
+    pub started: bool,
     /// Since Run (ms of frame time): the first map of about 8 × 8 complete, every cell.
     pub coarse_ms: Option<f64>,
     pub full_ms: Option<f64>,
@@ -89,6 +91,7 @@ impl SweepHook {
             done,
             total,
             workers: s.workers(),
+            started: s.started(),
             coarse_ms: job.and_then(|j| j.coarse_ms.map(|t| t - j.started_ms)),
             full_ms: job.and_then(|j| j.finished_ms.map(|t| t - j.started_ms)),
             error: w
