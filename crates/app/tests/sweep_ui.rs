@@ -242,3 +242,36 @@ fn the_auto_tune_finds_the_clis_gains_for_its_seed_and_applies_them() {
         Some("a gain map's cell")
     );
 }
+
+#[test]
+fn a_link_map_due_while_the_scenario_is_invalid_says_why_it_waits_and_starts_once_fixed() {
+    // A link's map is due, but the edited scenario is invalid (an edit in progress: the link
+    // itself is repaired on arrival, `Session::startup`).
+    let frag = "v=1&preset=paper&t_end=0.2&sweep.x=ftsmc.sigma1:20:80:2:lin\
+                &sweep.y=ftsmc.alpha:0.6:0.9:2:lin&sweep.metric=e";
+    let (session, scn) = Session::startup(Box::new(smclab_app::storage::Memory::default()), frag);
+    let mut app = TunerApp::with_session(scn, session, "test".into());
+    app.edit.t_end = 3600.0;
+    app.edit.dt = 1e-5;
+    assert!(
+        app.edit.validate().is_err(),
+        "the test needs an invalid scenario"
+    );
+    let mut h = harness(app);
+    for _ in 0..5 {
+        h.step();
+    }
+    let hook = h.state().hook().sweep.clone();
+    assert!(hook.open);
+    assert_eq!(hook.state, "none");
+    let e = hook.error.expect("the window says why the map waits");
+    assert!(
+        e.contains("once the scenario is valid") && e.contains("t_end"),
+        "{e}"
+    );
+    // The user fixes the horizon: the map starts by itself.
+    h.state_mut().edit.t_end = 0.2;
+    finish(&mut h);
+    let hook = h.state().hook().sweep.clone();
+    assert_eq!((hook.state, hook.total, hook.error), ("done", 4, None));
+}

@@ -1,10 +1,12 @@
 //! `cargo bench -p smclab-core`: one 30 s paper run per controller (30 000 ode3 steps, 90 001
-//! closed-loop evaluations) and one evaluation of the model (M, h, G).
+//! closed-loop evaluations), logging every column (the tuner's runs) and only what the metrics
+//! read (`sim::Logging::Metrics`: sweeps, the auto-tuner, `smclab run` without `--trace`), and
+//! one evaluation of the model (M, h, G).
 
 #![allow(clippy::unwrap_used)]
 use criterion::{criterion_group, criterion_main, Criterion};
 use smclab_core::model::{Puma560, Trig};
-use smclab_core::{simulate, ControllerId, Scenario};
+use smclab_core::{simulate, simulate_metrics, ControllerId, Scenario};
 use std::hint::black_box;
 
 fn paper_runs(c: &mut Criterion) {
@@ -14,6 +16,14 @@ fn paper_runs(c: &mut Criterion) {
     for id in ControllerId::ALL {
         g.bench_function(id.as_str(), |b| {
             b.iter(|| simulate(black_box(&scn), id).map(|r| r.len()))
+        });
+    }
+    g.finish();
+    let mut g = c.benchmark_group("paper_30s_metrics");
+    g.sample_size(20);
+    for id in ControllerId::ALL {
+        g.bench_function(id.as_str(), |b| {
+            b.iter(|| simulate_metrics(black_box(&scn), id).map(|r| r.len()))
         });
     }
     g.finish();

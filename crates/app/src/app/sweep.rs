@@ -51,9 +51,20 @@ impl TunerApp {
         if self.view.show_sweep {
             self.sweeps.warm(ctx);
         }
-        if self.sweep_window.pending.is_some() && self.edit == self.runs.scenario {
-            if let Some(s) = self.sweep_window.pending.take() {
-                self.sweep_action(Action::StartSweep(s), ctx, now);
+        if self.sweep_window.pending.is_some() {
+            if self.edit == self.runs.scenario {
+                if let Some(s) = self.sweep_window.pending.take() {
+                    self.sweep_window.error = None;
+                    self.sweep_action(Action::StartSweep(s), ctx, now);
+                }
+            } else if let Err(errs) = self.edit.validate() {
+                // Not silently waiting: the window says what keeps the map from starting.
+                if let Some(e) = errs.first() {
+                    self.sweep_window.error = Some(format!(
+                        "The map starts once the scenario is valid: {}: {}",
+                        e.key, e.message
+                    ));
+                }
             }
         }
         self.sweeps.frame(now);
