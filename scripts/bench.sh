@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Benchmarks (not tests: the machine is shared and noisy, so nothing here asserts a time).
-#  1. cargo bench -p smclab-core: one 30 s paper run per controller and one model evaluation;
+#  1. cargo bench -p smclab-core: one 30 s paper run per controller, logging every column and
+#     only what the metrics read (sim::Logging::Metrics), and one model evaluation;
 #  2. the whole `smclab run --preset paper --json` process, with hyperfine, on one thread per
 #     controller (the default) and on a single thread;
 #  3. issue 9's sweep (64 × 64 FTSMC cells of 10 s: 4096 runs, on all cores) and auto-tune
