@@ -149,7 +149,10 @@ impl Nftsmc {
 }
 
 impl Controller for Nftsmc {
-    #[inline]
+    // Out of line: inlined into `AnyController::command` beside FTSMC's law it ran 14 % slower
+    // (the shared function's register allocation; docs/benchmarks.md). The same arithmetic
+    // either way, so the same bits.
+    #[inline(never)]
     fn command(&self, e: &[f64; NJ], de: &[f64; NJ], ddqd: &[f64; NJ], _z: &[f64; NJ]) -> Command {
         let g = &self.gains;
         let mut out = Command::default();
