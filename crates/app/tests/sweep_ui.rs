@@ -81,6 +81,18 @@ fn a_map_fills_in_and_a_click_loads_its_cell_whose_run_is_the_cell() {
             .unwrap();
         assert_eq!(value, cell.value, "cell ({ix}, {iy})");
     }
+    assert_eq!(hook.cells.len(), 16);
+    // The hook leaves the cells out while the window is closed (it is written every frame);
+    // the map itself stays and is there again when the window opens.
+    let tune = rect(&h, "sweep_open");
+    click(&mut h, tune.center());
+    assert!(!h.state().hook().sweep.open);
+    assert!(h.state().hook().sweep.cells.is_empty());
+    assert_eq!(h.state().hook().sweep.done, 16);
+    click(&mut h, tune.center());
+    h.step();
+    assert!(h.state().hook().sweep.open);
+    assert_eq!(h.state().hook().sweep.cells, hook.cells);
     // The address bar's view carries the map.
     assert!(h.state().hook().view_link.contains(&codec::encode(&sweep)));
 

@@ -65,7 +65,8 @@ pub struct SweepHook {
     pub error: Option<String>,
     /// The sweep as a link writes it.
     pub text: Option<String>,
-    /// Every computed cell: [ix, iy, value (null: none), diverged (0/1)].
+    /// Every computed cell: [ix, iy, value (null: none), diverged (0/1)], while the window is
+    /// open (the hook is written every frame, and a 64 × 64 map is ≈ 150 kB of it).
     pub cells: Vec<(usize, usize, Option<f64>, bool)>,
     /// The best cell's indices.
     pub best: Option<(usize, usize)>,
@@ -99,7 +100,7 @@ impl SweepHook {
                 .clone()
                 .or_else(|| job.and_then(|j| j.error.clone())),
             text: job.map(|j| smclab_core::sweep::codec::encode(j.sweep())),
-            cells: job.map_or_else(Vec::new, |j| {
+            cells: job.filter(|_| open).map_or_else(Vec::new, |j| {
                 j.results()
                     .map(|c| (c.ix, c.iy, c.value, c.diverged_at.is_some()))
                     .collect()
