@@ -287,3 +287,32 @@ fn a_link_map_due_while_the_scenario_is_invalid_says_why_it_waits_and_starts_onc
     let hook = h.state().hook().sweep.clone();
     assert_eq!((hook.state, hook.total, hook.error), ("done", 4, None));
 }
+
+#[test]
+fn the_map_and_its_axes_fit_the_screen_as_the_window_opens_on_a_phone_a_laptop_and_a_projector() {
+    let frag = "v=1&preset=paper&t_end=0.2&sweep.x=ftsmc.sigma1:20:80:3:lin\
+                &sweep.y=ftsmc.alpha:0.6:0.9:2:lin&sweep.metric=e";
+    for (w, hh) in [(390.0, 844.0), (1280.0, 720.0), (1920.0, 1080.0)] {
+        let (session, scn) =
+            Session::startup(Box::new(smclab_app::storage::Memory::default()), frag);
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(w, hh))
+            .with_accessibility_check(false)
+            .build_ui_state(
+                |ui, app: &mut TunerApp| app.frame_ui(ui),
+                TunerApp::with_session(scn, session, "test".into()),
+            );
+        settle(&mut h);
+        finish(&mut h);
+        assert_eq!(h.state().hook().sweep.state, "done", "{w}×{hh}");
+        let tiles = rect(&h, "sweep_map_tiles");
+        // The x axis under the tiles (its ticks and its name, ≈ 34 points) is on screen.
+        assert!(
+            tiles.bottom() + 36.0 <= hh,
+            "{w}×{hh}: the tiles end at {}",
+            tiles.bottom()
+        );
+        assert!(tiles.height() >= 150.0, "{w}×{hh}: tiles {tiles:?}");
+        assert!(tiles.right() <= w, "{w}×{hh}: {tiles:?}");
+    }
+}

@@ -171,6 +171,7 @@ impl SweepWindow {
         widgets: &mut Widgets,
         actions: &mut Vec<Action>,
     ) {
+        let top = ui.cursor().top();
         ui.horizontal(|ui| {
             for (p, label, key) in [
                 (Page::Map, "Gain map", "map"),
@@ -285,8 +286,12 @@ impl SweepWindow {
                 }
             }
         });
-        // The map fits the window's default height under the form (about 230 points).
-        let height = (ui.ctx().content_rect().height() - 330.0).clamp(200.0, 560.0);
+        // The map, its axes and its note fit the screen under the form as the window first
+        // opens (its contents start ≈ 100 points down), however many rows the form wrapped
+        // into (a phone's form is about twice a laptop's); the window scrolls past that.
+        let form = ui.cursor().top() - top;
+        let height =
+            (ui.ctx().content_rect().height() - 100.0 - form - MAP_BELOW).clamp(200.0, 560.0);
         let s = job.sweep();
         let clicked = match self.tab {
             Tab::Map => {
@@ -306,6 +311,9 @@ impl SweepWindow {
         ));
     }
 }
+
+/// Points under the map: its note and the window's margin.
+const MAP_BELOW: f32 = 40.0;
 
 fn load(job: &SweepJob, ix: usize, iy: usize) -> Action {
     Action::Load {
