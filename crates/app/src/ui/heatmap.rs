@@ -112,10 +112,14 @@ pub fn position(a: &Axis, v: f64) -> Option<f64> {
         .then(|| t * (a.n - 1) as f64 + 0.5)
 }
 
-/// Ticks at tiles' centres, about six of them.
-fn spacer(n: usize) -> impl Fn(GridInput) -> Vec<GridMark> {
+/// Ticks at tiles' centres: about six of them, fewer where `len` points would put them
+/// closer than `min_gap` (egui_plot hides the labels of ticks closer than 60 points on x and 20
+/// on y, and fades them up to 80 and 30: a phone's map would have none on x).
+fn spacer(n: usize, len: f32, min_gap: f32) -> impl Fn(GridInput) -> Vec<GridMark> {
+    let per_tile = len / n.max(1) as f32;
+    let fit = (min_gap / per_tile.max(1e-3)).ceil() as usize;
     move |_| {
-        let step = n.div_ceil(6).max(1);
+        let step = n.div_ceil(6).max(fit).max(1);
         (0..n)
             .step_by(step)
             .map(|i| GridMark {
@@ -133,6 +137,11 @@ fn label(a: &Axis, u: f64) -> String {
     }
     fmt_sig(a.value(i as usize))
 }
+
+/// The least distance between two labelled ticks (points): where egui_plot draws their
+/// labels at full strength.
+const X_TICK_GAP: f32 = 80.0;
+const Y_TICK_GAP: f32 = 30.0;
 
 /// What a click on the map asks for: the cell's indices.
 pub type Clicked = Option<(usize, usize)>;
@@ -176,8 +185,9 @@ pub fn ui(
             .height(height)
             .x_axis_label(s.x.key)
             .y_axis_label(s.y.key)
-            .x_grid_spacer(spacer(nx))
-            .y_grid_spacer(spacer(ny))
+            // the tiles' extent: the plot less its y axis (≈ 60 points) or x axis (≈ 40)
+            .x_grid_spacer(spacer(nx, plot_w - 60.0, X_TICK_GAP))
+            .y_grid_spacer(spacer(ny, height - 40.0, Y_TICK_GAP))
             .x_axis_formatter(move |m, _| label(&xa, m.value))
             .y_axis_formatter(move |m, _| label(&ya, m.value))
             .include_x(0.0)
@@ -334,6 +344,28 @@ fn colour_bar(ui: &mut Ui, scale: Option<ColourScale>, height: f32, widgets: &mu
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ticks_are_about_six_and_never_too_close_for_their_labels() {
+        let marks = |n: usize, len: f32, gap: f32| {
+            spacer(n, len, gap)(GridInput {
+                bounds: (0.0, n as f64),
+                base_step_size: 1.0,
+            })
+        };
+        // A laptop's map of 8: every second tile; of 64: every eleventh.
+        assert_eq!(marks(8, 520.0, X_TICK_GAP).len(), 4);
+        assert_eq!(marks(64, 520.0, Y_TICK_GAP).len(), 6);
+        // A phone's 150 points: labelled ticks stay 80 points apart (egui_plot would hide
+        // labels closer than 60).
+        for n in [2, 8, 32, 64] {
+            let m = marks(n, 150.0, X_TICK_GAP);
+            assert!(!m.is_empty(), "{n}");
+            let gap = m[0].step_size as f32 * 150.0 / n as f32;
+            assert!(gap >= X_TICK_GAP || m.len() == 1, "{n}: {gap}");
+            assert!(m.iter().all(|g| g.value > 0.0 && g.value < n as f64));
+        }
+    }
 
     #[test]
     fn the_scale_maps_its_ends_and_a_decade_on_log() {

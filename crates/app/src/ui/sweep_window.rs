@@ -313,7 +313,7 @@ impl SweepWindow {
 }
 
 /// Points under the map: its note and the window's margin.
-const MAP_BELOW: f32 = 40.0;
+const MAP_BELOW: f32 = 60.0;
 
 fn load(job: &SweepJob, ix: usize, iy: usize) -> Action {
     Action::Load {
