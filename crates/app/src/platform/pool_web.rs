@@ -1,9 +1,8 @@
 //! The pool in the browser: `worker_count(navigator.hardwareConcurrency)` Web Workers
-//! (`crates/worker`, each its own wasm build of the core), started at the first `submit` or
-//! by `warm`. The
-//! page keeps the queue and hands each worker one task at a time, so the order of submission
-//! (a sweep's coarse-to-fine) is kept and a cancel is prompt: it drops the queue, and the
-//! results of tasks already running come back under an older epoch and are ignored. The
+//! (`crates/worker`, each its own wasm build of the core), started at the first `submit` or by
+//! `warm`. The page keeps the queue and hands each worker one task at a time, so the order of
+//! submission (a sweep's coarse-to-fine) is kept and a cancel is prompt: it drops the queue,
+//! and the results of tasks already running come back under an older epoch and are ignored. The
 //! workers' `onmessage` closures put results into `Inner::done`, hand the worker its next task
 //! and ask for a repaint; `poll` drains `done` each frame. Nothing runs on the page's thread.
 //!
