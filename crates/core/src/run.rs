@@ -17,10 +17,23 @@ pub enum RunStatus {
     Diverged { t: f64, reason: String },
 }
 
+/// What a run logs at each of its samples (`sim::Simulator::with_logging`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Logging {
+    /// Every column of [`Run`]: for the views, the exports and the theory checks.
+    Full,
+    /// Only `t` and `e`, what the metrics (`Summary::of`) read besides the whole-run totals;
+    /// the other columns stay empty. For the callers that show metrics and no trace (the CLI's
+    /// tables, sweeps, the tuner, the browser's workers): a 30 s run keeps 1 MB instead of
+    /// 9 MB. What is integrated does not depend on it, so the metrics are the same bits as
+    /// [`Logging::Full`]'s (tested).
+    Metrics,
+}
+
 /// Logged samples at every `stride`-th major step t = 0, k·h, 2k·h, … (columnar, one entry per
 /// sample). `stride` is 1 (every step) unless the horizon has more than `sim::MAX_SAMPLES`
 /// steps; [`Run::totals`] covers every step either way. A run simulated with
-/// [`crate::sim::Logging::Metrics`] logs only `t` and `e` (its other columns are empty).
+/// [`Logging::Metrics`] logs only `t` and `e` (its other columns are empty).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Run {
     pub controller: ControllerId,
@@ -64,13 +77,9 @@ impl Run {
         dt: f64,
         stride: usize,
         n: usize,
-        logging: crate::sim::Logging,
+        logging: Logging,
     ) -> Run {
-        let full = if logging == crate::sim::Logging::Full {
-            n
-        } else {
-            0
-        };
+        let full = if logging == Logging::Full { n } else { 0 };
         let v = || Vec::with_capacity(full);
         Run {
             controller,

@@ -9,6 +9,7 @@ use crate::plant::{friction_and_disturbance, Disturbance, Friction};
 mod realistic;
 
 use crate::registry::{AnyController, ControllerId};
+pub use crate::run::Logging;
 use crate::run::{Run, RunStatus};
 use crate::scenario::Scenario;
 use crate::trajectory::{Desired, Phase, StageRotations, Trajectory};
@@ -25,19 +26,6 @@ pub const ANGLE_LIMIT: f64 = 1e4;
 /// so a run's memory stays below ≈ 25 MB (≈ 250 bytes a sample); the paper's 30 s at 1 ms
 /// (30 001 samples) logs every step. Whole-run metrics cover every step ([`Run::totals`]).
 pub const MAX_SAMPLES: usize = 100_001;
-
-/// What a run logs at each of its samples.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Logging {
-    /// Every column of [`Run`]: for the views, the exports and the theory checks.
-    Full,
-    /// Only `t` and `e`, what [`crate::metrics::Summary::of`] reads besides the whole-run
-    /// totals; the other columns stay empty. For the callers that show metrics and no trace
-    /// (the CLI's tables, sweeps, the tuner, the browser's workers): a 30 s run keeps 1 MB
-    /// instead of 9 MB. What is integrated does not depend on it, so the metrics are the same
-    /// bits as [`Logging::Full`]'s (tested).
-    Metrics,
-}
 
 /// State y = (θ, θ̇, z).
 pub type State = [f64; 3 * NJ];
