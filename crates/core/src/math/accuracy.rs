@@ -221,3 +221,29 @@ fn closer_to_correctly_rounded_than_libm() {
         );
     }
 }
+
+/// The lane kernels give every lane exactly what the one-lane function gives it, whatever the
+/// other lanes hold: inputs from every binade and the special values, mixed in groups of nine
+/// (a NaN, ∞, zero, subnormal or near-1 lane beside normal ones takes its own branch alone).
+#[test]
+fn every_lane_is_the_scalar_function() {
+    use super::{exp_lanes, ln_lanes};
+    let mut xs: Vec<f64> = binades(3, 7).collect();
+    let mut rng = Rng(9);
+    for s in specials() {
+        let at = (rng.next() % xs.len() as u64) as usize;
+        xs.insert(at, s);
+    }
+    let mut checked = 0;
+    for chunk in xs.chunks_exact(9) {
+        let x: [f64; 9] = std::array::from_fn(|i| chunk[i]);
+        let (e, l) = (exp_lanes(x), ln_lanes(x));
+        for i in 0..9 {
+            let xi = x[i];
+            assert_eq!(ulps(e[i], exp(xi)), 0, "exp lane {i} of {x:?}");
+            assert_eq!(ulps(l[i], ln(xi)), 0, "ln lane {i} of {x:?}");
+            checked += 1;
+        }
+    }
+    assert!(checked > 12_000, "{checked}");
+}

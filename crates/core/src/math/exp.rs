@@ -32,22 +32,39 @@ const C5: f64 = 1.0 / 120.0;
 /// eˣ, within 1 ulp of `libm::exp` (module docs).
 #[inline]
 pub fn exp(x: f64) -> f64 {
-    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN takes this branch too, in one comparison
-    if !(x.abs() < 708.0) {
-        return outside(x);
-    }
-    let z = x * INV_LN2_N;
-    let kd = z + SHIFT;
-    let ki = kd.to_bits();
-    let kd = kd - SHIFT;
+    exp_lanes([x])[0]
+}
+
+/// eˣ of every lane, each the same bits as [`exp()`] (which is this with one lane).
+///
+/// Written step by step across the lanes rather than lane after lane: the lanes' chains of
+/// dependent operations are independent, and side by side in the instruction stream the
+/// processor overlaps them (FTSMC's nine exponentials per evaluation: ≈ 10 % of its step).
+/// Hand-written because no crate offers a portable, bit-reproducible vector exp.
+#[inline]
+pub fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
+    let z: [f64; N] = std::array::from_fn(|i| x[i] * INV_LN2_N + SHIFT);
+    let ki = z.map(f64::to_bits);
+    let kd = z.map(|z| z - SHIFT);
     // x − kd·ln2/128: kd·LN2_N_HI is exact and close to x, so the first difference is exact.
-    let r = (x - kd * LN2_N_HI) - kd * LN2_N_LO;
-    let (tail, hbits) = EXP_TAB[(ki & 127) as usize];
+    let r: [f64; N] = std::array::from_fn(|i| (x[i] - kd[i] * LN2_N_HI) - kd[i] * LN2_N_LO);
+    let tab: [(f64, u64); N] = std::array::from_fn(|i| EXP_TAB[(ki[i] & 127) as usize]);
     // k·2⁴⁵ = exponent·2⁵² + j·2⁴⁵ (wrapping: the shift's own bits fall off the top)
-    let scale = f64::from_bits(hbits.wrapping_add(ki << 45));
-    let r2 = r * r;
-    let p = tail + r + r2 * (C2 + r * C3) + (r2 * r2) * (C4 + r * C5);
-    scale + scale * p
+    let scale: [f64; N] =
+        std::array::from_fn(|i| f64::from_bits(tab[i].1.wrapping_add(ki[i] << 45)));
+    let r2 = r.map(|r| r * r);
+    let p: [f64; N] = std::array::from_fn(|i| {
+        tab[i].0 + r[i] + r2[i] * (C2 + r[i] * C3) + (r2[i] * r2[i]) * (C4 + r[i] * C5)
+    });
+    let mut y: [f64; N] = std::array::from_fn(|i| scale[i] + scale[i] * p[i]);
+    for (y, &x) in y.iter_mut().zip(&x) {
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN takes this branch too, in one comparison
+        if !(x.abs() < 708.0) {
+            // the fast path's value is meaningless here (but computed without a panic)
+            *y = outside(x);
+        }
+    }
+    y
 }
 
 /// The rare arguments, out of line so that the fast path keeps its registers.

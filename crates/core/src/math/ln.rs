@@ -30,37 +30,49 @@ const INF: u64 = 0x7ff0_0000_0000_0000;
 /// ln x, within 1 ulp of `libm::log` (module docs).
 #[inline]
 pub fn ln(x: f64) -> f64 {
-    let ix = x.to_bits();
-    // x not a positive normal finite number (sign bit set, zero, subnormal, ∞, NaN), or near 1
-    if ix.wrapping_sub(MIN_NORMAL) >= INF - MIN_NORMAL || (x - 1.0).abs() < 0.007_812_5 {
-        return outside(x);
-    }
-    let tmp = ix.wrapping_sub(OFF);
-    let i = ((tmp >> 45) & 127) as usize;
-    let k = (tmp as i64) >> 52; // arithmetic shift: x < 0.707 gives k < 0
-    let iz = ix.wrapping_sub(tmp & (0xfff << 52));
-    let z = f64::from_bits(iz);
-    let (invc, logc_hi, logc_lo) = LN_TAB[i];
-    let z_hi = f64::from_bits(iz & !0xf_ffff); // the top 33 bits
-    let z_lo = z - z_hi;
-    let r_hi = z_hi * invc - 1.0; // exact
-    let r_lo = z_lo * invc;
-    let r = r_hi + r_lo;
-    let kd = k as f64;
+    ln_lanes([x])[0]
+}
+
+/// ln x of every lane, each the same bits as [`ln()`] (which is this with one lane), step by
+/// step across the lanes so that their independent chains overlap (as `exp_lanes`).
+#[inline]
+pub fn ln_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
+    let ix = x.map(f64::to_bits);
+    let tmp = ix.map(|ix| ix.wrapping_sub(OFF));
+    let tab: [(f64, f64, f64); N] =
+        std::array::from_fn(|i| LN_TAB[((tmp[i] >> 45) & 127) as usize]);
+    let kd = tmp.map(|t| ((t as i64) >> 52) as f64); // arithmetic shift: x < 0.707 gives k < 0
+    let iz: [u64; N] = std::array::from_fn(|i| ix[i].wrapping_sub(tmp[i] & (0xfff << 52)));
+    let z = iz.map(f64::from_bits);
+    let z_hi = iz.map(|iz| f64::from_bits(iz & !0xf_ffff)); // the top 33 bits
+    let r_hi: [f64; N] = std::array::from_fn(|i| z_hi[i] * tab[i].0 - 1.0); // exact
+    let r_lo: [f64; N] = std::array::from_fn(|i| (z[i] - z_hi[i]) * tab[i].0);
+    let r: [f64; N] = std::array::from_fn(|i| r_hi[i] + r_lo[i]);
     // k·ln2_hi + logc_hi = w + w_err (|k ln2_hi| ≥ ln2 > |logc_hi| unless k = 0)
-    let a = kd * LN2_HI;
-    let w = a + logc_hi;
-    let w_err = (a - w) + logc_hi;
+    let a = kd.map(|k| k * LN2_HI);
+    let w: [f64; N] = std::array::from_fn(|i| a[i] + tab[i].1);
+    let w_err: [f64; N] = std::array::from_fn(|i| (a[i] - w[i]) + tab[i].1);
     // w + r_hi = hi + e (|w| ≥ |r_hi|: |w| > 2⁻⁷ away from 1, |r| ≤ 2⁻⁸)
-    let hi = w + r_hi;
-    let e = (w - hi) + r_hi;
-    let lo = e + w_err + logc_lo + kd * LN2_LO + r_lo;
+    let hi: [f64; N] = std::array::from_fn(|i| w[i] + r_hi[i]);
+    let e: [f64; N] = std::array::from_fn(|i| (w[i] - hi[i]) + r_hi[i]);
+    let lo: [f64; N] =
+        std::array::from_fn(|i| e[i] + w_err[i] + tab[i].2 + kd[i] * LN2_LO + r_lo[i]);
     // ln(1 + r) − r
-    let r2 = r * r;
-    let p = r2
-        * ((-0.5 + r * (1.0 / 3.0))
-            + r2 * ((-0.25 + r * 0.2) + r2 * ((-1.0 / 6.0 + r * (1.0 / 7.0)) + r2 * -0.125)));
-    hi + (lo + p)
+    let p: [f64; N] = std::array::from_fn(|i| {
+        let (r, r2) = (r[i], r[i] * r[i]);
+        r2 * ((-0.5 + r * (1.0 / 3.0))
+            + r2 * ((-0.25 + r * 0.2) + r2 * ((-1.0 / 6.0 + r * (1.0 / 7.0)) + r2 * -0.125)))
+    });
+    let mut y: [f64; N] = std::array::from_fn(|i| hi[i] + (lo[i] + p[i]));
+    for (y, &x) in y.iter_mut().zip(&x) {
+        // x not a positive normal finite number (sign bit set, zero, subnormal, ∞, NaN), or
+        // near 1 (the fast path's value is meaningless there, but computed without a panic)
+        if x.to_bits().wrapping_sub(MIN_NORMAL) >= INF - MIN_NORMAL || (x - 1.0).abs() < 0.007_812_5
+        {
+            *y = outside(x);
+        }
+    }
+    y
 }
 
 /// The rare arguments, out of line so that the fast path keeps its registers.

@@ -18,8 +18,8 @@ mod exp;
 mod exp_table;
 mod ln;
 mod ln_table;
-pub use exp::exp;
-pub use ln::ln;
+pub use exp::{exp, exp_lanes};
+pub use ln::{ln, ln_lanes};
 
 /// sin x
 #[inline]
@@ -148,7 +148,13 @@ pub fn exp_over_one_plus_exp_sq(x: f64) -> f64 {
 /// Both logistic forms of x at the cost of one exp: (1/(1+eˣ), eˣ/(1+eˣ)²).
 #[inline]
 pub fn logistic_pair(x: f64) -> (f64, f64) {
-    let em = exp(-x.abs());
+    logistic_pair_from(x, exp(-x.abs()))
+}
+
+/// [`logistic_pair`] of x given em = exp(−|x|) (computed by the caller, e.g. with other
+/// exponentials in one [`exp_lanes`]).
+#[inline]
+pub fn logistic_pair_from(x: f64, em: f64) -> (f64, f64) {
     let inv = 1.0 / (1.0 + em);
     let lo = if x > 0.0 { em * inv } else { inv };
     (lo, em * inv * inv)
