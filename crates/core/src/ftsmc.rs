@@ -23,7 +23,7 @@
 //! (see [`crate::math`]) so that a large |e| gives B → 0 rather than ∞/∞.
 
 use crate::controller::{Command, Controller, Equation, Gains};
-use crate::math::{exp, ln, logistic_pair, pow, sgn};
+use crate::math::{exp_lanes, ln, ln_lanes, logistic_pair_from, pow, sgn};
 use crate::value::{check, gain, GainKey, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
@@ -207,24 +207,38 @@ impl Controller for Ftsmc {
     #[inline]
     fn command(&self, e: &[f64; NJ], de: &[f64; NJ], ddqd: &[f64; NJ], z: &[f64; NJ]) -> Command {
         let g = &self.gains;
+        // The transcendental functions of all joints first, each kind in one call over every
+        // joint (`math::ln_lanes`, `exp_lanes`): their chains of dependent operations are
+        // independent, and side by side the processor overlaps them (docs/benchmarks.md). The
+        // same operations as one joint at a time, so the same bits.
+        let ae: [f64; NJ] = e.map(f64::abs);
+        let la = ln_lanes(ae); // ln|e| (−∞ at e = 0, not used there)
+                               // x1 = −μ1 (|e| − ϕ), x2 = μ2 (|e| − ϕ): E1 = exp(x1), E2 = exp(x2), each taken as
+                               // exp(−|x|) by the logistic forms; |e|^α as exp(α ln|e|) with math's table-driven exp
+                               // and ln (each within 1 ulp of libm's): within a few ulps of pow at a fraction of its
+                               // cost
+        let x1: [f64; NJ] = std::array::from_fn(|i| -g.mu1[i] * (ae[i] - self.phi[i]));
+        let x2: [f64; NJ] = std::array::from_fn(|i| g.mu2[i] * (ae[i] - self.phi[i]));
+        let ex = exp_lanes::<{ 3 * NJ }>(std::array::from_fn(|k| match k / NJ {
+            0 => -x1[k % NJ].abs(),
+            1 => -x2[k % NJ].abs(),
+            _ => g.alpha[k % NJ] * la[k % NJ],
+        }));
+        // the logistic forms (1/(1+E), E/(1+E)²) of E1 and E2
+        let p1: [(f64, f64); NJ] = std::array::from_fn(|i| logistic_pair_from(x1[i], ex[i]));
+        let p2: [(f64, f64); NJ] = std::array::from_fn(|i| logistic_pair_from(x2[i], ex[NJ + i]));
+        // |e|^α (0 at e = 0)
+        let ea: [f64; NJ] = std::array::from_fn(|i| if ae[i] > 0.0 { ex[2 * NJ + i] } else { 0.0 });
         let mut out = Command::default();
         for i in 0..NJ {
-            let (ei, dei) = (e[i], de[i]);
-            let ae = ei.abs();
+            let (ei, dei, ae, ea) = (e[i], de[i], ae[i], ea[i]);
             let se = sgn(ei);
             let (g1, g2, mu1, mu2, alpha) =
                 (g.gamma1[i], g.gamma2[i], g.mu1[i], g.mu2[i], g.alpha[i]);
-            // E1 = exp(x1), E2 = exp(x2)
-            let x1 = -mu1 * (ae - self.phi[i]);
-            let x2 = mu2 * (ae - self.phi[i]);
+            let ((l1, q1), (l2, q2)) = (p1[i], p2[i]);
             // A(e) = 2γ1/(1+E1),  B(e) = 2γ2/(1+E2)
-            let (l1, q1) = logistic_pair(x1); // 1/(1+E1), E1/(1+E1)²
-            let (l2, q2) = logistic_pair(x2);
             let a = 2.0 * g1 * l1;
             let b = 2.0 * g2 * l2;
-            // |e|^α as exp(α ln|e|) with math's table-driven exp and ln (each within 1 ulp of
-            // libm's): within a few ulps of pow at a fraction of its cost (0 at e = 0)
-            let ea = if ae > 0.0 { exp(alpha * ln(ae)) } else { 0.0 };
             // s = ė + A e + B |e|^α sgn(e)                                        (eq. 8)
             let s = dei + a * ei + b * ea * se;
             // α B |e|^{α−1} ė, guarded (module docs)
