@@ -155,19 +155,21 @@ impl Controller for Nftsmc {
     #[inline(never)]
     fn command(&self, e: &[f64; NJ], de: &[f64; NJ], ddqd: &[f64; NJ], _z: &[f64; NJ]) -> Command {
         let g = &self.gains;
+        // Real odd roots (never complex for ė < 0): with r = |ė|^{1/q},
+        // |ė|^{l/q} = r^l and |ė|^{2−l/q} = r^{2q−l}; l, q are validated odd integers.
+        // The roots of all joints first: their chains of divisions are independent, and side
+        // by side the processor overlaps them (the same operations, so the same bits).
+        let r: [f64; NJ] = std::array::from_fn(|i| {
+            let a = de[i].abs();
+            match self.q[i] {
+                3 => cbrt(a),
+                1 => a,
+                q => pow(a, 1.0 / q as f64),
+            }
+        });
         let mut out = Command::default();
         for i in 0..NJ {
-            // Real odd roots (never complex for ė < 0): with r = |ė|^{1/q},
-            // |ė|^{l/q} = r^l and |ė|^{2−l/q} = r^{2q−l}; l, q are validated odd integers.
-            let (l, q) = (self.l[i], self.q[i]);
-            let a = de[i].abs();
-            let r = if q == 3 {
-                cbrt(a)
-            } else if q == 1 {
-                a
-            } else {
-                pow(a, 1.0 / q as f64)
-            };
+            let (l, q, r) = (self.l[i], self.q[i], r[i]);
             let sd = sgn(de[i]);
             // s = e + ϖ⁻¹ sig(ė)^{l/q}
             let s = e[i] + sd * powi(r, l) / g.varpi[i];
