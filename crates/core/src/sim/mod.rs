@@ -81,9 +81,10 @@ impl ClosedLoop {
         let z = [y[6], y[7], y[8]];
         let e: [f64; NJ] = std::array::from_fn(|i| q[i] - des.q[i]);
         let de: [f64; NJ] = std::array::from_fn(|i| dq[i] - des.dq[i]);
-        let cmd = self.controller.command(&e, &de, &des.ddq, &z);
-        let w = Vector3::from(cmd.w);
-        // Nominal model, shared by the control law and the true plant.
+        // Nominal model, shared by the control law and the true plant. It comes before the
+        // law, whose result it does not need: the law's long chain (FTSMC: ln → exp → √) then
+        // ends the evaluation, the model's divisions already done (≈ 5 % faster than the
+        // other order, docs/benchmarks.md; the same operations, so the same bits).
         let trig = Trig::new(&q);
         let m = self.model.mass_matrix(&trig);
         // True plant (eq. 1) with M = k_I M̂, h = k_I ĥ, G = k_G Ĝ and τ = M̂w + ĥ + Ĝ:
@@ -102,6 +103,8 @@ impl ClosedLoop {
             (1.0 - self.inertia_scale) * h + (1.0 - self.gravity_scale) * g - fd
         };
         let x = solve_sym3(&m, &r);
+        let cmd = self.controller.command(&e, &de, &des.ddq, &z);
+        let w = Vector3::from(cmd.w);
         let ddq = (w + x) / self.inertia_scale;
         let dy = [
             dq[0], dq[1], dq[2], ddq[0], ddq[1], ddq[2], cmd.dz[0], cmd.dz[1], cmd.dz[2],
