@@ -11,6 +11,9 @@
 //! times per joint and stage, are this project's own table-driven versions ([`exp()`] in
 //! `exp.rs`, [`ln()`] in `ln.rs`, their tables written by `scripts/math-tables.py`), within
 //! 1 ulp of `libm`'s at a fraction of the cost; cbrt is the classic algorithm below.
+//! [`exp_lanes`] and [`ln_lanes`] take several arguments at once, step by step across them, so
+//! that their independent chains overlap; each lane is the scalar function's bits (the scalar
+//! function is the one-lane case).
 
 #[cfg(test)]
 mod accuracy;
