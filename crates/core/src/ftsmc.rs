@@ -212,11 +212,12 @@ impl Controller for Ftsmc {
         // independent, and side by side the processor overlaps them (docs/benchmarks.md). The
         // same operations as one joint at a time, so the same bits.
         let ae: [f64; NJ] = e.map(f64::abs);
-        let la = ln_lanes(ae); // ln|e| (−∞ at e = 0, not used there)
-                               // x1 = −μ1 (|e| − ϕ), x2 = μ2 (|e| − ϕ): E1 = exp(x1), E2 = exp(x2), each taken as
-                               // exp(−|x|) by the logistic forms; |e|^α as exp(α ln|e|) with math's table-driven exp
-                               // and ln (each within 1 ulp of libm's): within a few ulps of pow at a fraction of its
-                               // cost
+        // ln|e| (−∞ at e = 0, not used there)
+        let la = ln_lanes(ae);
+        // x1 = −μ1 (|e| − ϕ), x2 = μ2 (|e| − ϕ): E1 = exp(x1), E2 = exp(x2), each taken as
+        // exp(−|x|) by the logistic forms; |e|^α as exp(α ln|e|) with math's table-driven exp
+        // and ln (each within 1 ulp of libm's): within a few ulps of pow at a fraction of its
+        // cost
         let x1: [f64; NJ] = std::array::from_fn(|i| -g.mu1[i] * (ae[i] - self.phi[i]));
         let x2: [f64; NJ] = std::array::from_fn(|i| g.mu2[i] * (ae[i] - self.phi[i]));
         let ex = exp_lanes::<{ 3 * NJ }>(std::array::from_fn(|k| match k / NJ {

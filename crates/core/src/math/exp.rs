@@ -39,7 +39,7 @@ pub fn exp(x: f64) -> f64 {
 ///
 /// Written step by step across the lanes rather than lane after lane: the lanes' chains of
 /// dependent operations are independent, and side by side in the instruction stream the
-/// processor overlaps them (FTSMC's nine exponentials per evaluation: ≈ 10 % of its step).
+/// processor overlaps them (FTSMC's nine exponentials per evaluation: its run ≈ 11 % faster).
 /// Hand-written because no crate offers a portable, bit-reproducible vector exp.
 #[inline]
 pub fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
