@@ -23,7 +23,7 @@
 //! (see [`crate::math`]) so that a large |e| gives B → 0 rather than ∞/∞.
 
 use crate::controller::{Command, Controller, Equation, Gains};
-use crate::math::{exp_lanes, ln, ln_lanes, logistic_pair_from, pow, sgn};
+use crate::math::{exp_lanes, ln, ln_lanes, logistic_pairs_from, pow, sgn};
 use crate::value::{check, gain, GainKey, ParamError};
 use crate::NJ;
 use serde::{Deserialize, Serialize};
@@ -208,9 +208,10 @@ impl Controller for Ftsmc {
     fn command(&self, e: &[f64; NJ], de: &[f64; NJ], ddqd: &[f64; NJ], z: &[f64; NJ]) -> Command {
         let g = &self.gains;
         // The transcendental functions of all joints first, each kind in one call over every
-        // joint (`math::ln_lanes`, `exp_lanes`): their chains of dependent operations are
-        // independent, and side by side the processor overlaps them (docs/benchmarks.md). The
-        // same operations as one joint at a time, so the same bits.
+        // joint (`math::ln_lanes`, `exp_lanes`, `logistic_pairs_from`, the last two two lanes
+        // at a time): their chains of dependent operations are independent, and side by side
+        // the processor overlaps them (docs/benchmarks.md). The same operations as one joint
+        // at a time, so the same bits.
         let ae: [f64; NJ] = e.map(f64::abs);
         // ln|e| (−∞ at e = 0, not used there)
         let la = ln_lanes(ae);
@@ -226,8 +227,10 @@ impl Controller for Ftsmc {
             _ => g.alpha[k % NJ] * la[k % NJ],
         }));
         // the logistic forms (1/(1+E), E/(1+E)²) of E1 and E2
-        let p1: [(f64, f64); NJ] = std::array::from_fn(|i| logistic_pair_from(x1[i], ex[i]));
-        let p2: [(f64, f64); NJ] = std::array::from_fn(|i| logistic_pair_from(x2[i], ex[NJ + i]));
+        let p = logistic_pairs_from::<{ 2 * NJ }>(
+            std::array::from_fn(|k| if k < NJ { x1[k] } else { x2[k - NJ] }),
+            std::array::from_fn(|k| ex[k]),
+        );
         // |e|^α (0 at e = 0)
         let ea: [f64; NJ] = std::array::from_fn(|i| if ae[i] > 0.0 { ex[2 * NJ + i] } else { 0.0 });
         let mut out = Command::default();
@@ -236,7 +239,7 @@ impl Controller for Ftsmc {
             let se = sgn(ei);
             let (g1, g2, mu1, mu2, alpha) =
                 (g.gamma1[i], g.gamma2[i], g.mu1[i], g.mu2[i], g.alpha[i]);
-            let ((l1, q1), (l2, q2)) = (p1[i], p2[i]);
+            let ((l1, q1), (l2, q2)) = (p[i], p[NJ + i]);
             // A(e) = 2γ1/(1+E1),  B(e) = 2γ2/(1+E2)
             let a = 2.0 * g1 * l1;
             let b = 2.0 * g2 * l2;

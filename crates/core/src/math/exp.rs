@@ -15,6 +15,7 @@
 //! NaN and ±∞ go to `libm::exp`.
 
 use super::exp_table::EXP_TAB;
+use wide::{bytemuck, f64x2, u64x2};
 
 /// 128/ln2.
 const INV_LN2_N: f64 = 184.664_965_233_787_3;
@@ -32,39 +33,73 @@ const C5: f64 = 1.0 / 120.0;
 /// eˣ, within 1 ulp of `libm::exp` (module docs).
 #[inline]
 pub fn exp(x: f64) -> f64 {
-    exp_lanes([x])[0]
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN takes this branch too, in one comparison
+    if !(x.abs() < 708.0) {
+        return outside(x);
+    }
+    let z = x * INV_LN2_N;
+    let kd = z + SHIFT;
+    let ki = kd.to_bits();
+    let kd = kd - SHIFT;
+    // x − kd·ln2/128: kd·LN2_N_HI is exact and close to x, so the first difference is exact.
+    let r = (x - kd * LN2_N_HI) - kd * LN2_N_LO;
+    let (tail, hbits) = EXP_TAB[(ki & 127) as usize];
+    // k·2⁴⁵ = exponent·2⁵² + j·2⁴⁵ (wrapping: the shift's own bits fall off the top)
+    let scale = f64::from_bits(hbits.wrapping_add(ki << 45));
+    let r2 = r * r;
+    let p = tail + r + r2 * (C2 + r * C3) + (r2 * r2) * (C4 + r * C5);
+    scale + scale * p
 }
 
-/// eˣ of every lane, each the same bits as [`exp()`] (which is this with one lane).
+/// eˣ of every lane, each the same bits as [`exp()`].
 ///
-/// Written step by step across the lanes rather than lane after lane: the lanes' chains of
-/// dependent operations are independent, and side by side in the instruction stream the
-/// processor overlaps them (FTSMC's nine exponentials per evaluation: its run ≈ 11 % faster).
-/// Hand-written because no crate offers a portable, bit-reproducible vector exp.
+/// The lanes go in pairs through [`exp_pair`] (an odd one through [`exp()`]): two lanes per
+/// instruction, and the pairs' independent chains side by side for the processor to overlap
+/// (FTSMC's nine exponentials per evaluation).
 #[inline]
 pub fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
-    let z: [f64; N] = std::array::from_fn(|i| x[i] * INV_LN2_N + SHIFT);
-    let ki = z.map(f64::to_bits);
-    let kd = z.map(|z| z - SHIFT);
-    // x − kd·ln2/128: kd·LN2_N_HI is exact and close to x, so the first difference is exact.
-    let r: [f64; N] = std::array::from_fn(|i| (x[i] - kd[i] * LN2_N_HI) - kd[i] * LN2_N_LO);
-    let tab: [(f64, u64); N] = std::array::from_fn(|i| EXP_TAB[(ki[i] & 127) as usize]);
-    // k·2⁴⁵ = exponent·2⁵² + j·2⁴⁵ (wrapping: the shift's own bits fall off the top)
-    let scale: [f64; N] =
-        std::array::from_fn(|i| f64::from_bits(tab[i].1.wrapping_add(ki[i] << 45)));
-    let r2 = r.map(|r| r * r);
-    let p: [f64; N] = std::array::from_fn(|i| {
-        tab[i].0 + r[i] + r2[i] * (C2 + r[i] * C3) + (r2[i] * r2[i]) * (C4 + r[i] * C5)
-    });
-    let mut y: [f64; N] = std::array::from_fn(|i| scale[i] + scale[i] * p[i]);
+    let mut y = [0.0; N];
+    for k in 0..N / 2 {
+        let v = exp_pair(f64x2::new([x[2 * k], x[2 * k + 1]])).to_array();
+        (y[2 * k], y[2 * k + 1]) = (v[0], v[1]);
+    }
+    if N % 2 == 1 {
+        y[N - 1] = exp(x[N - 1]);
+    }
     for (y, &x) in y.iter_mut().zip(&x) {
         #[allow(clippy::neg_cmp_op_on_partial_ord)] // NaN takes this branch too, in one comparison
         if !(x.abs() < 708.0) {
-            // the fast path's value is meaningless here (but computed without a panic)
+            // the pair's value is meaningless here (but computed without a panic)
             *y = outside(x);
         }
     }
     y
+}
+
+/// [`exp()`]'s fast path on two lanes at once: the same operations, each lane-wise IEEE
+/// arithmetic (SSE2 natively, simd128 in wasm where enabled, two scalars otherwise; `wide`
+/// never fuses a multiply and an add unless asked), so each lane has the scalar's bits. The
+/// table lookups are per lane. Hand-written because no crate offers a bit-reproducible
+/// vector exp (`wide`'s own `exp` is a different, less accurate algorithm).
+#[inline]
+fn exp_pair(x: f64x2) -> f64x2 {
+    let z = x * f64x2::splat(INV_LN2_N) + f64x2::splat(SHIFT);
+    let ki: u64x2 = bytemuck::cast(z);
+    let kd = z - f64x2::splat(SHIFT);
+    let r = (x - kd * f64x2::splat(LN2_N_HI)) - kd * f64x2::splat(LN2_N_LO);
+    let k = ki.to_array();
+    let (t0, t1) = (
+        EXP_TAB[(k[0] & 127) as usize],
+        EXP_TAB[(k[1] & 127) as usize],
+    );
+    let tail = f64x2::new([t0.0, t1.0]);
+    let scale: f64x2 = bytemuck::cast(u64x2::new([t0.1, t1.1]) + (ki << 45u32));
+    let r2 = r * r;
+    let p = tail
+        + r
+        + r2 * (f64x2::splat(C2) + r * f64x2::splat(C3))
+        + (r2 * r2) * (f64x2::splat(C4) + r * f64x2::splat(C5));
+    scale + scale * p
 }
 
 /// The rare arguments, out of line so that the fast path keeps its registers.

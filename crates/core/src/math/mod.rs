@@ -163,6 +163,30 @@ pub fn logistic_pair_from(x: f64, em: f64) -> (f64, f64) {
     (lo, em * inv * inv)
 }
 
+/// [`logistic_pair_from`] of every lane, two lanes at a time (`wide::f64x2`: lane-wise IEEE
+/// arithmetic and a bitwise select, so each lane has the scalar function's bits).
+#[inline]
+pub fn logistic_pairs_from<const N: usize>(x: [f64; N], em: [f64; N]) -> [(f64, f64); N] {
+    use wide::f64x2;
+    let mut out = [(0.0, 0.0); N];
+    let one = f64x2::splat(1.0);
+    for k in 0..N / 2 {
+        let (i, j) = (2 * k, 2 * k + 1);
+        let (xv, e) = (f64x2::new([x[i], x[j]]), f64x2::new([em[i], em[j]]));
+        let inv = one / (one + e);
+        let lo = xv
+            .simd_gt(f64x2::splat(0.0))
+            .select(e * inv, inv)
+            .to_array();
+        let q = (e * inv * inv).to_array();
+        (out[i], out[j]) = ((lo[0], q[0]), (lo[1], q[1]));
+    }
+    if N % 2 == 1 {
+        out[N - 1] = logistic_pair_from(x[N - 1], em[N - 1]);
+    }
+    out
+}
+
 /// Component-wise helpers on `[f64; 3]`.
 #[inline]
 pub fn all_finite(v: &[f64]) -> bool {
@@ -252,5 +276,36 @@ mod tests {
         }
         assert_eq!(inv_one_plus_exp(800.0), 0.0);
         assert_eq!(inv_one_plus_exp(-800.0), 1.0);
+    }
+
+    #[test]
+    fn logistic_pairs_are_each_the_scalar_pair() {
+        let xs = [
+            -800.0,
+            -30.0,
+            -2.0,
+            -0.3,
+            -0.0,
+            0.0,
+            1e-300,
+            0.7,
+            5.0,
+            30.0,
+            800.0,
+            f64::NAN,
+            f64::INFINITY,
+            -f64::INFINITY,
+            2.5e-3,
+            -7.1,
+        ];
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        for shift in 0..xs.len() {
+            let x: [f64; 5] = std::array::from_fn(|i| xs[(i + shift) % xs.len()]);
+            let em = x.map(|x| exp(-x.abs()));
+            for (i, (lo, q)) in logistic_pairs_from(x, em).into_iter().enumerate() {
+                let (l1, q1) = logistic_pair(x[i]);
+                assert!(same(lo, l1) && same(q, q1), "lane {i} of {x:?}");
+            }
+        }
     }
 }
