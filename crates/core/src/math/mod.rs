@@ -11,9 +11,10 @@
 //! times per joint and stage, are this project's own table-driven versions ([`exp()`] in
 //! `exp.rs`, [`ln()`] in `ln.rs`, their tables written by `scripts/math-tables.py`), within
 //! 1 ulp of `libm`'s at a fraction of the cost; cbrt is the classic algorithm below.
-//! [`exp_lanes`] and [`ln_lanes`] take several arguments at once, step by step across them, so
-//! that their independent chains overlap; each lane is the scalar function's bits (the scalar
-//! function is the one-lane case).
+//! [`exp_lanes`], [`ln_lanes`] and [`logistic_pairs_from`] take several arguments at once, so
+//! that their independent chains overlap: exp and the logistic forms two lanes at a time in
+//! `wide::f64x2` (lane-wise IEEE arithmetic), ln step by step across the lanes (its scalar
+//! function is its one-lane case). Each lane is the scalar function's bits.
 
 #[cfg(test)]
 mod accuracy;
