@@ -34,7 +34,9 @@ pub fn ln(x: f64) -> f64 {
 }
 
 /// ln x of every lane, each the same bits as [`ln()`] (which is this with one lane), step by
-/// step across the lanes so that their independent chains overlap (as `exp_lanes`).
+/// step across the lanes so that their independent chains overlap. (Not in `wide` pairs as
+/// `exp_lanes` is: it needs a 64-bit arithmetic shift and an integer-to-float conversion,
+/// which SSE2 lacks.)
 #[inline]
 pub fn ln_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
     let ix = x.map(f64::to_bits);
