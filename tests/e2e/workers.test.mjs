@@ -5,7 +5,8 @@
 // bit for bit, named errors, a failed load reported rather than left silent. Then the app's
 // own pool (the sweep UI does not submit yet: the hook's probe, crates/app/src/probe.rs, takes
 // tasks from `window.__smclab_pool_probe`): the CLI's numbers, a worker of another build or
-// protocol refused in words (a fake loader served by page.route), a worker that does not load. Run by scripts/test-web.sh
+// protocol refused in words (a fake loader served by page.route), a worker handed its next task
+// before it answers, a task after a crash run again, a worker that does not load. Run by scripts/test-web.sh
 // (which builds dist/ and the CLI); alone: `node --test tests/e2e/workers.test.mjs` after
 // `trunk build --release` and `cargo build --release -p smclab-cli`.
 import { test, describe, before, after } from "node:test";
@@ -196,6 +197,44 @@ for (const mode of modes) {
       } finally {
         await page.context().unroute(glob);
       }
+    });
+
+    test("a worker is handed its next task before it answers, and a task after a crash runs again", async () => {
+      const glob = "**/smclab-worker_loader.js";
+      const { build } = await waitHook(page, (h) => h.ready && typeof h.build === "string", "the build id");
+      const hello = `postMessage({ hello: true, protocol: 1, build: "${build}" });`;
+      const script = (body) => (r) => r.fulfill({ contentType: "text/javascript", body: `${hello} ${body}` });
+      try {
+        // A worker that answers only with two tasks in hand: the pool must have handed it the
+        // second before the first came back (platform/pool_web.rs, DEPTH), on every worker.
+        const holds = `const held = []; onmessage = (e) => { held.push(e.data.id); if (held.length === 2) for (const id of held.splice(0)) postMessage({ id, error: "answered with two in hand" }); };`;
+        let h = await fresh(page, [[glob, script(holds)]]);
+        // platform/pool.rs's worker_count: two tasks for each worker the pool will start.
+        const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+        const n = 2 * Math.min(Math.max(cores - 1, 1), 8);
+        const tasks = Array.from({ length: n }, (_, i) => ({ id: i + 1, fragment: `task ${i + 1}`, controller: "smc" }));
+        h = await probe(page, tasks, (h) => h.pool.done.length === n, `${n} tasks back from workers that hold two`);
+        assert.equal(h.pool.failure, null);
+        assert.equal(2 * h.pool.workers, n);
+        assert.deepEqual(h.pool.done.map((d) => d.error), Array(n).fill("answered with two in hand"));
+        assert.deepEqual(h.pool.done.map((d) => d.id).sort((a, b) => a - b), tasks.map((t) => t.id));
+        await page.context().unroute(glob);
+
+        // A worker that stops in a task: that task comes back as an error, the one handed to it
+        // behind it runs on the fresh worker that replaces it, and so does the rest.
+        const crashes = `onmessage = (e) => { if (e.data.fragment === "crash") throw new Error("fake crash"); postMessage({ id: e.data.id, error: "ran " + e.data.fragment }); };`;
+        h = await fresh(page, [[glob, script(crashes)]]);
+        const three = ["crash", "a", "b"].map((fragment, i) => ({ id: i + 1, fragment, controller: "smc" }));
+        h = await probe(page, three, (h) => h.pool.done.length === 3, "three tasks back, one of them crashed");
+        const byId = Object.fromEntries(h.pool.done.map((d) => [d.id, d.error]));
+        assert.match(byId[1], /^the sweep worker stopped: .*fake crash/);
+        assert.deepEqual([byId[2], byId[3]], ["ran a", "ran b"]);
+        assert.equal(h.pool.failure, null);
+        assert.equal(h.pool.pending, 0);
+      } finally {
+        await page.context().unroute(glob);
+      }
+      assert.deepEqual(problems.filter((p) => !/fake crash/.test(p)), []);
     });
 
     test("a worker that does not load stops the pool with a sentence, never a hang", async () => {

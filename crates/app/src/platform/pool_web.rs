@@ -1,10 +1,11 @@
 //! The pool in the browser: `worker_count(navigator.hardwareConcurrency)` Web Workers
 //! (`crates/worker`, each its own wasm build of the core), started at the first `submit` or by
-//! `warm`. The page keeps the queue and hands each worker one task at a time, so the order of
-//! submission (a sweep's coarse-to-fine) is kept and a cancel is prompt: it drops the queue,
-//! and the results of tasks already running come back under an older epoch and are ignored. The
-//! workers' `onmessage` closures put results into `Inner::done`, hand the worker its next task
-//! and ask for a repaint; `poll` drains `done` each frame. Nothing runs on the page's thread.
+//! `warm`. The page keeps the queue and hands each worker [`DEPTH`] tasks at a time, so the order
+//! of submission (a sweep's coarse-to-fine) is kept and a cancel is prompt: it drops the queue,
+//! and the results of tasks already handed out come back under an older epoch and are ignored.
+//! The workers' `onmessage` closures put results into `Inner::done`, hand the worker its next
+//! task and ask for a repaint; `poll` drains `done` each frame. Nothing runs on the page's
+//! thread.
 //!
 //! A worker first says hello with its protocol and build (`pool::hello_verdict`); one of
 //! another build, or one that does not load, stops the pool: `failure()` says why in words
@@ -22,6 +23,13 @@ use wasm_bindgen::{JsCast as _, JsValue};
 /// The worker's start script (web/smclab-worker_loader.js), relative to the page.
 const SCRIPT: &str = "smclab-worker_loader.js";
 
+/// Tasks handed to one worker before its first answer: the next one waits in the worker's own
+/// message queue, so it starts the moment the last one ends instead of after the page's thread
+/// has run the answer's `onmessage`, which waits behind a frame being drawn (in software
+/// rendering, hundreds of milliseconds; docs/benchmarks.md). Two keep the worker busy; more
+/// only delay a cancel.
+const DEPTH: usize = 2;
+
 type OnMessage = Closure<dyn FnMut(web_sys::MessageEvent)>;
 type OnError = Closure<dyn FnMut(web_sys::Event)>;
 
@@ -34,17 +42,19 @@ enum State {
     Gone,
 }
 
-/// The task a worker runs: the number sent with it, the caller's id, its epoch.
+/// A task handed to a worker: the number sent with it, its epoch, the task (sent again if the
+/// worker stops before it).
 struct Busy {
     seq: u64,
-    id: u64,
     epoch: u64,
+    task: Task,
 }
 
 struct Slot {
     worker: web_sys::Worker,
     state: State,
-    busy: Option<Busy>,
+    /// The tasks handed to it, in the order sent (its answers come in that order).
+    busy: VecDeque<Busy>,
     handlers: (OnMessage, OnError),
 }
 
@@ -102,9 +112,7 @@ impl Pool {
         if let Some(why) = inner.failure.clone() {
             inner.refuse_queue(&why);
         }
-        for i in 0..inner.slots.len() {
-            inner.dispatch(i);
-        }
+        inner.dispatch_all();
         if !inner.done.is_empty() {
             // Refused at once: the caller's next frame returns them.
             inner.ctx.request_repaint();
@@ -190,7 +198,7 @@ fn spawn(inner: &Rc<RefCell<Inner>>, index: usize) -> Result<Slot, String> {
     Ok(Slot {
         worker,
         state: State::Starting,
-        busy: None,
+        busy: VecDeque::new(),
         handlers: (on_message, on_error),
     })
 }
@@ -265,7 +273,7 @@ impl Inner {
             }
             return;
         }
-        let Some(busy) = self.slots[i].busy.take() else {
+        let Some(busy) = self.slots[i].busy.pop_front() else {
             return;
         };
         if busy.epoch == self.epoch {
@@ -279,7 +287,7 @@ impl Inner {
                     .unwrap_or_else(|| "the sweep worker's answer has no outcome".into()))
             };
             self.done.push(Done {
-                id: busy.id,
+                id: busy.task.id,
                 outcome,
             });
         }
@@ -287,7 +295,8 @@ impl Inner {
     }
 
     /// An error event: a worker that never started stops the pool (the others load the same
-    /// files); one that stopped in a task returns that task as an error and is replaced.
+    /// files); one that stopped in a task returns that task as an error and is replaced, and
+    /// the tasks handed to it after that one go back to the front of the queue.
     fn on_error(&mut self, i: usize, what: &str, rc: &Rc<RefCell<Inner>>) {
         let Some(state) = self.slots.get(i).map(|s| s.state) else {
             return;
@@ -296,12 +305,18 @@ impl Inner {
             State::Gone => {}
             State::Starting => self.fail(load_failure(what)),
             State::Ready => {
-                if let Some(b) = self.slots[i].busy.take() {
+                let mut lost = std::mem::take(&mut self.slots[i].busy);
+                if let Some(b) = lost.pop_front() {
                     if b.epoch == self.epoch {
                         self.done.push(Done {
-                            id: b.id,
+                            id: b.task.id,
                             outcome: Err(format!("the sweep worker stopped: {what}")),
                         });
+                    }
+                }
+                for b in lost.into_iter().rev() {
+                    if b.epoch == self.epoch {
+                        self.queue.push_front(b.task);
                     }
                 }
                 self.stop(i);
@@ -317,13 +332,28 @@ impl Inner {
         }
     }
 
-    /// Hands slot `i` the next queued task if it is ready and idle.
+    /// Hands out queued tasks one round of the workers at a time, so a few tasks go to as many
+    /// workers, not [`DEPTH`] to the first.
+    fn dispatch_all(&mut self) {
+        for depth in 1..=DEPTH {
+            for i in 0..self.slots.len() {
+                self.dispatch_to(i, depth);
+            }
+        }
+    }
+
+    /// Hands slot `i` queued tasks while it is ready and holds fewer than [`DEPTH`].
     fn dispatch(&mut self, i: usize) {
+        self.dispatch_to(i, DEPTH);
+    }
+
+    /// Hands slot `i` queued tasks while it is ready and holds fewer than `depth`.
+    fn dispatch_to(&mut self, i: usize, depth: usize) {
         while self.failure.is_none() {
             let Some(slot) = self.slots.get_mut(i) else {
                 return;
             };
-            if slot.state != State::Ready || slot.busy.is_some() {
+            if slot.state != State::Ready || slot.busy.len() >= depth {
                 return;
             }
             let Some(task) = self.queue.pop_front() else {
@@ -339,13 +369,11 @@ impl Inner {
                 let _ = js_sys::Reflect::set(&msg, &JsValue::from_str(k), &v);
             }
             match slot.worker.post_message(&msg) {
-                Ok(()) => {
-                    slot.busy = Some(Busy {
-                        seq: self.seq,
-                        id: task.id,
-                        epoch: self.epoch,
-                    })
-                }
+                Ok(()) => slot.busy.push_back(Busy {
+                    seq: self.seq,
+                    epoch: self.epoch,
+                    task,
+                }),
                 Err(e) => self.done.push(Done {
                     id: task.id,
                     outcome: Err(format!("the sweep worker took no task: {}", js_text(&e))),
@@ -361,10 +389,10 @@ impl Inner {
         }
         log::warn!("{why}");
         for i in 0..self.slots.len() {
-            if let Some(b) = self.slots[i].busy.take() {
+            for b in std::mem::take(&mut self.slots[i].busy) {
                 if b.epoch == self.epoch {
                     self.done.push(Done {
-                        id: b.id,
+                        id: b.task.id,
                         outcome: Err(why.clone()),
                     });
                 }
