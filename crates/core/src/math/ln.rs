@@ -35,8 +35,9 @@ pub fn ln(x: f64) -> f64 {
 
 /// ln x of every lane, each the same bits as [`ln()`] (which is this with one lane), step by
 /// step across the lanes so that their independent chains overlap. (Not in `wide` pairs as
-/// `exp_lanes` is: it needs a 64-bit arithmetic shift and an integer-to-float conversion,
-/// which SSE2 lacks.)
+/// `exp_lanes` is: SSE2 has no 64-bit arithmetic shift or integer-to-float conversion, so the
+/// reduction stays per lane, and with only the arithmetic after it in pairs FTSMC measured no
+/// faster; docs/benchmarks.md, 2026-12-22.)
 #[inline]
 pub fn ln_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
     let ix = x.map(f64::to_bits);
