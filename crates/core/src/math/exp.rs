@@ -53,7 +53,7 @@ pub fn exp(x: f64) -> f64 {
 
 /// eˣ of every lane, each the same bits as [`exp()`].
 ///
-/// The lanes go in pairs through [`exp_pair`] (an odd one through [`exp()`]): two lanes per
+/// The lanes go in pairs through `exp_pair` (an odd one through [`exp()`]): two lanes per
 /// instruction, and the pairs' independent chains side by side for the processor to overlap
 /// (FTSMC's nine exponentials per evaluation).
 #[inline]
