@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/smclab/target}"
-export PATH="$PWD/node_modules/.bin:$HOME/.cargo/bin:$PATH"
+export PATH="$PWD/node_modules/.bin:${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 if [ "${SKIP_BUILD:-0}" != "1" ]; then
   wasm-opt --version | grep -q "version 132" || { echo "wasm-opt on PATH is not binaryen 132: $(wasm-opt --version)" >&2; exit 1; }
   # trunk builds offline (Trunk.toml): the crates come first, from the registry (a no-op when

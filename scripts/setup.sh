@@ -7,6 +7,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_ONLY=0
 [ "${1:-}" = "--build-only" ] && BUILD_ONLY=1
+# What `cargo install` put in cargo's bin folder counts as installed even when the caller's
+# PATH lacks that folder (a shell opened before rustup's install): otherwise each run would
+# build trunk and wasm-bindgen-cli again.
+export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 
 TRUNK_VERSION=0.21.14
 # Must equal the wasm-bindgen version in Cargo.lock (checked below).
