@@ -94,11 +94,15 @@ for (const mode of modes) {
       const smc = h.theory.find((r) => r.controller === "smc");
       assert.equal(smc.joints[0].eq23.verdict.verdict, "not_applicable");
       assert.match(smc.joints[0].eq23.verdict.reason, /FTSMC only/);
+      // The side column keeps its width on every tab (its grip stays put): a line wider than
+      // the column would grow it, and egui keeps a panel's grown width.
+      const grip = h.widgets["grip:side"];
       await click(page, "side_tab:equations");
       h = await waitHook(page, (x) => x.side_tab === "equations" && x.widgets["equations:ftsmc"], "the Equations tab");
       h = await settled(page);
       await shot(page, `${mode}-equations`);
       assert.ok(h.widgets["eqgain:ftsmc.sigma1"], "FTSMC's Σ1 beside its equation");
+      assert.ok(Math.abs(h.widgets["grip:side"][0] - grip[0]) < 1, `the side column kept its width: grip at ${h.widgets["grip:side"]}, ${grip} before`);
       await click(page, "side_tab:table2");
       await waitHook(page, (x) => x.side_tab === "table2", "back to Table 2");
       assert.deepEqual(problems, []);

@@ -131,27 +131,30 @@ fn live(ui: &mut Ui, runs: &Runs, c: ControllerId, joints: &[bool; NJ], t: f64) 
     let law = runs.scenario.controller(c);
     let super_twisting = c == ControllerId::Ftsmc;
     ui.label(RichText::new(format!("at t = {:.3} s:", run.t[k])).small());
-    egui::Grid::new(("live", c.as_str()))
-        .num_columns(2)
-        .spacing([10.0, 1.0])
-        .show(ui, |ui| {
-            for j in (0..NJ).filter(|&j| joints[j]) {
-                let (s, z) = (run.s[k][j], run.z[k][j]);
-                let mut text = format!(
-                    "s = {}   reaching = {}",
-                    fmt_sig(s),
-                    fmt_sig(law.reaching(j, s, z))
-                );
-                if super_twisting {
-                    text.push_str(&format!("   v = {}", fmt_sig(z)));
-                }
-                text.push_str(&format!("   τ = {} N·m", fmt_sig(run.tau[k][j])));
-                if run.tau_cmd[k][j] != run.tau[k][j] {
-                    text.push_str(&format!(" (commanded {})", fmt_sig(run.tau_cmd[k][j])));
-                }
-                ui.label(RichText::new(format!("joint {}", j + 1)).small().strong());
-                ui.label(RichText::new(text).small().monospace());
-                ui.end_row();
+    for j in (0..NJ).filter(|&j| joints[j]) {
+        let (s, z) = (run.s[k][j], run.z[k][j]);
+        let mut values = vec![
+            format!("s = {}", fmt_sig(s)),
+            format!("reaching = {}", fmt_sig(law.reaching(j, s, z))),
+        ];
+        if super_twisting {
+            values.push(format!("v = {}", fmt_sig(z)));
+        }
+        let mut tau = format!("τ = {} N·m", fmt_sig(run.tau[k][j]));
+        if run.tau_cmd[k][j] != run.tau[k][j] {
+            tau.push_str(&format!(" (commanded {})", fmt_sig(run.tau_cmd[k][j])));
+        }
+        values.push(tau);
+        // One value per label in a wrapping row, not one line in a grid: a line wider than the
+        // column would widen the side panel (and egui keeps a panel's width once grown).
+        ui.horizontal_wrapped(|ui| {
+            ui.spacing_mut().item_spacing.x = 14.0;
+            ui.label(RichText::new(format!("joint {}", j + 1)).small().strong());
+            for v in values {
+                // Whole: a value that does not fit goes to the next line, never split at its
+                // " = ".
+                ui.add(egui::Label::new(RichText::new(v).small().monospace()).extend());
             }
         });
+    }
 }
