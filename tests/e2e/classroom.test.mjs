@@ -64,6 +64,18 @@ for (const mode of modes) {
       h = await waitHook(page, (x) => x.widgets["lesson:paper-in-six-steps"], "the Lessons menu");
       await click(page, "lesson:paper-in-six-steps");
       h = await waitHook(page, (x) => x.lesson?.step === 1 && !x.busy, "step 1", 300_000);
+      // The step's Try by its button: the step's scenario with the Try's key set (SMC's Σ = 5),
+      // one undo step, the bar still at its step.
+      assert.ok(h.scenario_diff.includes("smc.sigma=60"), `the step's scenario (the chattering preset): ${h.scenario_diff.join("&")}`);
+      await click(page, "lesson_try");
+      h = await waitHook(page, (x) => x.scenario_diff.includes("smc.sigma=5") && !x.busy, "the Try applied", 300_000);
+      assert.ok(h.scenario_diff.includes("t_end=10"), `the rest of the step's scenario stays: ${h.scenario_diff.join("&")}`);
+      assert.equal(h.undo_what, "the lesson's Try");
+      assert.equal(h.lesson.step, 1);
+      h = await settled(page);
+      await shot(page, `${mode}-lesson-try`);
+      await click(page, "undo");
+      await waitHook(page, (x) => x.scenario_diff.includes("smc.sigma=60") && !x.busy, "the Try undone", 300_000);
       await click(page, "presentation");
       h = await waitHook(page, (x) => x.presentation, "Present on");
       await page.keyboard.press("PageDown");

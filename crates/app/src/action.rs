@@ -26,6 +26,8 @@ pub enum Why {
     Undo,
     /// A lesson step chosen (the lesson bar, the Lessons menu): one pushed entry.
     Lesson,
+    /// A lesson step's "Try" applied (the lesson bar's *Try it*): one pushed entry.
+    LessonTry,
     /// A gain map's cell (or the tuner's best gains) loaded: one pushed entry.
     Sweep,
 }

@@ -326,7 +326,13 @@ impl TunerApp {
         });
         if let Some((at, lesson)) = &self.lesson {
             egui::Panel::bottom("lesson").show(ui, |ui| {
-                actions.extend(ui::lesson_bar::ui(ui, at, lesson, &mut self.widgets));
+                actions.extend(ui::lesson_bar::ui(
+                    ui,
+                    at,
+                    lesson,
+                    &self.edit,
+                    &mut self.widgets,
+                ));
             });
         }
         actions.extend(

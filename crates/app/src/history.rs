@@ -150,6 +150,7 @@ pub fn describe(why: Why, before: &Scenario, after: &Scenario) -> String {
         Why::File => "file import".into(),
         Why::Link => "opening a link".into(),
         Why::Lesson => "a lesson step".into(),
+        Why::LessonTry => "the lesson's Try".into(),
         Why::Sweep => "a gain map's cell".into(),
     }
 }

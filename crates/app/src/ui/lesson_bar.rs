@@ -1,18 +1,19 @@
 //! The lesson bar, at the bottom of the window while a lesson is open: previous / next (also
 //! PageUp / PageDown, as presentation clickers send, and Ctrl+← / Ctrl+→), "step k of n", the
-//! step's title and text, what to try and what to look for, and a close button. In
-//! presentation mode its text is larger, to be read from the back of a room. Choosing a step
-//! loads its scenario and view (`Action::LessonStep`); the link then carries
-//! `lesson=…&step=…` (`lesson_link.rs`). Widget names: `lesson_bar`, `lesson_prev`,
-//! `lesson_next`, `lesson_close`, `lesson_text`.
+//! step's title and text, what to try (with a *Try it* button that applies it) and what to look
+//! for, and a close button. In presentation mode its text is larger, to be read from the back
+//! of a room. Choosing a step loads its scenario and view (`Action::LessonStep`); the link then
+//! carries `lesson=…&step=…` (`lesson_link.rs`). Widget names: `lesson_bar`, `lesson_prev`,
+//! `lesson_next`, `lesson_close`, `lesson_text`, `lesson_try`.
 
-use crate::action::Action;
+use crate::action::{Action, Why};
 use crate::fonts;
 use crate::lesson_link::LessonAt;
 use crate::present::Present;
 use crate::widgets::Widgets;
 use egui::{Key, Modifiers, RichText, Ui};
 use smclab_core::lesson::Lesson;
+use smclab_core::Scenario;
 
 /// The lesson keys of this frame: −1 (previous), +1 (next) or 0.
 fn keys(ui: &Ui) -> i32 {
@@ -25,8 +26,15 @@ fn keys(ui: &Ui) -> i32 {
     })
 }
 
-/// Draws the bar of `lesson` at `at`; returns the step chosen or the close.
-pub fn ui(ui: &mut Ui, at: &LessonAt, lesson: &Lesson, widgets: &mut Widgets) -> Vec<Action> {
+/// Draws the bar of `lesson` at `at` (`edit`: the edited scenario, for the Try's button);
+/// returns the step chosen, the Try applied or the close.
+pub fn ui(
+    ui: &mut Ui,
+    at: &LessonAt,
+    lesson: &Lesson,
+    edit: &Scenario,
+    widgets: &mut Widgets,
+) -> Vec<Action> {
     let mut actions = Vec::new();
     let n = lesson.steps.len();
     let Some(step) = lesson.steps.get(at.step) else {
@@ -87,12 +95,36 @@ pub fn ui(ui: &mut Ui, at: &LessonAt, lesson: &Lesson, widgets: &mut Widgets) ->
         );
         widgets.add(ui, "lesson_text", t.rect);
         if let Some(tr) = &step.try_this {
-            ui.label(
-                RichText::new(format!("Try: {}", tr.text))
-                    .family(fonts::math())
-                    .size(size(1.0))
-                    .italics(),
-            );
+            ui.horizontal_wrapped(|ui| {
+                // The step's scenario with the Try's keys set, as the lesson checked it (what
+                // the text says to look for holds there): one undo step back to the edits.
+                let tried = edit == &tr.scenario;
+                let keys: Vec<&str> = tr.set.iter().map(|(k, _)| k.as_str()).collect();
+                let b = ui
+                    .add_enabled(
+                        !tried,
+                        egui::Button::new(
+                            RichText::new(if tried { "Tried" } else { "Try it" }).size(size(1.0)),
+                        ),
+                    )
+                    .on_hover_text(format!(
+                        "Loads this step's scenario with {} set (Undo goes back)",
+                        keys.join(", ")
+                    ));
+                widgets.add(ui, "lesson_try", b.rect);
+                if b.clicked() {
+                    actions.push(Action::Load {
+                        scenario: tr.scenario.clone(),
+                        why: Why::LessonTry,
+                    });
+                }
+                ui.label(
+                    RichText::new(format!("Try: {}", tr.text))
+                        .family(fonts::math())
+                        .size(size(1.0))
+                        .italics(),
+                );
+            });
         }
     });
     widgets.add(ui, "lesson_bar", bar.response.rect);
