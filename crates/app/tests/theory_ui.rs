@@ -179,8 +179,9 @@ fn the_equations_tab_numbers_each_law_and_shows_live_values() {
         .unwrap();
     let k = run.index_at(1.0);
     let s = smclab_app::format::fmt_sig(run.s[k][0]);
+    // (each value its own label: the row wraps between values)
     assert!(
-        h.query_by_label_contains(&format!("s = {s} ")).is_some(),
+        h.query_all_by_label(&format!("s = {s}")).next().is_some(),
         "s = {s} at t = {}",
         run.t[k]
     );
