@@ -14,7 +14,7 @@
 //
 // The Web Worker's files (smclab-worker*, not hashed by trunk) are fetched network first too:
 // a page and its worker come from the same build whenever the network answers (a page refuses
-// a worker of another build and asks for a reload; platform/pool_web.rs in the app).
+// a worker of another build and asks for a reload; platform/pool_web/ in the app).
 import { iconPng } from "./icon-png.mjs";
 import crypto from "node:crypto";
 import fs from "node:fs";

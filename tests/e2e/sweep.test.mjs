@@ -4,7 +4,9 @@
 // a tile loads that cell's gains and the loaded run's E_j is the cell's; Cancel stops a map and
 // keeps its cells; diverged cells are drawn in their own red; the tracking-vs-chattering view
 // draws the cells; the open window starts the workers; an auto-tune finds the gains `smclab
-// tune` finds for its seed. Timings (first 8 × 8 map, whole map; from a link and from Run) are
+// tune` finds for its seed, its steps driven by the workers' answers rather than one a frame
+// (fewer frames pass than it has generations). Timings (first 8 × 8 map, whole map; from a
+// link and from Run; the issue's auto-tune) are
 // written to tests/e2e/out/sweep-timings.json for docs/benchmarks.md, never asserted.
 import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
@@ -49,6 +51,26 @@ async function openMap(page, fragment) {
     return h.sweep.state !== "running";
   }, "the map to finish", 600_000);
   return { h, frames };
+}
+
+/** Opens a link (a new page), opens the window (which starts the workers), runs the Auto-tune
+ *  tab's default search and waits for its end. `ms` counts from before the click on Run (the
+ *  click helper waits for frames itself: an upper bound); `frames`: drawn from then to the
+ *  end; `startedBefore`: whether the workers had started before the window opened. */
+async function tune(page, fragment) {
+  await page.goto("about:blank");
+  await page.goto(`${app.url}#${fragment}`, { waitUntil: "load" });
+  await waitHook(page, (h) => h.ready && !h.busy, "the runs", 300_000);
+  const startedBefore = (await hook(page)).sweep.started;
+  await click(page, "sweep_open");
+  // The open window starts the workers ahead of a Run (they fetch and compile meanwhile).
+  await waitHook(page, (x) => x.sweep.started, "the workers' start when the window opens");
+  await click(page, "sweep_page:tune");
+  const f0 = (await hook(page)).frame;
+  const t0 = Date.now();
+  await click(page, "tune_run");
+  const h = await waitHook(page, (x) => x.sweep.tune && !["starting", "running"].includes(x.sweep.tune.state), "the tune", 900_000);
+  return { h, frames: h.frame - f0, ms: Date.now() - t0, startedBefore };
 }
 
 /** The screen centre of tile (ix, iy) of an nx × ny map (y up). */
@@ -140,17 +162,15 @@ for (const mode of modes) {
     });
 
     test("an auto-tune finds the gains smclab tune finds for its seed", async () => {
-      await page.goto("about:blank");
-      await page.goto(`${app.url}#${SCENARIO}`, { waitUntil: "load" });
-      await waitHook(page, (h) => h.ready && !h.busy, "the runs");
-      assert.equal((await hook(page)).sweep.started, false, "no worker before the window opens");
-      await click(page, "sweep_open");
-      // The open window starts the workers ahead of a Run (they fetch and compile meanwhile).
-      await waitHook(page, (x) => x.sweep.started, "the workers' start when the window opens");
-      await click(page, "sweep_page:tune");
-      await click(page, "tune_run");
-      const h = await waitHook(page, (x) => x.sweep.tune && !["starting", "running"].includes(x.sweep.tune.state), "the tune", 600_000);
+      const { h, frames, ms, startedBefore } = await tune(page, SCENARIO);
+      assert.equal(startedBefore, false, "no worker before the window opens");
       assert.equal(h.sweep.tune.state, "done", JSON.stringify(h.sweep.tune.error));
+      // Each generation needs the last one's costs. Asked for once a frame, a tune takes at
+      // least a frame a generation (a software frame: hundreds of ms); asked for in the
+      // workers' answers (the tune is the pool's feeder), it does not wait for frames.
+      const generations = h.sweep.tune.history.length;
+      console.log(`tune in ${mode}: ${h.sweep.tune.evaluations} evaluations, ${generations} generations, ${frames} frames, ${ms} ms`);
+      assert.ok(frames * 2 < generations, `${frames} frames for ${generations} generations`);
       const want = cli(["tune", "--url", SCENARIO, "--free", "ftsmc.gamma1=0.1:10", "--free", "ftsmc.sigma1=5:200", "--free", "ftsmc.sigma2=5:200", "--cost", "e=1,tv=0.1", "--seed", "1", "--budget", "100"]);
       assert.equal(h.sweep.tune.best_cost, want.best.cost.cost);
       assert.deepEqual(Object.fromEntries(h.sweep.tune.best), want.best.gains);
@@ -178,6 +198,15 @@ for (const mode of modes) {
           link: { coarse_ms: h.sweep.coarse_ms, full_ms: h.sweep.full_ms, frames: frames[frames.length - 1] - frames[0] },
           run: { coarse_ms: r.sweep.coarse_ms, full_ms: r.sweep.full_ms, frames: again[again.length - 1] - again[0] },
         };
+        fs.writeFileSync(file, JSON.stringify(all, null, 2));
+      });
+
+      test("timing: the issue's auto-tune (three FTSMC gains, 100 evaluations over 10 s)", async () => {
+        const { h, frames, ms } = await tune(page, "v=1&preset=paper&t_end=10");
+        assert.equal(h.sweep.tune.state, "done", JSON.stringify(h.sweep.tune.error));
+        const file = path.join(OUT, "sweep-timings.json");
+        const all = fs.existsSync(file) ? JSON.parse(fs.readFileSync(file, "utf8")) : {};
+        all[mode] = { ...all[mode], tune: { ms, frames, evaluations: h.sweep.tune.evaluations, generations: h.sweep.tune.history.length, best_cost: h.sweep.tune.best_cost } };
         fs.writeFileSync(file, JSON.stringify(all, null, 2));
       });
     }

@@ -1,7 +1,7 @@
 // Browser tests of the pool's Web Worker (crates/worker, started by web/smclab-worker_loader.js),
 // in WebGPU and WebGL2 modes (the renderer is the page's; a worker has none, but it starts
 // beside either). First a worker started by the test itself in the page's context, as
-// platform/pool_web.rs starts one: its hello (the page's protocol and build), the CLI's numbers
+// platform/pool_web/ starts one: its hello (the page's protocol and build), the CLI's numbers
 // bit for bit, named errors, a failed load reported rather than left silent. Then the app's
 // own pool (the sweep UI does not submit yet: the hook's probe, crates/app/src/probe.rs, takes
 // tasks from `window.__smclab_pool_probe`): the CLI's numbers, a worker of another build or
@@ -206,7 +206,7 @@ for (const mode of modes) {
       const script = (body) => (r) => r.fulfill({ contentType: "text/javascript", body: `${hello} ${body}` });
       try {
         // A worker that answers only with two tasks in hand: the pool must have handed it the
-        // second before the first came back (platform/pool_web.rs, DEPTH), on every worker.
+        // second before the first came back (platform/pool_web/mod.rs, DEPTH), on every worker.
         const holds = `const held = []; onmessage = (e) => { held.push(e.data.id); if (held.length === 2) for (const id of held.splice(0)) postMessage({ id, error: "answered with two in hand" }); };`;
         let h = await fresh(page, [[glob, script(holds)]]);
         // platform/pool.rs's worker_count: two tasks for each worker the pool will start.

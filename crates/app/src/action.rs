@@ -147,6 +147,6 @@ pub enum Action {
     StartSweep(smclab_core::sweep::Sweep),
     /// Stop the gain map being computed (its cells stay).
     CancelSweep,
-    /// Start, stop or resume the auto-tune (`sweeps/tune.rs`).
+    /// Start, stop or resume the auto-tune (`sweeps/tune/`).
     Tune(crate::sweeps::tune::TuneAsk),
 }

@@ -1,4 +1,4 @@
-//! The Web Worker of SMC Lab's pool (`crates/app/src/platform/pool_web.rs`): its own wasm build
+//! The Web Worker of SMC Lab's pool (`crates/app/src/platform/pool_web/`): its own wasm build
 //! of the core, one job at a time. The messages (plain objects):
 //!
 //! - on start, to the page: `{hello: true, protocol: job::PROTOCOL, build: job::BUILD}`;

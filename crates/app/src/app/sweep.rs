@@ -24,11 +24,7 @@ impl TunerApp {
                     self.sweep_window.tune_error = Some(e);
                 }
             }
-            Action::Tune(TuneAsk::Stop) => {
-                if let Some(t) = &mut self.sweeps.tune {
-                    t.stop();
-                }
-            }
+            Action::Tune(TuneAsk::Stop) => self.sweeps.stop_tune(),
             Action::Tune(TuneAsk::Resume) => self.sweeps.resume_tune(),
             _ => {}
         }

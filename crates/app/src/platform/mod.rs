@@ -4,7 +4,7 @@
 //! the pool probe's tasks) and the error box of the page; natively (`native.rs`) the same
 //! functions over files, egui's clipboard and a pretend address bar. The pool of workers
 //! (`pool.rs`: its contract) is threads natively (`pool_native.rs`) and Web Workers of
-//! `crates/worker` in the browser (`pool_web.rs`). Nothing else in the crate mentions
+//! `crates/worker` in the browser (`pool_web/`). Nothing else in the crate mentions
 //! `target_arch`.
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -1,6 +1,6 @@
 //! What the pool of workers takes and gives, on both platforms: a [`Task`] is one run (the
 //! scenario's fragment and a controller, `smclab_core::job`), a [`Done`] its outcome. The pool
-//! itself is `pool_native.rs` (threads) or `pool_web.rs` (Web Workers, each with its own wasm
+//! itself is `pool_native.rs` (threads) or `pool_web/` (Web Workers, each with its own wasm
 //! build of the core), with the same methods:
 //!
 //! - `Pool::new(ctx)`: nothing starts until the first task or `warm()`, which starts the
@@ -10,9 +10,17 @@
 //! - `cancel()`: the queue is dropped and the results of tasks already running are discarded;
 //! - `pending()`: submitted, neither returned nor cancelled; `workers()`: how many run at once;
 //! - `failure()`: why the pool cannot run (a worker of another version, one that failed to
-//!   load), in words for the user; tasks submitted meanwhile are returned as errors.
+//!   load), in words for the user; tasks submitted meanwhile are returned as errors;
+//! - `set_feeder(Some(f))`: what finishes goes to the [`Feeder`] instead of `poll`, and the
+//!   tasks it returns are queued at once. In the browser that happens in the worker's answer,
+//!   between frames, so a search whose next runs depend on the last ones (the auto-tune) does
+//!   not wait for a frame per step (a frame drawn in software takes hundreds of milliseconds,
+//!   docs/benchmarks.md); natively, in `poll`. A result that lands while the feeder is borrowed
+//!   goes to `poll` as usual. `set_feeder(None)` before another caller's tasks.
 
 use smclab_core::job::{BUILD, PROTOCOL};
+use std::cell::RefCell;
+use std::rc::Rc;
 
 /// One run for a worker.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,6 +38,15 @@ pub struct Done {
     pub id: u64,
     pub outcome: Result<smclab_core::job::Outcome, String>,
 }
+
+/// Makes the next tasks from finished ones (`set_feeder`).
+pub trait Feeder {
+    /// Takes what finished (`failure`: the pool's, if it failed) and returns the tasks to queue.
+    fn feed(&mut self, finished: Vec<Done>, failure: Option<&str>) -> Vec<Task>;
+}
+
+/// A feeder as the pool holds it (the caller keeps it too, to read its state).
+pub type SharedFeeder = Rc<RefCell<dyn Feeder>>;
 
 /// How many workers a machine with `cores` logical cores gets: one core stays with the page.
 pub fn worker_count(cores: usize) -> usize {

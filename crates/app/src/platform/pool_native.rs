@@ -1,7 +1,7 @@
 //! The pool natively: `worker_count` threads over one queue (what the CLI does with its
 //! threads, here feeding the frame loop). See `pool.rs` for the contract.
 
-use super::pool::{worker_count, Done, Task};
+use super::pool::{worker_count, Done, SharedFeeder, Task};
 use std::collections::VecDeque;
 use std::sync::{Arc, Condvar, Mutex};
 
@@ -20,6 +20,7 @@ pub struct Pool {
     threads: Vec<std::thread::JoinHandle<()>>,
     pending: usize,
     epoch: u64,
+    feeder: Option<SharedFeeder>,
 }
 
 impl Pool {
@@ -30,6 +31,7 @@ impl Pool {
             threads: Vec::new(),
             pending: 0,
             epoch: 0,
+            feeder: None,
         }
     }
 
@@ -77,8 +79,28 @@ impl Pool {
             .filter(|(e, _)| *e == epoch)
             .map(|(_, d)| d)
             .collect();
+        drop(s);
         self.pending = self.pending.saturating_sub(out.len());
-        out
+        if out.is_empty() {
+            return out;
+        }
+        let Some(feeder) = self.feeder.clone() else {
+            return out;
+        };
+        let Ok(mut f) = feeder.try_borrow_mut() else {
+            return out;
+        };
+        let tasks = f.feed(out, None);
+        drop(f);
+        if !tasks.is_empty() {
+            self.submit(tasks);
+        }
+        Vec::new()
+    }
+
+    /// What finishes goes to `feeder` (natively: in `poll`), or to `poll`'s caller (`None`).
+    pub fn set_feeder(&mut self, feeder: Option<SharedFeeder>) {
+        self.feeder = feeder;
     }
 
     pub fn cancel(&mut self) {

@@ -1,9 +1,10 @@
 //! Gain maps and the auto-tuner in the app, without UI: the map's form (`form.rs`), a map being
 //! computed by the pool of workers (`job.rs`), the tracking-vs-chattering trade-off of a map's
-//! cells (`pareto.rs`), an auto-tune on the same pool (`tune.rs`), and [`Sweeps`], which owns
+//! cells (`pareto.rs`), an auto-tune on the same pool (`tune/`), and [`Sweeps`], which owns
 //! the pool, the map and the tune and advances them once per frame. One of the two computes at
 //! a time: starting one cancels the other's runs (a stopped tune sends its missing runs again
-//! when resumed).
+//! when resumed). A tune is also the pool's feeder while it may compute, so its steps do not
+//! wait for frames (`platform/pool.rs`); a map takes the feeder away.
 
 pub mod form;
 pub mod job;
@@ -11,17 +12,22 @@ pub mod pareto;
 pub mod tune;
 pub mod tune_form;
 
+use crate::platform::pool::SharedFeeder;
 use crate::platform::Pool;
 use job::{State, SweepJob};
 use smclab_core::sweep::Sweep;
 use smclab_core::Scenario;
+use std::cell::{Ref, RefCell};
+use std::rc::Rc;
+use tune::TuneJob;
 
 /// The pool (started with the first map) and the map last asked for.
 #[derive(Default)]
 pub struct Sweeps {
     pool: Option<Pool>,
     pub job: Option<SweepJob>,
-    pub tune: Option<tune::TuneJob>,
+    /// Shared with the pool while it is the pool's feeder.
+    tune: Option<Rc<RefCell<TuneJob>>>,
     /// The first task id of the next map (ids never repeat, so a late result of an old map
     /// is never taken for a new one's).
     next_id: u64,
@@ -43,8 +49,9 @@ impl Sweeps {
         if let Some(old) = &mut self.job {
             old.cancel(pool);
         }
+        pool.set_feeder(None);
         pool.cancel();
-        if let Some(t) = &mut self.tune {
+        if let Some(mut t) = self.tune.as_ref().and_then(|t| t.try_borrow_mut().ok()) {
             t.interrupted();
         }
         self.job = Some(job);
@@ -63,21 +70,40 @@ impl Sweeps {
             j.cancel(pool);
         }
         pool.cancel();
-        self.tune = Some(tune::TuneJob::new(spec, base, pool)?);
+        let t = Rc::new(RefCell::new(TuneJob::new(spec, base, pool)?));
+        pool.set_feeder(Some(Rc::clone(&t) as SharedFeeder));
+        self.tune = Some(t);
         Ok(())
     }
 
     /// Resumes a stopped tune (stopping a map being computed).
     pub fn resume_tune(&mut self) {
-        if let (Some(t), Some(pool)) = (&mut self.tune, &mut self.pool) {
-            if let Some(j) = &mut self.job {
-                if j.state == State::Running {
-                    j.cancel(pool);
-                    t.interrupted();
-                }
+        let (Some(rc), Some(pool)) = (&self.tune, &mut self.pool) else {
+            return;
+        };
+        let Ok(mut t) = rc.try_borrow_mut() else {
+            return;
+        };
+        if let Some(j) = &mut self.job {
+            if j.state == State::Running {
+                j.cancel(pool);
+                t.interrupted();
             }
-            t.resume();
         }
+        t.resume();
+        pool.set_feeder(Some(Rc::clone(rc) as SharedFeeder));
+    }
+
+    /// Stops the tune from asking for more runs (a batch already out still lands).
+    pub fn stop_tune(&mut self) {
+        if let Some(mut t) = self.tune.as_ref().and_then(|t| t.try_borrow_mut().ok()) {
+            t.stop();
+        }
+    }
+
+    /// The last tune asked for.
+    pub fn tune(&self) -> Option<Ref<'_, TuneJob>> {
+        self.tune.as_ref().and_then(|t| t.try_borrow().ok())
     }
 
     /// Stops the map (its computed cells stay on screen).
@@ -95,8 +121,7 @@ impl Sweeps {
     /// Whether a tune is being computed.
     pub fn tuning(&self) -> bool {
         use tune::TuneState::{Running, Starting};
-        self.tune
-            .as_ref()
+        self.tune()
             .is_some_and(|t| matches!(t.state, Starting | Running))
     }
 
@@ -105,9 +130,13 @@ impl Sweeps {
         let Some(pool) = &mut self.pool else { return };
         let finished = pool.poll();
         // The ids of the one computing: the map's when it runs, else the tune's.
-        match (&mut self.job, &mut self.tune) {
+        match (&mut self.job, &self.tune) {
             (Some(job), _) if job.state == State::Running => job.pump(pool, finished, now),
-            (_, Some(t)) => t.pump(pool, finished),
+            (_, Some(t)) => {
+                if let Ok(mut t) = t.try_borrow_mut() {
+                    t.pump(pool, finished);
+                }
+            }
             _ => {}
         }
     }
@@ -131,5 +160,70 @@ impl Sweeps {
     /// Why the pool cannot compute, if it cannot.
     pub fn failure(&self) -> Option<String> {
         self.pool.as_ref().and_then(Pool::failure)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use smclab_core::objective::Metric;
+    use smclab_core::sweep::{Axis, Scale};
+    use smclab_core::tune::{Aggregate, Cost, Free, TuneSpec};
+    use tune::tests::{base, reference};
+    use tune::TuneState;
+
+    fn spec() -> TuneSpec {
+        TuneSpec {
+            free: vec![Free::parse("free", "ftsmc.sigma1", "10:100").unwrap()],
+            cost: Cost::parse("cost", "e=1").unwrap(),
+            seed: 3,
+            budget: 10,
+            robust: None,
+            aggregate: Aggregate::Mean,
+        }
+    }
+
+    fn frames_until(sweeps: &mut Sweeps, done: impl Fn(&Sweeps) -> bool) {
+        for _ in 0..20_000 {
+            sweeps.frame(0.0);
+            if done(sweeps) {
+                return;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        panic!("not done");
+    }
+
+    /// A map started mid-tune takes the pool's feeder away (its cells reach the map, not the
+    /// tune), and the resumed tune ends where an uninterrupted one does.
+    #[test]
+    fn a_map_started_mid_tune_gets_its_cells_and_the_tune_resumes_to_the_same_end() {
+        let ctx = egui::Context::default();
+        let (costs, _) = reference(&spec());
+        let mut sweeps = Sweeps::default();
+        sweeps.start_tune(&spec(), &base(), &ctx).unwrap();
+        frames_until(&mut sweeps, |s| {
+            s.tune().is_some_and(|t| !t.history.is_empty())
+        });
+        let a = |k| Axis::new("x", k, 10.0, 100.0, 3, Scale::Log).unwrap();
+        let map = Sweep::new(
+            a("ftsmc.sigma1"),
+            a("ftsmc.sigma2"),
+            Metric::parse("e").unwrap(),
+        )
+        .unwrap();
+        sweeps.start(&map, &base(), &ctx, 0.0).unwrap();
+        assert!(!sweeps.tuning(), "the tune waits while the map computes");
+        frames_until(&mut sweeps, |s| !s.running());
+        let job = sweeps.job.as_ref().unwrap();
+        assert_eq!(job.state, State::Done);
+        assert_eq!(job.progress(), (9, 9));
+        assert_eq!(sweeps.tune().unwrap().state, TuneState::Stopped);
+        sweeps.resume_tune();
+        frames_until(&mut sweeps, |s| !s.tuning());
+        let t = sweeps.tune().unwrap();
+        assert_eq!(t.state, TuneState::Done, "{:?}", t.error);
+        let got: Vec<f64> = t.evaluations.iter().map(|e| e.cost).collect();
+        assert_eq!(got, costs);
     }
 }

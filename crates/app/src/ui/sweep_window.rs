@@ -114,7 +114,7 @@ impl SweepHook {
                 Page::Map => "map",
                 Page::Tune => "tune",
             },
-            tune: s.tune.as_ref().map(super::tune_panel::TuneHook::of),
+            tune: s.tune().as_deref().map(super::tune_panel::TuneHook::of),
         }
     }
 }

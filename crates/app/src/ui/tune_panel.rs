@@ -84,13 +84,13 @@ pub fn ui(
                 Err(e) => *error = Some(e.to_string()),
             }
         }
-        let tune = sweeps.tune.as_ref();
+        let tune = sweeps.tune();
         let stop = ui.add_enabled(busy, egui::Button::new("Stop"));
         widgets.add(ui, "tune_stop", stop.rect);
         if stop.clicked() {
             actions.push(Action::Tune(TuneAsk::Stop));
         }
-        let stopped = tune.is_some_and(|t| t.state == TuneState::Stopped);
+        let stopped = tune.as_ref().is_some_and(|t| t.state == TuneState::Stopped);
         let resume = ui.add_enabled(stopped, egui::Button::new("Resume"));
         widgets.add(ui, "tune_resume", resume.rect);
         if resume.clicked() {
@@ -107,20 +107,21 @@ pub fn ui(
         }
     });
     let dark = ui.visuals().dark_mode;
+    let tune = sweeps.tune();
     if let Some(e) = error
         .as_ref()
-        .or(sweeps.tune.as_ref().and_then(|t| t.error.as_ref()))
+        .or(tune.as_ref().and_then(|t| t.error.as_ref()))
     {
         ui.colored_label(crate::colors::error(dark), e);
     }
-    let Some(t) = sweeps.tune.as_ref() else {
+    let Some(t) = tune else {
         ui.weak(format!(
             "The same search on the command line: {}",
             form.cli()
         ));
         return;
     };
-    result(ui, t, form, widgets, actions);
+    result(ui, &t, form, widgets, actions);
 }
 
 fn form_ui(ui: &mut Ui, form: &mut TuneForm) {

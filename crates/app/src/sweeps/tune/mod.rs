@@ -1,11 +1,14 @@
 //! An auto-tune being computed: the core's `Problem` (checked up front; its starting run on the
 //! pool first, for the reference values) and its seeded Nelder–Mead, asked for a batch of
 //! points, each point's runs (one per plant) handed to the pool, the batch's costs told back
-//! when all are in. Stop keeps the state (a batch already out still lands); Resume asks on. The
+//! when all are in. It is the pool's feeder while it runs (`Sweeps`), so in the browser the
+//! next batch goes out in the worker's answer, not a frame later; the frame's `pump` does the
+//! same for whatever the feeder did not take. Stop keeps the state (a batch already out still
+//! lands); Resume asks on. The
 //! same costs reach the optimiser as in `smclab tune` (the same outcomes, aggregated by the
 //! same `Problem`), so the same seed gives the same gains. No UI.
 
-use crate::platform::pool::{Done, Task};
+use crate::platform::pool::{Done, Feeder, Task};
 use crate::platform::Pool;
 use smclab_core::params::fmt_num;
 use smclab_core::tune::nelder_mead::NelderMead;
@@ -92,32 +95,41 @@ impl TuneJob {
 
     /// Takes what the pool finished; tells a complete batch; asks for the next one.
     pub fn pump(&mut self, pool: &mut Pool, finished: Vec<Done>) {
+        let tasks = self.step(finished, pool.failure().as_deref());
+        if !tasks.is_empty() {
+            pool.submit(tasks);
+        }
+    }
+
+    /// [`Self::pump`] without the pool: the runs to send next.
+    fn step(&mut self, finished: Vec<Done>, failure: Option<&str>) -> Vec<Task> {
         for d in finished {
             self.receive(d);
         }
-        if let Some(f) = pool.failure() {
+        if let Some(f) = failure {
             if matches!(self.state, TuneState::Starting | TuneState::Running) {
-                self.fail(f);
+                self.fail(f.to_string());
             }
-            return;
+            return Vec::new();
         }
         self.tell_if_complete();
         if self.state != TuneState::Running {
-            return;
+            return Vec::new();
         }
         if self.resend {
             self.resend = false;
-            self.send_missing(pool);
-            return;
+            return self.missing_runs();
         }
         if self.batch.is_some() {
-            return;
+            return Vec::new();
         }
-        let Some(nm) = &mut self.nm else { return };
+        let Some(nm) = &mut self.nm else {
+            return Vec::new();
+        };
         let points = nm.ask();
         if points.is_empty() {
             self.state = TuneState::Done;
-            return;
+            return Vec::new();
         }
         let outcomes: Vec<Vec<Option<(f64, bool)>>> = points
             .iter()
@@ -129,12 +141,14 @@ impl TuneJob {
             outcomes,
             missing,
         });
-        self.send_missing(pool);
+        self.missing_runs()
     }
 
-    /// Sends the batch's runs that have no outcome yet.
-    fn send_missing(&mut self, pool: &mut Pool) {
-        let Some(b) = &self.batch else { return };
+    /// The batch's runs that have no outcome yet, as tasks.
+    fn missing_runs(&mut self) -> Vec<Task> {
+        let Some(b) = &self.batch else {
+            return Vec::new();
+        };
         let mut tasks = Vec::new();
         for (i, u) in b.points.iter().enumerate() {
             for (k, s) in self.problem.scenarios(u).iter().enumerate() {
@@ -152,7 +166,7 @@ impl TuneJob {
                 });
             }
         }
-        pool.submit(tasks);
+        tasks
     }
 
     /// The pool dropped every task (a map started): the starting run or the batch's missing
@@ -280,140 +294,11 @@ impl TuneJob {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use smclab_core::tune::{Aggregate, Cost, Free};
-
-    fn spec(robust: Option<usize>) -> TuneSpec {
-        TuneSpec {
-            free: vec![
-                Free::parse("free", "ftsmc.sigma1", "10:100").unwrap(),
-                Free::parse("free", "ftsmc.sigma2", "10:100").unwrap(),
-            ],
-            cost: Cost::parse("cost", "e=1,tv=0.1").unwrap(),
-            seed: 7,
-            budget: 12,
-            robust,
-            aggregate: Aggregate::Worst,
-        }
-    }
-
-    fn base() -> Scenario {
-        let mut s = Scenario::paper();
-        s.t_end = 0.3;
-        s
-    }
-
-    /// The CLI's loop (`smclab tune`), on this thread.
-    fn reference(spec: &TuneSpec) -> (Vec<f64>, Vec<(&'static str, f64)>) {
-        let p = Problem::new(spec, &base()).unwrap();
-        let mut nm = NelderMead::new(&p.start(), p.options());
-        let mut costs = Vec::new();
-        loop {
-            let pts = nm.ask();
-            if pts.is_empty() {
-                break;
-            }
-            let c: Vec<f64> = pts.iter().map(|u| p.evaluate(u).cost).collect();
-            costs.extend(&c);
-            nm.tell(&c);
-        }
-        let (u, _) = nm.best().unwrap();
-        (costs, p.gains(u))
-    }
-
-    fn run(job: &mut TuneJob, pool: &mut Pool) {
-        for _ in 0..20_000 {
-            let got = pool.poll();
-            job.pump(pool, got);
-            if matches!(
-                job.state,
-                TuneState::Done | TuneState::Failed | TuneState::Stopped
-            ) {
-                return;
-            }
-            std::thread::sleep(std::time::Duration::from_millis(1));
-        }
-        panic!("the tune did not finish");
-    }
-
-    #[test]
-    fn the_pool_finds_the_gains_the_cli_finds_for_a_seed() {
-        for robust in [None, Some(3)] {
-            let s = spec(robust);
-            let (costs, gains) = reference(&s);
-            let mut pool = Pool::new(&egui::Context::default());
-            let mut job = TuneJob::new(&s, &base(), &mut pool).unwrap();
-            assert_eq!(job.state, TuneState::Starting);
-            run(&mut job, &mut pool);
-            assert_eq!(job.state, TuneState::Done, "{:?}", job.error);
-            let got: Vec<f64> = job.evaluations.iter().map(|e| e.cost).collect();
-            assert_eq!(got, costs, "robust {robust:?}");
-            assert_eq!(job.best().unwrap().0, gains);
-            // The best cost never rises from one generation to the next.
-            assert!(job.history.windows(2).all(|w| w[1] <= w[0]));
-            let scn = job.best_scenario().unwrap();
-            assert_eq!(scn.controllers, base().controllers);
-            assert_eq!(scn.ftsmc.sigma1[0], gains[0].1);
-        }
-    }
-
-    #[test]
-    fn stop_and_resume_reach_the_same_result() {
-        let s = spec(None);
-        let (costs, _) = reference(&s);
-        let mut pool = Pool::new(&egui::Context::default());
-        let mut job = TuneJob::new(&s, &base(), &mut pool).unwrap();
-        // Run until the first batch has been told, then stop.
-        while job.history.is_empty() {
-            let got = pool.poll();
-            job.pump(&mut pool, got);
-            std::thread::sleep(std::time::Duration::from_millis(1));
-        }
-        job.stop();
-        for _ in 0..50 {
-            let got = pool.poll();
-            job.pump(&mut pool, got);
-            std::thread::sleep(std::time::Duration::from_millis(2));
-        }
-        assert_eq!(job.state, TuneState::Stopped);
-        let held = job.evaluations.len();
-        assert!(held < costs.len());
-        job.resume();
-        run(&mut job, &mut pool);
-        let got: Vec<f64> = job.evaluations.iter().map(|e| e.cost).collect();
-        assert_eq!(got, costs);
-    }
-
-    #[test]
-    fn a_tune_interrupted_mid_batch_sends_the_missing_runs_again_on_resume() {
-        let s = spec(Some(2));
-        let (costs, _) = reference(&s);
-        let mut pool = Pool::new(&egui::Context::default());
-        let mut job = TuneJob::new(&s, &base(), &mut pool).unwrap();
-        while job.state == TuneState::Starting {
-            let got = pool.poll();
-            job.pump(&mut pool, got);
-            std::thread::sleep(std::time::Duration::from_millis(1));
-        }
-        job.pump(&mut pool, Vec::new());
-        assert!(job.batch.is_some(), "a batch is out");
-        pool.cancel();
-        job.interrupted();
-        assert_eq!(job.state, TuneState::Stopped);
-        job.resume();
-        run(&mut job, &mut pool);
-        let got: Vec<f64> = job.evaluations.iter().map(|e| e.cost).collect();
-        assert_eq!(got, costs);
-    }
-
-    #[test]
-    fn a_spec_the_core_refuses_is_named() {
-        let mut s = spec(None);
-        s.free.clear();
-        let mut pool = Pool::new(&egui::Context::default());
-        let e = TuneJob::new(&s, &base(), &mut pool).err().unwrap();
-        assert!(e.contains("free"), "{e}");
+impl Feeder for TuneJob {
+    fn feed(&mut self, finished: Vec<Done>, failure: Option<&str>) -> Vec<Task> {
+        self.step(finished, failure)
     }
 }
+
+#[cfg(test)]
+pub(super) mod tests;

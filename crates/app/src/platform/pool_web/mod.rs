@@ -4,24 +4,24 @@
 //! of submission (a sweep's coarse-to-fine) is kept and a cancel is prompt: it drops the queue,
 //! and the results of tasks already handed out come back under an older epoch and are ignored.
 //! The workers' `onmessage` closures put results into `Inner::done`, hand the worker its next
-//! task and ask for a repaint; `poll` drains `done` each frame. Nothing runs on the page's
-//! thread.
+//! task and ask for a repaint; `poll` drains `done` each frame, unless a feeder is set: then
+//! the answer goes to it at once and its tasks are queued and handed out in the same
+//! `onmessage`. No run happens on the page's thread.
 //!
 //! A worker first says hello with its protocol and build (`pool::hello_verdict`); one of
 //! another build, or one that does not load, stops the pool: `failure()` says why in words
 //! and every task, queued or submitted later, comes back as an error. See `pool.rs` for the
-//! contract.
+//! contract; `worker.rs` starts a worker and routes its events.
 
-use super::pool::{hello_verdict, load_failure, worker_count, Done, Task};
+mod worker;
+
+use super::pool::{hello_verdict, load_failure, worker_count, Done, SharedFeeder, Task};
 use smclab_core::job::Outcome;
 use std::cell::RefCell;
 use std::collections::VecDeque;
-use std::rc::{Rc, Weak};
-use wasm_bindgen::closure::Closure;
+use std::rc::Rc;
 use wasm_bindgen::{JsCast as _, JsValue};
-
-/// The worker's start script (web/smclab-worker_loader.js), relative to the page.
-const SCRIPT: &str = "smclab-worker_loader.js";
+use worker::{get, js_text, spawn, OnError, OnMessage};
 
 /// Tasks handed to one worker before its first answer: the next one waits in the worker's own
 /// message queue, so it starts the moment the last one ends instead of after the page's thread
@@ -29,9 +29,6 @@ const SCRIPT: &str = "smclab-worker_loader.js";
 /// rendering, hundreds of milliseconds; docs/benchmarks.md). Two keep the worker busy; more
 /// only delay a cancel.
 const DEPTH: usize = 2;
-
-type OnMessage = Closure<dyn FnMut(web_sys::MessageEvent)>;
-type OnError = Closure<dyn FnMut(web_sys::Event)>;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum State {
@@ -68,11 +65,13 @@ struct Inner {
     failure: Option<String>,
     /// The handlers of replaced workers, dropped in `poll` (never inside their own call).
     retired: Vec<(OnMessage, OnError)>,
+    /// Submitted, neither returned nor cancelled.
+    pending: usize,
+    feeder: Option<SharedFeeder>,
 }
 
 pub struct Pool {
     inner: Rc<RefCell<Inner>>,
-    pending: usize,
 }
 
 impl Pool {
@@ -87,8 +86,9 @@ impl Pool {
                 seq: 0,
                 failure: None,
                 retired: Vec::new(),
+                pending: 0,
+                feeder: None,
             })),
-            pending: 0,
         }
     }
 
@@ -106,7 +106,7 @@ impl Pool {
         let Ok(mut inner) = self.inner.try_borrow_mut() else {
             return;
         };
-        self.pending += tasks.len();
+        inner.pending += tasks.len();
         inner.queue.extend(tasks);
         inner.start(&self.inner, n);
         if let Some(why) = inner.failure.clone() {
@@ -138,14 +138,23 @@ impl Pool {
             return Vec::new();
         };
         inner.retired.clear();
+        // Left by an answer that found the feeder borrowed.
+        inner.feed();
         let out: Vec<Done> = inner.done.drain(..).collect();
-        self.pending = self.pending.saturating_sub(out.len());
+        inner.pending = inner.pending.saturating_sub(out.len());
         out
     }
 
-    pub fn cancel(&mut self) {
-        self.pending = 0;
+    /// What finishes goes to `feeder`, in the worker's answer, or to `poll` (`None`).
+    pub fn set_feeder(&mut self, feeder: Option<SharedFeeder>) {
         if let Ok(mut inner) = self.inner.try_borrow_mut() {
+            inner.feeder = feeder;
+        }
+    }
+
+    pub fn cancel(&mut self) {
+        if let Ok(mut inner) = self.inner.try_borrow_mut() {
+            inner.pending = 0;
             inner.epoch += 1;
             inner.queue.clear();
             inner.done.clear();
@@ -153,7 +162,7 @@ impl Pool {
     }
 
     pub fn pending(&self) -> usize {
-        self.pending
+        self.inner.try_borrow().map_or(0, |i| i.pending)
     }
 
     /// Why the pool cannot run, in words for the user; `None` while it can (or has not
@@ -171,62 +180,6 @@ impl Drop for Pool {
             }
         }
     }
-}
-
-/// A new worker for slot `index`, its handlers holding the pool weakly.
-fn spawn(inner: &Rc<RefCell<Inner>>, index: usize) -> Result<Slot, String> {
-    let worker = web_sys::Worker::new(SCRIPT).map_err(|e| js_text(&e))?;
-    let weak: Weak<RefCell<Inner>> = Rc::downgrade(inner);
-    let on_message = Closure::<dyn FnMut(web_sys::MessageEvent)>::new({
-        let weak = weak.clone();
-        move |ev: web_sys::MessageEvent| {
-            with_inner(&weak, |inner, _| inner.on_message(index, &ev.data()));
-        }
-    });
-    let on_error = Closure::<dyn FnMut(web_sys::Event)>::new(move |ev: web_sys::Event| {
-        // An uncaught error inside the worker: not the page's too.
-        ev.prevent_default();
-        let what = ev
-            .dyn_ref::<web_sys::ErrorEvent>()
-            .map(|e| e.message())
-            .filter(|m| !m.is_empty())
-            .unwrap_or_else(|| format!("its script {SCRIPT} did not load"));
-        with_inner(&weak, |inner, rc| inner.on_error(index, &what, rc));
-    });
-    worker.set_onmessage(Some(on_message.as_ref().unchecked_ref()));
-    worker.set_onerror(Some(on_error.as_ref().unchecked_ref()));
-    Ok(Slot {
-        worker,
-        state: State::Starting,
-        busy: VecDeque::new(),
-        handlers: (on_message, on_error),
-    })
-}
-
-/// Runs `f` on the pool if it still exists, then asks for a repaint (outside the borrow).
-fn with_inner(weak: &Weak<RefCell<Inner>>, f: impl FnOnce(&mut Inner, &Rc<RefCell<Inner>>)) {
-    let Some(rc) = weak.upgrade() else { return };
-    let ctx = {
-        let Ok(mut inner) = rc.try_borrow_mut() else {
-            return;
-        };
-        f(&mut inner, &rc);
-        inner.ctx.clone()
-    };
-    ctx.request_repaint();
-}
-
-fn js_text(v: &JsValue) -> String {
-    v.as_string()
-        .or_else(|| {
-            v.dyn_ref::<js_sys::Error>()
-                .map(|e| String::from(e.message()))
-        })
-        .unwrap_or_else(|| format!("{v:?}"))
-}
-
-fn get(data: &JsValue, key: &str) -> JsValue {
-    js_sys::Reflect::get(data, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
 }
 
 impl Inner {
@@ -290,8 +243,34 @@ impl Inner {
                 id: busy.task.id,
                 outcome,
             });
+            self.feed();
         }
         self.dispatch(i);
+    }
+
+    /// Gives what finished to the feeder, if one is set and free, and queues and hands out the
+    /// tasks it returns.
+    fn feed(&mut self) {
+        if self.done.is_empty() {
+            return;
+        }
+        let Some(feeder) = self.feeder.clone() else {
+            return;
+        };
+        let Ok(mut f) = feeder.try_borrow_mut() else {
+            return;
+        };
+        let finished = std::mem::take(&mut self.done);
+        self.pending = self.pending.saturating_sub(finished.len());
+        let tasks = f.feed(finished, self.failure.as_deref());
+        drop(f);
+        self.pending += tasks.len();
+        self.queue.extend(tasks);
+        if let Some(why) = self.failure.clone() {
+            // Returned by the next `poll`.
+            self.refuse_queue(&why);
+        }
+        self.dispatch_all();
     }
 
     /// An error event: a worker that never started stops the pool (the others load the same
