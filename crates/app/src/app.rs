@@ -3,7 +3,7 @@
 //! 1. input: playback keys and time; the session's input (the address bar changed under the
 //!    app, files that arrived, a screenshot) as actions;
 //! 2. panels draw from the state and return [`Action`]s (they never change the scenario);
-//! 3. [`TunerApp::apply`] applies the actions in one place (scenario, saved work, banner,
+//! 3. `TunerApp::apply` applies the actions in one place (scenario, saved work, banner,
 //!    exports, playback, theme);
 //! 4. the runs recompute for the edited scenario when it is valid, and the address bar and the
 //!    saved work follow the running scenario in the same frame ([`Session::follow`], with the

@@ -1,6 +1,6 @@
 //! The 3-DOF PUMA560 rigid-body model: M(θ), h = Q(θ,θ̇)θ̇ and G(θ) of the paper's eq. 1.
 //!
-//! Closed form of Armstrong, Khatib & Burdick (ICRA 1986), the paper's ref. [39], exactly as
+//! Closed form of Armstrong, Khatib & Burdick (ICRA 1986), the paper's ref. \[39\], exactly as
 //! reconstructed in `shared/spec/EQUATIONS.md` ("Plant (eq. 1)"). Angle convention: θ2 = 0 upper
 //! arm horizontal, θ3 = 0 forearm perpendicular to the upper arm. θ1 does not enter.
 

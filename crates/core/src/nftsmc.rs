@@ -1,4 +1,4 @@
-//! Nonsingular fast terminal sliding mode control, the paper's comparison law from ref. [40].
+//! Nonsingular fast terminal sliding mode control, the paper's comparison law from ref. \[40\].
 //! Table 1: l = 5, q = 3, ϖ = 2, ξ = 0.01, Σ = 20 (the values are in `assets/presets/paper.json`).
 
 use crate::controller::{Command, Controller, Equation, Gains};

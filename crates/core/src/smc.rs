@@ -1,4 +1,4 @@
-//! Conventional sliding mode control, the paper's comparison law from ref. [14].
+//! Conventional sliding mode control, the paper's comparison law from ref. \[14\].
 //! Table 1: c = 2, ξ = 0.01, Σ = 20 (the values are in `assets/presets/paper.json`).
 
 use crate::controller::{Command, Controller, Equation, Gains};

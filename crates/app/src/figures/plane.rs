@@ -41,7 +41,7 @@ pub struct Plane {
     pub y_label: &'static str,
     pub value: Pair,
     /// Only this controller's runs (FTSMC's (s, v)), and what the plot is of it; in place of
-    /// the plot, when its run is not on screen, a message says why ([`absent`]).
+    /// the plot, when its run is not on screen, a message says why (`absent`).
     pub only: Option<(ControllerId, &'static str)>,
     /// A curve per controller on screen from the running scenario's gains, with its name in
     /// the hook (`<name>:<controller>`), drawn dashed.
