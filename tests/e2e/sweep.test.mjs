@@ -5,7 +5,8 @@
 // keeps its cells; diverged cells are drawn in their own red; the tracking-vs-chattering view
 // draws the cells; the open window starts the workers; an auto-tune finds the gains `smclab
 // tune` finds for its seed, its steps driven by the workers' answers rather than one a frame
-// (fewer frames pass than it has generations). Timings (first 8 × 8 map, whole map; from a
+// (fewer frames pass than it has generations); Stop holds a tune and Resume ends it where the
+// CLI does. Timings (first 8 × 8 map, whole map; from a
 // link and from Run; the issue's auto-tune) are
 // written to tests/e2e/out/sweep-timings.json for docs/benchmarks.md, never asserted.
 import { test, describe, before, after } from "node:test";
@@ -175,6 +176,43 @@ for (const mode of modes) {
       assert.equal(h.sweep.tune.best_cost, want.best.cost.cost);
       assert.deepEqual(Object.fromEntries(h.sweep.tune.best), want.best.gains);
       await page.screenshot({ path: path.join(OUT, `sweep-tune-${mode}.png`) });
+      assert.deepEqual(problems, []);
+    });
+
+    test("Stop holds an auto-tune, Resume takes it to the end smclab tune reaches", async () => {
+      // Over 60 s a run takes ≈ 0.1 s here: the 100 evaluations take ≈ 10 s, and the press on
+      // Stop lands within a frame or two (up to ≈ 1.5 s) of the first evaluations.
+      const frag = "v=1&preset=paper&t_end=60";
+      await page.goto("about:blank");
+      await page.goto(`${app.url}#${frag}`, { waitUntil: "load" });
+      await waitHook(page, (x) => x.ready && !x.busy, "the runs", 300_000);
+      await click(page, "sweep_open");
+      await waitHook(page, (x) => x.sweep.started, "the workers' start");
+      await click(page, "sweep_page:tune");
+      // Stop is laid out (disabled) before Run: its centre now, to press it without waiting.
+      const stop = centre(await hook(page), "tune_stop");
+      await click(page, "tune_run");
+      await waitHook(page, (x) => x.sweep.tune && x.sweep.tune.state === "running" && x.sweep.tune.evaluations > 0, "the tune's first evaluations");
+      await page.mouse.move(stop.x, stop.y);
+      await page.waitForTimeout(120);
+      await page.mouse.click(stop.x, stop.y);
+      let h = await waitHook(page, (x) => x.sweep.tune.state !== "running", "the stop");
+      assert.equal(h.sweep.tune.state, "stopped", `stopped after ${h.sweep.tune.evaluations} evaluations`);
+      // A batch already out still lands; after it, nothing is evaluated.
+      await page.waitForTimeout(2000);
+      const held = (await hook(page)).sweep.tune.evaluations;
+      await page.waitForTimeout(2000);
+      h = await hook(page);
+      assert.equal(h.sweep.tune.evaluations, held, "no evaluation while stopped");
+      console.log(`tune in ${mode}: held at ${held} of ${h.sweep.tune.budget} evaluations`);
+      assert.ok(held > 0 && held < h.sweep.tune.budget, `held at ${held}`);
+      await click(page, "tune_resume");
+      h = await waitHook(page, (x) => !["starting", "running", "stopped"].includes(x.sweep.tune.state), "the resumed tune", 600_000);
+      assert.equal(h.sweep.tune.state, "done", JSON.stringify(h.sweep.tune.error));
+      assert.equal(h.sweep.tune.evaluations, 100);
+      const want = cli(["tune", "--url", frag, "--free", "ftsmc.gamma1=0.1:10", "--free", "ftsmc.sigma1=5:200", "--free", "ftsmc.sigma2=5:200", "--cost", "e=1,tv=0.1", "--seed", "1", "--budget", "100"]);
+      assert.equal(h.sweep.tune.best_cost, want.best.cost.cost);
+      assert.deepEqual(Object.fromEntries(h.sweep.tune.best), want.best.gains);
       assert.deepEqual(problems, []);
     });
 
