@@ -16,6 +16,7 @@
 mod error;
 mod error_rate;
 pub mod limits;
+pub mod log_ticks;
 pub mod marks;
 mod phase;
 pub mod plane;

@@ -8,7 +8,7 @@ use egui_plot::{AxisHints, GridInput, GridMark};
 
 /// egui_plot's default `grid_spacing.min` (px): `GridInput::base_step_size` is this many
 /// pixels in plot units.
-const GRID_MIN_PX: f64 = 8.0;
+pub(super) const GRID_MIN_PX: f64 = 8.0;
 
 /// Tick marks over `bounds` (plot units) spread over `length_px` pixels: the smallest
 /// 1-2-5 step at least `min_px` apart, or a smaller one if that leaves fewer than three ticks
@@ -47,7 +47,7 @@ fn count((b0, b1): (f64, f64), step: f64) -> i64 {
 }
 
 /// The smallest 1-2-5 × 10ⁿ at least `x`.
-fn nice_at_least(x: f64) -> f64 {
+pub(super) fn nice_at_least(x: f64) -> f64 {
     let p = 10f64.powf(x.log10().floor());
     [1.0, 2.0, 5.0, 10.0]
         .into_iter()

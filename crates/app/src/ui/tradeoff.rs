@@ -3,12 +3,13 @@
 //! front (`sweeps::pareto`) drawn as a line through its points in the FTSMC colour, the rest
 //! pale; hover names a point's gains, a click loads the nearest point's.
 
+use crate::figures::log_ticks::{log_spacer, LOG_X_PX, LOG_Y_PX, X_EDGE_PX, X_LABELS};
 use crate::format::fmt_sig;
 use crate::sweeps::job::SweepJob;
 use crate::sweeps::pareto;
 use crate::widgets::Widgets;
 use egui::Ui;
-use egui_plot::{Line, PlotPoints, Points};
+use egui_plot::{AxisHints, Line, PlotPoints, Points};
 
 /// Pick radius of a click or hover (points).
 const PICK_PX: f32 = 14.0;
@@ -49,10 +50,14 @@ pub fn ui(
     let pow = |v: f64| fmt_sig(10f64.powf(v));
     let resp = super::fixed_plot("tradeoff")
         .height(height)
-        .x_axis_label("tracking error E (rad, mean of the joints), log")
+        .custom_x_axes(vec![AxisHints::new_x()
+            .label("tracking error E (rad, mean of the joints), log")
+            .formatter(move |m, _| pow(m.value))
+            .label_spacing(X_LABELS)])
         .y_axis_label("chattering Σ|Δτ| (N·m), log")
-        .x_axis_formatter(move |m, _| pow(m.value))
         .y_axis_formatter(move |m, _| pow(m.value))
+        .x_grid_spacer(log_spacer(LOG_X_PX, X_EDGE_PX))
+        .y_grid_spacer(log_spacer(LOG_Y_PX, 0.0))
         .sense(egui::Sense::click())
         .show(ui, |pu| {
             pu.points(Points::new("cells", pts.clone()).radius(2.5).color(pale));

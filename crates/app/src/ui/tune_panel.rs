@@ -7,6 +7,7 @@
 //! `tune_resume`, `tune_apply`, `tune_history`.
 
 use crate::action::{Action, Why};
+use crate::figures::{log_ticks, ticks};
 use crate::format::fmt_sig;
 use crate::sweeps::tune::{TuneAsk, TuneJob, TuneState};
 use crate::sweeps::tune_form::{bound_ok, TuneForm};
@@ -210,9 +211,14 @@ fn result(
             .allow_drag(false)
             .allow_zoom(false)
             .allow_scroll(false)
-            .x_axis_label("generation")
+            .custom_x_axes(vec![egui_plot::AxisHints::new_x()
+                .label("generation")
+                .formatter(|m, _| ticks::label(m.value, m.step_size))
+                .label_spacing(log_ticks::X_LABELS)])
             .y_axis_label("best cost (log)")
             .y_axis_formatter(|m, _| fmt_sig(10f64.powf(m.value)))
+            .x_grid_spacer(ticks::spacer(log_ticks::LOG_X_PX.0, log_ticks::LOG_X_PX.1))
+            .y_grid_spacer(log_ticks::log_spacer(log_ticks::LOG_Y_PX, 0.0))
             .show(ui, |pu| {
                 pu.line(
                     Line::new("best cost", PlotPoints::from(pts))
