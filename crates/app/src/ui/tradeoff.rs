@@ -4,6 +4,7 @@
 //! pale; hover names a point's gains, a click loads the nearest point's.
 
 use crate::figures::log_ticks::{log_spacer, LOG_X_PX, LOG_Y_PX, X_EDGE_PX, X_LABELS};
+use crate::figures::ticks;
 use crate::format::fmt_sig;
 use crate::sweeps::job::SweepJob;
 use crate::sweeps::pareto;
@@ -50,12 +51,17 @@ pub fn ui(
     let pow = |v: f64| fmt_sig(10f64.powf(v));
     let resp = super::fixed_plot("tradeoff")
         .height(height)
+        // Both axes as thick as their labels from the first frame on (egui_plot grows an axis a
+        // frame late: the first frame of the view cut the labels and overlaid the names).
         .custom_x_axes(vec![AxisHints::new_x()
             .label("tracking error E (rad, mean of the joints), log")
             .formatter(move |m, _| pow(m.value))
-            .label_spacing(X_LABELS)])
-        .y_axis_label("chattering Σ|Δτ| (N·m), log")
-        .y_axis_formatter(move |m, _| pow(m.value))
+            .label_spacing(X_LABELS)
+            .min_thickness(ticks::x_thickness(true, 1.0))])
+        .custom_y_axes(vec![AxisHints::new_y()
+            .label("chattering Σ|Δτ| (N·m), log")
+            .formatter(move |m, _| pow(m.value))
+            .min_thickness(ticks::Y_AXIS_WIDTH)])
         .x_grid_spacer(log_spacer(LOG_X_PX, X_EDGE_PX))
         .y_grid_spacer(log_spacer(LOG_Y_PX, 0.0))
         .sense(egui::Sense::click())

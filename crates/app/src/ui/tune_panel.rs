@@ -211,12 +211,17 @@ fn result(
             .allow_drag(false)
             .allow_zoom(false)
             .allow_scroll(false)
+            // Both axes as thick as their labels from the first frame on (egui_plot grows an
+            // axis a frame late).
             .custom_x_axes(vec![egui_plot::AxisHints::new_x()
                 .label("generation")
                 .formatter(|m, _| ticks::label(m.value, m.step_size))
-                .label_spacing(log_ticks::X_LABELS)])
-            .y_axis_label("best cost (log)")
-            .y_axis_formatter(|m, _| fmt_sig(10f64.powf(m.value)))
+                .label_spacing(log_ticks::X_LABELS)
+                .min_thickness(ticks::x_thickness(true, 1.0))])
+            .custom_y_axes(vec![egui_plot::AxisHints::new_y()
+                .label("best cost (log)")
+                .formatter(|m, _| fmt_sig(10f64.powf(m.value)))
+                .min_thickness(ticks::Y_AXIS_WIDTH)])
             .x_grid_spacer(ticks::spacer(log_ticks::LOG_X_PX.0, log_ticks::LOG_X_PX.1))
             .y_grid_spacer(log_ticks::log_spacer(log_ticks::LOG_Y_PX, 0.0))
             .show(ui, |pu| {
