@@ -20,13 +20,19 @@ const SETS: [&[f64]; 3] = [
 /// Marks over `bounds` (log10 units) spread over `length_px` pixels: `px.0` apart, or `px.1`
 /// where that gives fewer than three.
 pub fn log_marks(bounds: (f64, f64), length_px: f64, px: (f64, f64)) -> Vec<GridMark> {
+    marks_within(bounds, length_px / (bounds.1 - bounds.0), px)
+}
+
+/// Marks within `bounds` (log10 units) at `px_per_decade`: `px.0` apart, or `px.1` where that
+/// gives fewer than three. The spacing is chosen on the marks inside `bounds` only, so an
+/// axis' trimmed ends ([`log_spacer`]) count neither for its labels nor against them.
+fn marks_within(bounds: (f64, f64), px_per_decade: f64, px: (f64, f64)) -> Vec<GridMark> {
     let (b0, b1) = bounds;
     let span = b1 - b0;
-    if !(span.is_finite() && span > 0.0 && length_px.is_finite() && length_px > 0.0) {
+    if !(span.is_finite() && span > 0.0 && px_per_decade.is_finite() && px_per_decade > 0.0) {
         return Vec::new();
     }
     let (min_px, floor_px) = px;
-    let px_per_decade = length_px / span;
     // 10^b stays finite and normal (the bounds of a plot of finite positive values).
     let values = b0 > -300.0 && b1 < 300.0;
     if values && span <= 1.0 {
@@ -124,15 +130,16 @@ fn in_decades(b0: f64, b1: f64, set: &[f64], gap: f64) -> Vec<GridMark> {
 }
 
 /// The spacer of a log10 axis whose labels need `px` pixels ([`log_marks`]), with no mark
-/// within `edge_px` of either end.
+/// within `edge_px` of either end. The spacing is chosen among the marks that stay: choosing
+/// it on the whole axis let a pair at a trimmed end veto the closer step (a phone's E axis from
+/// 0.083 to 0.111 lost 0.105–0.110 and kept 0.0900 and 0.100 alone).
 pub fn log_spacer(px: (f64, f64), edge_px: f64) -> impl Fn(GridInput) -> Vec<GridMark> {
     move |input: GridInput| {
         let (b0, b1) = input.bounds;
-        let len = (b1 - b0) * GRID_MIN_PX / input.base_step_size;
-        let edge = (b1 - b0) * edge_px / len;
-        let mut m = log_marks(input.bounds, len, px);
-        m.retain(|g| g.value >= b0 + edge && g.value <= b1 - edge);
-        m
+        // Pixels per log10 unit (egui_plot's base step is GRID_MIN_PX long).
+        let px_per_decade = GRID_MIN_PX / input.base_step_size;
+        let edge = edge_px / px_per_decade;
+        marks_within((b0 + edge, b1 - edge), px_per_decade, px)
     }
 }
 
@@ -227,6 +234,35 @@ mod tests {
             v.len() >= 3 && v.iter().all(|x| (x - 0.11).abs() > 1e-12),
             "{v:?}"
         );
+    }
+
+    #[test]
+    fn the_trimmed_ends_do_not_decide_the_spacing() {
+        // The phone's trade-off view (390 × 844): the plot's E bounds 0.0826–0.111 over 285 px.
+        // On the whole axis 0.005 fails at its top pair (0.105–0.110, 45 px) and 0.010 gives
+        // 0.09, 0.10, 0.11, of which the edge takes 0.11: two labels.
+        let b = (0.0826f64.log10(), 0.111f64.log10());
+        let input = GridInput {
+            bounds: b,
+            base_step_size: (b.1 - b.0) * GRID_MIN_PX / 285.0,
+        };
+        let v = values(&log_spacer(LOG_X_PX, X_EDGE_PX)(input));
+        assert!(v.len() >= 4, "{v:?}");
+        let ppd = 285.0 / (b.1 - b.0);
+        for x in &v {
+            let r = (x / 0.005).round() * 0.005;
+            assert!((x - r).abs() < 1e-12, "{x} is not a multiple of 0.005");
+            let from_end = (x.log10() - b.0).min(b.1 - x.log10()) * ppd;
+            assert!(from_end >= X_EDGE_PX, "{x} is {from_end} px from an end");
+        }
+        let px: Vec<f64> = v.iter().map(|x| x.log10() * ppd).collect();
+        assert!(px.windows(2).all(|w| w[1] - w[0] >= LOG_X_PX.1), "{v:?}");
+        // Too short for anything inside its edges: nothing.
+        let tiny = GridInput {
+            bounds: b,
+            base_step_size: (b.1 - b.0) * GRID_MIN_PX / 40.0,
+        };
+        assert!(log_spacer(LOG_X_PX, X_EDGE_PX)(tiny).is_empty());
     }
 
     #[test]
