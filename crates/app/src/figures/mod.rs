@@ -25,6 +25,7 @@ mod surface;
 mod sv;
 mod theta;
 pub mod ticks;
+pub mod tile_ticks;
 pub mod time_series;
 mod torque;
 

@@ -6,11 +6,12 @@
 //! loads its gains. Tile (ix, iy) covers [ix, ix + 1] × [iy, iy + 1] in plot units; the axes
 //! are labelled with the swept values at the tiles' centres.
 
+use crate::figures::tile_ticks::tile_spacer;
 use crate::format::fmt_sig;
 use crate::sweeps::job::SweepJob;
 use crate::widgets::Widgets;
 use egui::{Color32, Ui};
-use egui_plot::{GridInput, GridMark, Heatmap, PlotPoint, Points};
+use egui_plot::{AxisHints, Heatmap, PlotPoint, Points};
 use smclab_core::sweep::{Axis, CellResult, CellStatus, Scale};
 
 /// Viridis at nine stops, low to high.
@@ -112,24 +113,6 @@ pub fn position(a: &Axis, v: f64) -> Option<f64> {
         .then(|| t * (a.n - 1) as f64 + 0.5)
 }
 
-/// Ticks at tiles' centres: about six of them, fewer where `len` points would put them
-/// closer than `min_gap` (egui_plot hides the labels of ticks closer than 60 points on x and 20
-/// on y, and fades them up to 80 and 30: a phone's map would have none on x).
-fn spacer(n: usize, len: f32, min_gap: f32) -> impl Fn(GridInput) -> Vec<GridMark> {
-    let per_tile = len / n.max(1) as f32;
-    let fit = (min_gap / per_tile.max(1e-3)).ceil() as usize;
-    move |_| {
-        let step = n.div_ceil(6).max(fit).max(1);
-        (0..n)
-            .step_by(step)
-            .map(|i| GridMark {
-                value: i as f64 + 0.5,
-                step_size: step as f64,
-            })
-            .collect()
-    }
-}
-
 fn label(a: &Axis, u: f64) -> String {
     let i = (u - 0.5).round();
     if i < 0.0 || i as usize >= a.n {
@@ -138,9 +121,11 @@ fn label(a: &Axis, u: f64) -> String {
     fmt_sig(a.value(i as usize))
 }
 
-/// The least distance between two labelled ticks (points): where egui_plot draws their
+/// The x axis' label spacing (points): labels fade in from its start and are at full strength
+/// from its end, the least distance between two ticks.
+const X_LABELS: std::ops::RangeInclusive<f32> = 40.0..=50.0;
+/// The least distance between two labelled y ticks (points): where egui_plot draws their
 /// labels at full strength.
-const X_TICK_GAP: f32 = 80.0;
 const Y_TICK_GAP: f32 = 30.0;
 
 /// What a click on the map asks for: the cell's indices.
@@ -183,13 +168,17 @@ pub fn ui(
         let resp = super::fixed_plot("gain-map")
             .width(plot_w)
             .height(height)
-            .x_axis_label(s.x.key)
+            // Labels at full strength 50 points apart on x (egui_plot's default, 60–80, left a
+            // phone's map two); the y axis keeps egui_plot's 20–30.
+            .custom_x_axes(vec![AxisHints::new_x()
+                .label(s.x.key)
+                .formatter(move |m, _| label(&xa, m.value))
+                .label_spacing(X_LABELS)])
             .y_axis_label(s.y.key)
-            // the tiles' extent: the plot less its y axis (≈ 60 points) or x axis (≈ 40)
-            .x_grid_spacer(spacer(nx, plot_w - 60.0, X_TICK_GAP))
-            .y_grid_spacer(spacer(ny, height - 40.0, Y_TICK_GAP))
-            .x_axis_formatter(move |m, _| label(&xa, m.value))
             .y_axis_formatter(move |m, _| label(&ya, m.value))
+            // the tiles' extent: the plot less its y axis (≈ 60 points) or x axis (≈ 40)
+            .x_grid_spacer(tile_spacer(nx, plot_w - 60.0, *X_LABELS.end()))
+            .y_grid_spacer(tile_spacer(ny, height - 40.0, Y_TICK_GAP))
             .include_x(0.0)
             .include_x(nx as f64)
             .include_y(0.0)
@@ -344,28 +333,6 @@ fn colour_bar(ui: &mut Ui, scale: Option<ColourScale>, height: f32, widgets: &mu
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn ticks_are_about_six_and_never_too_close_for_their_labels() {
-        let marks = |n: usize, len: f32, gap: f32| {
-            spacer(n, len, gap)(GridInput {
-                bounds: (0.0, n as f64),
-                base_step_size: 1.0,
-            })
-        };
-        // A laptop's map of 8: every second tile; of 64: every eleventh.
-        assert_eq!(marks(8, 520.0, X_TICK_GAP).len(), 4);
-        assert_eq!(marks(64, 520.0, Y_TICK_GAP).len(), 6);
-        // A phone's 150 points: labelled ticks stay 80 points apart (egui_plot would hide
-        // labels closer than 60).
-        for n in [2, 8, 32, 64] {
-            let m = marks(n, 150.0, X_TICK_GAP);
-            assert!(!m.is_empty(), "{n}");
-            let gap = m[0].step_size as f32 * 150.0 / n as f32;
-            assert!(gap >= X_TICK_GAP || m.len() == 1, "{n}: {gap}");
-            assert!(m.iter().all(|g| g.value > 0.0 && g.value < n as f64));
-        }
-    }
 
     #[test]
     fn the_scale_maps_its_ends_and_a_decade_on_log() {
