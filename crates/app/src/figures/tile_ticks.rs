@@ -25,7 +25,7 @@ pub fn tick_tiles(n: usize, fit: usize) -> Vec<usize> {
     };
     let step = n.div_ceil(MOST).max(fit).max(1);
     let mut t: Vec<usize> = (0..=last).step_by(step).collect();
-    let end = *t.last().unwrap_or(&0);
+    let end = t.last().copied().unwrap_or(0);
     if end != last {
         // The last tile is `last - end` < step after the last even tick: beside it when that is
         // more than half a step (and room enough for a label), else in its place (then a step
@@ -33,7 +33,8 @@ pub fn tick_tiles(n: usize, fit: usize) -> Vec<usize> {
         if 2 * (last - end) > step && last - end >= fit {
             t.push(last);
         } else if t.len() > 1 {
-            *t.last_mut().unwrap_or(&mut 0) = last;
+            t.pop();
+            t.push(last);
         } else if last >= fit {
             t.push(last);
         }
