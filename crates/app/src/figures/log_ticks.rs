@@ -143,17 +143,13 @@ pub fn log_spacer(px: (f64, f64), edge_px: f64) -> impl Fn(GridInput) -> Vec<Gri
     }
 }
 
-/// Pixels between the x labels of a log axis: the end of its label spacing ([`X_LABELS`], where
-/// they are drawn at full strength), or at the least about a label's width ("0.0850").
+/// Pixels between the x labels of a log axis: the end of their spacing (`ticks::X_LABELS`,
+/// where they are drawn at full strength), or at the least about a label's width ("0.0850").
 pub const LOG_X_PX: (f64, f64) = (50.0, 45.0);
 /// The same for the y labels (egui_plot's spacing of 20–30 px).
 pub const LOG_Y_PX: (f64, f64) = (30.0, 20.0);
 /// An x label's half width: no x mark this close to an end.
 pub const X_EDGE_PX: f64 = 22.0;
-
-/// The x axis' label spacing: the figures' (`ticks::x_axis`), narrower than egui_plot's 60–80,
-/// so that a phone-wide axis carries several labels.
-pub const X_LABELS: std::ops::RangeInclusive<f32> = 40.0..=50.0;
 
 #[cfg(test)]
 mod tests {
@@ -167,6 +163,14 @@ mod tests {
     fn gaps(m: &[GridMark], b0: f64, px_per_decade: f64) -> Vec<f64> {
         let px: Vec<f64> = m.iter().map(|g| (g.value - b0) * px_per_decade).collect();
         px.windows(2).map(|w| w[1] - w[0]).collect()
+    }
+
+    /// What egui_plot gives a spacer for `bounds` drawn over `len_px` pixels.
+    fn input(bounds: (f64, f64), len_px: f64) -> GridInput {
+        GridInput {
+            bounds,
+            base_step_size: (bounds.1 - bounds.0) * GRID_MIN_PX / len_px,
+        }
     }
 
     fn check(bounds: (f64, f64), len: f64, px: (f64, f64)) -> Vec<GridMark> {
@@ -217,18 +221,13 @@ mod tests {
     #[test]
     fn no_mark_lies_within_the_edge_of_the_axis() {
         let b = (0.084f64.log10(), 0.11f64.log10());
-        let input = GridInput {
-            bounds: b,
-            // 290 px long
-            base_step_size: (b.1 - b.0) * GRID_MIN_PX / 290.0,
-        };
         let all = log_marks(b, 290.0, LOG_X_PX);
         assert!(
             values(&all).iter().any(|x| (x - 0.11).abs() < 1e-12),
             "{:?}",
             values(&all)
         );
-        let kept = log_spacer(LOG_X_PX, X_EDGE_PX)(input);
+        let kept = log_spacer(LOG_X_PX, X_EDGE_PX)(input(b, 290.0));
         let v = values(&kept);
         assert!(
             v.len() >= 3 && v.iter().all(|x| (x - 0.11).abs() > 1e-12),
@@ -242,11 +241,7 @@ mod tests {
         // On the whole axis 0.005 fails at its top pair (0.105–0.110, 45 px) and 0.010 gives
         // 0.09, 0.10, 0.11, of which the edge takes 0.11: two labels.
         let b = (0.0826f64.log10(), 0.111f64.log10());
-        let input = GridInput {
-            bounds: b,
-            base_step_size: (b.1 - b.0) * GRID_MIN_PX / 285.0,
-        };
-        let v = values(&log_spacer(LOG_X_PX, X_EDGE_PX)(input));
+        let v = values(&log_spacer(LOG_X_PX, X_EDGE_PX)(input(b, 285.0)));
         assert!(v.len() >= 4, "{v:?}");
         let ppd = 285.0 / (b.1 - b.0);
         for x in &v {
@@ -258,11 +253,7 @@ mod tests {
         let px: Vec<f64> = v.iter().map(|x| x.log10() * ppd).collect();
         assert!(px.windows(2).all(|w| w[1] - w[0] >= LOG_X_PX.1), "{v:?}");
         // Too short for anything inside its edges: nothing.
-        let tiny = GridInput {
-            bounds: b,
-            base_step_size: (b.1 - b.0) * GRID_MIN_PX / 40.0,
-        };
-        assert!(log_spacer(LOG_X_PX, X_EDGE_PX)(tiny).is_empty());
+        assert!(log_spacer(LOG_X_PX, X_EDGE_PX)(input(b, 40.0)).is_empty());
     }
 
     #[test]

@@ -144,9 +144,14 @@ pub fn x_axis(label_text: &str, text: &AxisText) -> AxisHints<'static> {
         .label(text.name(label_text))
         .tick_label_font(text.font.clone())
         .formatter(|m, _| label(m.value, m.step_size))
-        .label_spacing(40.0 * s..=50.0 * s)
+        .label_spacing(X_LABELS.start() * s..=X_LABELS.end() * s)
         .min_thickness(x_thickness(!label_text.is_empty(), s))
 }
+
+/// The x labels' spacing (points, at a scale of 1): they fade in from its start and are drawn
+/// at full strength from its end. Narrower than egui_plot's 60–80, so that a phone-wide axis
+/// carries several labels; the figures' x axes, the log axes' (`log_ticks`) and the gain map's.
+pub const X_LABELS: std::ops::RangeInclusive<f32> = 40.0..=50.0;
 
 /// The y axis with its label; `log`: the values are log10 |y|, labelled as powers of ten.
 pub fn y_axis(label_text: String, log: bool, text: &AxisText) -> AxisHints<'static> {

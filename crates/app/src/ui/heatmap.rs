@@ -6,6 +6,7 @@
 //! loads its gains. Tile (ix, iy) covers [ix, ix + 1] × [iy, iy + 1] in plot units; the axes
 //! are labelled with the swept values at the tiles' centres.
 
+use crate::figures::ticks::X_LABELS;
 use crate::figures::tile_ticks::tile_spacer;
 use crate::format::fmt_sig;
 use crate::sweeps::job::SweepJob;
@@ -121,9 +122,6 @@ fn label(a: &Axis, u: f64) -> String {
     fmt_sig(a.value(i as usize))
 }
 
-/// The x axis' label spacing (points): labels fade in from its start and are at full strength
-/// from its end, the least distance between two ticks.
-const X_LABELS: std::ops::RangeInclusive<f32> = 40.0..=50.0;
 /// The least distance between two labelled y ticks (points): where egui_plot draws their
 /// labels at full strength.
 const Y_TICK_GAP: f32 = 30.0;

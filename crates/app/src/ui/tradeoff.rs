@@ -3,7 +3,7 @@
 //! front (`sweeps::pareto`) drawn as a line through its points in the FTSMC colour, the rest
 //! pale; hover names a point's gains, a click loads the nearest point's.
 
-use crate::figures::log_ticks::{log_spacer, LOG_X_PX, LOG_Y_PX, X_EDGE_PX, X_LABELS};
+use crate::figures::log_ticks::{log_spacer, LOG_X_PX, LOG_Y_PX, X_EDGE_PX};
 use crate::figures::ticks;
 use crate::format::fmt_sig;
 use crate::sweeps::job::SweepJob;
@@ -56,7 +56,7 @@ pub fn ui(
         .custom_x_axes(vec![AxisHints::new_x()
             .label("tracking error E (rad, mean of the joints), log")
             .formatter(move |m, _| pow(m.value))
-            .label_spacing(X_LABELS)
+            .label_spacing(ticks::X_LABELS)
             .min_thickness(ticks::x_thickness(true, 1.0))])
         .custom_y_axes(vec![AxisHints::new_y()
             .label("chattering Σ|Δτ| (N·m), log")

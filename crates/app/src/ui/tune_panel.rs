@@ -216,7 +216,7 @@ fn result(
             .custom_x_axes(vec![egui_plot::AxisHints::new_x()
                 .label("generation")
                 .formatter(|m, _| ticks::label(m.value, m.step_size))
-                .label_spacing(log_ticks::X_LABELS)
+                .label_spacing(ticks::X_LABELS)
                 .min_thickness(ticks::x_thickness(true, 1.0))])
             .custom_y_axes(vec![egui_plot::AxisHints::new_y()
                 .label("best cost (log)")
