@@ -6,9 +6,9 @@
 // draws the cells; the open window starts the workers; an auto-tune finds the gains `smclab
 // tune` finds for its seed, its steps driven by the workers' answers rather than one a frame
 // (fewer frames pass than it has generations); Stop holds a tune and Resume ends it where the
-// CLI does. Timings (first 8 × 8 map, whole map; from a
-// link and from Run; the issue's auto-tune) are
-// written to tests/e2e/out/sweep-timings.json for docs/benchmarks.md, never asserted.
+// CLI does. Timings (first 8 × 8 map, whole map; from a link and from Run; the issue's
+// auto-tune) are written to tests/e2e/out/sweep-timings.json for docs/benchmarks.md, never
+// asserted.
 import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
@@ -54,11 +54,9 @@ async function openMap(page, fragment) {
   return { h, frames };
 }
 
-/** Opens a link (a new page), opens the window (which starts the workers), runs the Auto-tune
- *  tab's default search and waits for its end. `ms` counts from before the click on Run (the
- *  click helper waits for frames itself: an upper bound); `frames`: drawn from then to the
- *  end; `startedBefore`: whether the workers had started before the window opened. */
-async function tune(page, fragment) {
+/** Opens a link (a new page) and the window's Auto-tune tab (the open window starts the
+ *  workers). Returns whether the workers had started before the window opened. */
+async function openTune(page, fragment) {
   await page.goto("about:blank");
   await page.goto(`${app.url}#${fragment}`, { waitUntil: "load" });
   await waitHook(page, (h) => h.ready && !h.busy, "the runs", 300_000);
@@ -67,6 +65,19 @@ async function tune(page, fragment) {
   // The open window starts the workers ahead of a Run (they fetch and compile meanwhile).
   await waitHook(page, (x) => x.sweep.started, "the workers' start when the window opens");
   await click(page, "sweep_page:tune");
+  return startedBefore;
+}
+
+/** `smclab tune` with the Auto-tune tab's defaults on a link. */
+function cliTune(fragment) {
+  return cli(["tune", "--url", fragment, "--free", "ftsmc.gamma1=0.1:10", "--free", "ftsmc.sigma1=5:200", "--free", "ftsmc.sigma2=5:200", "--cost", "e=1,tv=0.1", "--seed", "1", "--budget", "100"]);
+}
+
+/** Runs the Auto-tune tab's default search on a link (`openTune`) and waits for its end.
+ *  `ms` counts from before the click on Run (the click helper waits for frames itself: an
+ *  upper bound); `frames`: drawn from then to the end. */
+async function tune(page, fragment) {
+  const startedBefore = await openTune(page, fragment);
   const f0 = (await hook(page)).frame;
   const t0 = Date.now();
   await click(page, "tune_run");
@@ -172,7 +183,7 @@ for (const mode of modes) {
       const generations = h.sweep.tune.history.length;
       console.log(`tune in ${mode}: ${h.sweep.tune.evaluations} evaluations, ${generations} generations, ${frames} frames, ${ms} ms`);
       assert.ok(frames * 2 < generations, `${frames} frames for ${generations} generations`);
-      const want = cli(["tune", "--url", SCENARIO, "--free", "ftsmc.gamma1=0.1:10", "--free", "ftsmc.sigma1=5:200", "--free", "ftsmc.sigma2=5:200", "--cost", "e=1,tv=0.1", "--seed", "1", "--budget", "100"]);
+      const want = cliTune(SCENARIO);
       assert.equal(h.sweep.tune.best_cost, want.best.cost.cost);
       assert.deepEqual(Object.fromEntries(h.sweep.tune.best), want.best.gains);
       await page.screenshot({ path: path.join(OUT, `sweep-tune-${mode}.png`) });
@@ -183,12 +194,7 @@ for (const mode of modes) {
       // Over 60 s a run takes ≈ 0.1 s here: the 100 evaluations take ≈ 10 s, and the press on
       // Stop lands within a frame or two (up to ≈ 1.5 s) of the first evaluations.
       const frag = "v=1&preset=paper&t_end=60";
-      await page.goto("about:blank");
-      await page.goto(`${app.url}#${frag}`, { waitUntil: "load" });
-      await waitHook(page, (x) => x.ready && !x.busy, "the runs", 300_000);
-      await click(page, "sweep_open");
-      await waitHook(page, (x) => x.sweep.started, "the workers' start");
-      await click(page, "sweep_page:tune");
+      await openTune(page, frag);
       // Stop is laid out (disabled) before Run: its centre now, to press it without waiting.
       const stop = centre(await hook(page), "tune_stop");
       await click(page, "tune_run");
@@ -210,7 +216,7 @@ for (const mode of modes) {
       h = await waitHook(page, (x) => !["starting", "running", "stopped"].includes(x.sweep.tune.state), "the resumed tune", 600_000);
       assert.equal(h.sweep.tune.state, "done", JSON.stringify(h.sweep.tune.error));
       assert.equal(h.sweep.tune.evaluations, 100);
-      const want = cli(["tune", "--url", frag, "--free", "ftsmc.gamma1=0.1:10", "--free", "ftsmc.sigma1=5:200", "--free", "ftsmc.sigma2=5:200", "--cost", "e=1,tv=0.1", "--seed", "1", "--budget", "100"]);
+      const want = cliTune(frag);
       assert.equal(h.sweep.tune.best_cost, want.best.cost.cost);
       assert.deepEqual(Object.fromEntries(h.sweep.tune.best), want.best.gains);
       assert.deepEqual(problems, []);

@@ -42,19 +42,26 @@ pub(crate) fn reference(spec: &TuneSpec) -> (Vec<f64>, Vec<(&'static str, f64)>)
     (costs, p.gains(u))
 }
 
-fn run(job: &mut TuneJob, pool: &mut Pool) {
+/// Polls and pumps, a millisecond apart, until `done` (at most 20 s: a stuck tune fails).
+fn pump_until(job: &mut TuneJob, pool: &mut Pool, done: impl Fn(&TuneJob) -> bool) {
     for _ in 0..20_000 {
         let got = pool.poll();
         job.pump(pool, got);
-        if matches!(
-            job.state,
-            TuneState::Done | TuneState::Failed | TuneState::Stopped
-        ) {
+        if done(job) {
             return;
         }
         std::thread::sleep(std::time::Duration::from_millis(1));
     }
-    panic!("the tune did not finish");
+    panic!("the tune did not get there: {:?}", job.state);
+}
+
+fn run(job: &mut TuneJob, pool: &mut Pool) {
+    pump_until(job, pool, |j| {
+        matches!(
+            j.state,
+            TuneState::Done | TuneState::Failed | TuneState::Stopped
+        )
+    });
 }
 
 #[test]
@@ -133,11 +140,7 @@ fn stop_and_resume_reach_the_same_result() {
     let mut pool = Pool::new(&egui::Context::default());
     let mut job = TuneJob::new(&s, &base(), &mut pool).unwrap();
     // Run until the first batch has been told, then stop.
-    while job.history.is_empty() {
-        let got = pool.poll();
-        job.pump(&mut pool, got);
-        std::thread::sleep(std::time::Duration::from_millis(1));
-    }
+    pump_until(&mut job, &mut pool, |j| !j.history.is_empty());
     job.stop();
     for _ in 0..50 {
         let got = pool.poll();
@@ -159,11 +162,7 @@ fn a_tune_interrupted_mid_batch_sends_the_missing_runs_again_on_resume() {
     let (costs, _) = reference(&s);
     let mut pool = Pool::new(&egui::Context::default());
     let mut job = TuneJob::new(&s, &base(), &mut pool).unwrap();
-    while job.state == TuneState::Starting {
-        let got = pool.poll();
-        job.pump(&mut pool, got);
-        std::thread::sleep(std::time::Duration::from_millis(1));
-    }
+    pump_until(&mut job, &mut pool, |j| j.state != TuneState::Starting);
     job.pump(&mut pool, Vec::new());
     assert!(job.batch.is_some(), "a batch is out");
     pool.cancel();
