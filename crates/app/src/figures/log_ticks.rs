@@ -9,6 +9,7 @@
 
 use super::ticks::{nice_at_least, GRID_MIN_PX};
 use egui_plot::{GridInput, GridMark};
+use std::ops::RangeInclusive;
 
 /// The values per decade of each mantissa set, densest first.
 const SETS: [&[f64]; 3] = [
@@ -151,6 +152,32 @@ pub const LOG_Y_PX: (f64, f64) = (30.0, 20.0);
 /// An x label's half width: no x mark this close to an end.
 pub const X_EDGE_PX: f64 = 22.0;
 
+/// The label of a mark at `v` (log10 of the value) on an axis over `range` (log10 units), in
+/// one notation per axis: plain digits, 3 significant (as `format::fmt_sig`), where the whole
+/// axis lies within [10⁻³, 10⁶); else every label in scientific form with the digits its
+/// mantissa needs ("5e2 … 2e5"). A value's own notation mixed them on one axis: a chattering
+/// axis read "500 … 50000, 1.00e5, 2.00e5".
+pub fn label(v: f64, range: &RangeInclusive<f64>) -> String {
+    let x = 10f64.powf(v);
+    if !(x.is_normal() && x.is_finite()) {
+        // Beyond an f64 (the every-k-decades marks of a huge range): the decade.
+        return format!("1e{}", v.round());
+    }
+    if *range.start() >= -3.0 && *range.end() < 6.0 {
+        // The exponent of x rounded to 3 significant digits (0.09999… → 0.100, not 0.1000).
+        let mut e = x.log10().floor() as i32;
+        if (x / 10f64.powi(e) * 100.0).round() >= 1000.0 {
+            e += 1;
+        }
+        let decimals = (2 - e).max(0) as usize;
+        return format!("{x:.decimals$}");
+    }
+    (0..2)
+        .map(|d| format!("{x:.d$e}"))
+        .find(|s| s.parse::<f64>().is_ok_and(|y| (y - x).abs() <= 1e-9 * x))
+        .unwrap_or_else(|| format!("{x:.2e}"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -278,5 +305,37 @@ mod tests {
         assert!(log_marks((0.0, 1e-300), 100.0, LOG_Y_PX).len() <= 1);
         let m = log_marks((-1e6, 1e6), 300.0, LOG_Y_PX);
         assert!(m.len() <= 11, "{}", m.len());
+    }
+
+    /// The labels of an axis over [lo, hi] (values) at the marks `log_marks` gives it.
+    fn labels(lo: f64, hi: f64, len: f64) -> Vec<String> {
+        let b = (lo.log10(), hi.log10());
+        log_marks(b, len, LOG_Y_PX)
+            .iter()
+            .map(|m| label(m.value, &(b.0..=b.1)))
+            .collect()
+    }
+
+    #[test]
+    fn an_axis_writes_all_its_labels_in_one_notation() {
+        // The trade-off view's chattering axis of an 8 × 8 map (Σ|Δτ| from 400 to 2.5e5):
+        // plain digits, three significant, up to the 100000s.
+        let plain = labels(400.0, 2.5e5, 370.0);
+        assert!(plain.len() >= 5, "{plain:?}");
+        assert!(plain.iter().all(|l| !l.contains('e')), "{plain:?}");
+        assert!(plain.contains(&"200000".to_string()) && plain.contains(&"500".to_string()));
+        // Reaching 10⁶: scientific throughout, with the digits the mantissa needs.
+        let big = labels(400.0, 2.5e6, 600.0);
+        assert!(big.iter().all(|l| l.contains('e')), "{big:?}");
+        assert!(big.contains(&"2e6".to_string()) && big.contains(&"5e2".to_string()));
+        assert_eq!(labels(0.084, 0.109, 290.0)[..2], ["0.0850", "0.0900"]);
+        assert!(labels(0.084, 0.109, 290.0).contains(&"0.100".to_string()));
+        // Small values: scientific throughout, with the digits the mantissa needs.
+        let small = labels(2e-5, 3e-3, 300.0);
+        assert!(small.iter().all(|l| l.contains('e')), "{small:?}");
+        assert!(small.contains(&"1e-4".to_string()), "{small:?}");
+        assert_eq!(label(1.5e6f64.log10(), &(6.0..=6.5)), "1.5e6");
+        // Marks beyond an f64 say their decade.
+        assert_eq!(label(400.0, &(-500.0..=500.0)), "1e400");
     }
 }

@@ -3,7 +3,7 @@
 //! front (`sweeps::pareto`) drawn as a line through its points in the FTSMC colour, the rest
 //! pale; hover names a point's gains, a click loads the nearest point's.
 
-use crate::figures::log_ticks::{log_spacer, LOG_X_PX, LOG_Y_PX, X_EDGE_PX};
+use crate::figures::log_ticks::{label as log_label, log_spacer, LOG_X_PX, LOG_Y_PX, X_EDGE_PX};
 use crate::figures::ticks;
 use crate::format::fmt_sig;
 use crate::sweeps::job::SweepJob;
@@ -48,19 +48,18 @@ pub fn ui(
     let colour = crate::controllers::color(job.plan.controller);
     let pale = ui.visuals().weak_text_color().gamma_multiply(0.7);
     let front_pts: Vec<[f64; 2]> = front.iter().map(|&i| pts[i]).collect();
-    let pow = |v: f64| fmt_sig(10f64.powf(v));
     let resp = super::fixed_plot("tradeoff")
         .height(height)
         // Both axes as thick as their labels from the first frame on (egui_plot grows an axis a
         // frame late: the first frame of the view cut the labels and overlaid the names).
         .custom_x_axes(vec![AxisHints::new_x()
             .label("tracking error E (rad, mean of the joints), log")
-            .formatter(move |m, _| pow(m.value))
+            .formatter(|m, r| log_label(m.value, r))
             .label_spacing(ticks::X_LABELS)
             .min_thickness(ticks::x_thickness(true, 1.0))])
         .custom_y_axes(vec![AxisHints::new_y()
             .label("chattering Σ|Δτ| (N·m), log")
-            .formatter(move |m, _| pow(m.value))
+            .formatter(|m, r| log_label(m.value, r))
             .min_thickness(ticks::Y_AXIS_WIDTH)])
         .x_grid_spacer(log_spacer(LOG_X_PX, X_EDGE_PX))
         .y_grid_spacer(log_spacer(LOG_Y_PX, 0.0))
@@ -107,8 +106,8 @@ pub fn ui(
                 fmt_sig(s.x.value(ix)),
                 s.y.key,
                 fmt_sig(s.y.value(iy)),
-                pow(pts[i][0]),
-                pow(pts[i][1])
+                fmt_sig(10f64.powf(pts[i][0])),
+                fmt_sig(10f64.powf(pts[i][1]))
             ));
         });
     }

@@ -220,7 +220,7 @@ fn result(
                 .min_thickness(ticks::x_thickness(true, 1.0))])
             .custom_y_axes(vec![egui_plot::AxisHints::new_y()
                 .label("best cost (log)")
-                .formatter(|m, _| fmt_sig(10f64.powf(m.value)))
+                .formatter(|m, r| log_ticks::label(m.value, r))
                 .min_thickness(ticks::Y_AXIS_WIDTH)])
             .x_grid_spacer(ticks::spacer(log_ticks::LOG_X_PX.0, log_ticks::LOG_X_PX.1))
             .y_grid_spacer(log_ticks::log_spacer(log_ticks::LOG_Y_PX, 0.0))
