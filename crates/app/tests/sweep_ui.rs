@@ -289,7 +289,8 @@ fn a_link_map_due_while_the_scenario_is_invalid_says_why_it_waits_and_starts_onc
 }
 
 #[test]
-fn the_map_and_its_axes_fit_the_screen_as_the_window_opens_on_a_phone_a_laptop_and_a_projector() {
+fn the_map_and_its_axes_fit_the_screen_as_the_window_opens_on_a_phone_a_laptop_and_a_projector_whose_screen_it_uses(
+) {
     let frag = "v=1&preset=paper&t_end=0.2&sweep.x=ftsmc.sigma1:20:80:3:lin\
                 &sweep.y=ftsmc.alpha:0.6:0.9:2:lin&sweep.metric=e";
     for (w, hh) in [(390.0, 844.0), (1280.0, 720.0), (1920.0, 1080.0)] {
@@ -314,5 +315,12 @@ fn the_map_and_its_axes_fit_the_screen_as_the_window_opens_on_a_phone_a_laptop_a
         );
         assert!(tiles.height() >= 150.0, "{w}×{hh}: tiles {tiles:?}");
         assert!(tiles.right() <= w, "{w}×{hh}: {tiles:?}");
+        if w >= 1900.0 {
+            // A projector's map uses its screen: not a 560-point island in a 760-point window.
+            assert!(
+                tiles.height() >= 0.6 * hh && tiles.width() >= 0.4 * w,
+                "{w}×{hh}: tiles {tiles:?}"
+            );
+        }
     }
 }

@@ -146,7 +146,9 @@ impl SweepWindow {
             return actions;
         }
         let screen = ctx.content_rect();
-        let width = (screen.width() - 16.0).min(760.0);
+        // 760 points on a laptop; over half the screen on a larger one (a projector outside
+        // Present mode), so that the map is not an island in an empty screen.
+        let width = (screen.width() - 16.0).min(760f32.max(0.55 * screen.width()));
         let r = egui::Window::new("Sweep and tune")
             .open(open)
             .default_width(width)
@@ -289,9 +291,12 @@ impl SweepWindow {
         // The map, its axes and its note fit the screen under the form as the window first
         // opens (its contents start ≈ 100 points down), however many rows the form wrapped
         // into (a phone's form is about twice a laptop's); the window scrolls past that.
+        // At most 560 points tall, or 0.8 of the window's width where that is more: a large
+        // screen's map fills its window's height instead of leaving its lower third empty.
         let form = ui.cursor().top() - top;
+        let most = (0.8 * ui.available_width()).max(560.0);
         let height =
-            (ui.ctx().content_rect().height() - 100.0 - form - MAP_BELOW).clamp(200.0, 560.0);
+            (ui.ctx().content_rect().height() - 100.0 - form - MAP_BELOW).clamp(200.0, most);
         let s = job.sweep();
         let clicked = match self.tab {
             Tab::Map => {
