@@ -43,6 +43,44 @@ pub fn fmt_sig(x: f64) -> String {
     format!("{x:.decimals$}")
 }
 
+/// Whether the labels of an axis from `lo` to `hi` are written in plain digits: where every
+/// magnitude on it lies within [10⁻³, 10⁶) (on a linear axis, which may cross 0, its largest
+/// magnitude); else [`fmt_sig_as`] writes them all in scientific form. One notation per axis:
+/// a value-by-value choice mixed them ("10.0, 215, 4642, 1.00e5").
+pub fn plain_axis(lo: f64, hi: f64, log: bool) -> bool {
+    let (a, b) = (lo.abs().min(hi.abs()), lo.abs().max(hi.abs()));
+    (if log { a } else { b }) >= 1e-3 && b < 1e6
+}
+
+/// x with 3 significant digits in plain digits (`plain`) or in scientific form with the
+/// mantissa's trailing zeros dropped ("2e5", "4.64e3").
+pub fn fmt_sig_as(x: f64, plain: bool) -> String {
+    if !x.is_finite() {
+        return "—".into();
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    if !plain {
+        let s = format!("{x:.2e}");
+        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+        let m = if m.contains('.') {
+            m.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            m
+        };
+        return format!("{m}e{e}");
+    }
+    // The exponent of |x| rounded to 3 significant digits (0.09999… is 0.100, not 0.1000).
+    let a = x.abs();
+    let mut e = a.log10().floor() as i32;
+    if (a / 10f64.powi(e) * 100.0).round() >= 1000.0 {
+        e += 1;
+    }
+    let decimals = (2 - e).max(0) as usize;
+    format!("{x:.decimals$}")
+}
+
 /// A size for messages: `2.0 kB`, `1.5 MB`.
 pub fn human_bytes(n: usize) -> String {
     if n >= 1 << 20 {
@@ -76,5 +114,26 @@ mod tests {
         assert_eq!(drawable("θ\u{307}(0)"), "θ'(0)");
         assert_eq!(drawable("e\u{307}"), "\u{117}");
         assert_eq!(drawable("ϖ⁻¹"), "varpi ^-1");
+    }
+
+    #[test]
+    fn an_axis_notation_for_all_its_values() {
+        assert!(plain_axis(10.0, 1e5, true) && plain_axis(1e-3, 999_999.0, true));
+        assert!(!plain_axis(1e-4, 1.0, true) && !plain_axis(10.0, 1e6, true));
+        assert!(plain_axis(-0.5, 0.5, false) && !plain_axis(0.0, 1e-4, false));
+        let plain: Vec<String> = [10.0, 215.443, 4641.59, 1e5]
+            .iter()
+            .map(|&x| fmt_sig_as(x, true))
+            .collect();
+        assert_eq!(plain, ["10.0", "215", "4642", "100000"]);
+        assert_eq!(fmt_sig_as(0.099_999_9, true), "0.100");
+        assert_eq!(fmt_sig_as(-0.0850, true), "-0.0850");
+        let sci: Vec<String> = [1e-5, 2.154e-4, 0.5, 2e6, -1.5e7]
+            .iter()
+            .map(|&x| fmt_sig_as(x, false))
+            .collect();
+        assert_eq!(sci, ["1e-5", "2.15e-4", "5e-1", "2e6", "-1.5e7"]);
+        assert_eq!(fmt_sig_as(0.0, false), "0");
+        assert_eq!(fmt_sig_as(f64::INFINITY, true), "—");
     }
 }

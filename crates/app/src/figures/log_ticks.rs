@@ -8,6 +8,7 @@
 //! label spacing), and none within `edge_px` of an end (where its label would be cut).
 
 use super::ticks::{nice_at_least, GRID_MIN_PX};
+use crate::format::{fmt_sig_as, plain_axis};
 use egui_plot::{GridInput, GridMark};
 use std::ops::RangeInclusive;
 
@@ -153,29 +154,16 @@ pub const LOG_Y_PX: (f64, f64) = (30.0, 20.0);
 pub const X_EDGE_PX: f64 = 22.0;
 
 /// The label of a mark at `v` (log10 of the value) on an axis over `range` (log10 units), in
-/// one notation per axis: plain digits, 3 significant (as `format::fmt_sig`), where the whole
-/// axis lies within [10⁻³, 10⁶); else every label in scientific form with the digits its
-/// mantissa needs ("5e2 … 2e5"). A value's own notation mixed them on one axis: a chattering
-/// axis read "500 … 50000, 1.00e5, 2.00e5".
+/// one notation for the whole axis (`format::plain_axis`): a value's own notation mixed them
+/// on one axis, a chattering axis read "500 … 50000, 1.00e5, 2.00e5".
 pub fn label(v: f64, range: &RangeInclusive<f64>) -> String {
     let x = 10f64.powf(v);
     if !(x.is_normal() && x.is_finite()) {
         // Beyond an f64 (the every-k-decades marks of a huge range): the decade.
         return format!("1e{}", v.round());
     }
-    if *range.start() >= -3.0 && *range.end() < 6.0 {
-        // The exponent of x rounded to 3 significant digits (0.09999… → 0.100, not 0.1000).
-        let mut e = x.log10().floor() as i32;
-        if (x / 10f64.powi(e) * 100.0).round() >= 1000.0 {
-            e += 1;
-        }
-        let decimals = (2 - e).max(0) as usize;
-        return format!("{x:.decimals$}");
-    }
-    (0..2)
-        .map(|d| format!("{x:.d$e}"))
-        .find(|s| s.parse::<f64>().is_ok_and(|y| (y - x).abs() <= 1e-9 * x))
-        .unwrap_or_else(|| format!("{x:.2e}"))
+    let plain = plain_axis(10f64.powf(*range.start()), 10f64.powf(*range.end()), true);
+    fmt_sig_as(x, plain)
 }
 
 #[cfg(test)]

@@ -8,7 +8,7 @@
 
 use crate::figures::ticks::X_LABELS;
 use crate::figures::tile_ticks::tile_spacer;
-use crate::format::fmt_sig;
+use crate::format::{fmt_sig, fmt_sig_as, plain_axis};
 use crate::sweeps::job::SweepJob;
 use crate::widgets::Widgets;
 use egui::{Color32, Ui};
@@ -114,12 +114,15 @@ pub fn position(a: &Axis, v: f64) -> Option<f64> {
         .then(|| t * (a.n - 1) as f64 + 0.5)
 }
 
+/// The label of tile u's value, in one notation for the whole axis (`format::plain_axis`:
+/// a log axis from 10 to 1e5 read "10.0, 215, 4642, 1.00e5").
 fn label(a: &Axis, u: f64) -> String {
     let i = (u - 0.5).round();
     if i < 0.0 || i as usize >= a.n {
         return String::new();
     }
-    fmt_sig(a.value(i as usize))
+    let plain = plain_axis(a.lo, a.hi, a.scale == Scale::Log);
+    fmt_sig_as(a.value(i as usize), plain)
 }
 
 /// The least distance between two labelled y ticks (points): where egui_plot draws their
@@ -286,8 +289,9 @@ fn colour_bar(ui: &mut Ui, scale: Option<ColourScale>, height: f32, widgets: &mu
             ui.allocate_exact_size(egui::vec2(88.0, height - 66.0), egui::Sense::hover());
         widgets.add(ui, "sweep_colour_bar", rect);
         let p = ui.painter_at(rect.expand(2.0));
-        // Inset by half a label's height, so the end labels are whole.
-        let inset = ui.text_style_height(&egui::TextStyle::Small) * 0.6;
+        // The values in the axes' size (they are how the map is read; the small style was
+        // half the tick labels' height), inset by half a label's height so the ends are whole.
+        let inset = ui.text_style_height(&egui::TextStyle::Body) * 0.6;
         let bar = egui::Rect::from_min_max(
             rect.min + egui::vec2(0.0, inset),
             egui::pos2(rect.left() + 16.0, rect.bottom() - inset),
@@ -300,16 +304,18 @@ fn colour_bar(ui: &mut Ui, scale: Option<ColourScale>, height: f32, widgets: &mu
             let r = egui::Rect::from_x_y_ranges(bar.x_range(), y0..=y1);
             p.rect_filled(r, 0.0, viridis(f0 as f64 + 0.5 / steps as f64));
         }
-        let font = egui::TextStyle::Small.resolve(ui.style());
+        let font = egui::TextStyle::Body.resolve(ui.style());
         let text = ui.visuals().text_color();
         if let Some(sc) = scale {
+            // One notation for the bar's five values, as for the axes.
+            let plain = plain_axis(sc.lo, sc.hi, sc.log);
             for k in 0..5 {
                 let f = k as f64 / 4.0;
                 let y = bar.bottom() - f as f32 * bar.height();
                 p.text(
                     egui::pos2(bar.right() + 4.0, y),
                     egui::Align2::LEFT_CENTER,
-                    fmt_sig(sc.value_at(f)),
+                    fmt_sig_as(sc.value_at(f), plain),
                     font.clone(),
                     text,
                 );
@@ -357,5 +363,19 @@ mod tests {
         assert_eq!(label(&a, 2.5), "1000");
         let l = Axis::new("x", "smc.c", 0.0, 10.0, 11, Scale::Linear).unwrap();
         assert!((position(&l, 5.0).unwrap() - 5.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn an_axis_labels_its_tiles_in_one_notation() {
+        let labels =
+            |a: &Axis| -> Vec<String> { (0..a.n).map(|i| label(a, i as f64 + 0.5)).collect() };
+        // The diverged-cells test's axis: "10.0, 215, 4642, 1.00e5" before.
+        let a = Axis::new("x", "ftsmc.sigma1", 10.0, 1e5, 4, Scale::Log).unwrap();
+        assert_eq!(labels(&a), ["10.0", "215", "4642", "100000"]);
+        let big = Axis::new("x", "ftsmc.sigma1", 10.0, 1e7, 4, Scale::Log).unwrap();
+        assert_eq!(labels(&big), ["1e1", "1e3", "1e5", "1e7"]);
+        // A linear axis through 0: its largest magnitude decides.
+        let l = Axis::new("y", "traj.offset", -0.5, 0.5, 3, Scale::Linear).unwrap();
+        assert_eq!(labels(&l), ["-0.500", "0", "0.500"]);
     }
 }
