@@ -52,8 +52,7 @@ pub fn plain_axis(lo: f64, hi: f64, log: bool) -> bool {
     (if log { a } else { b }) >= 1e-3 && b < 1e6
 }
 
-/// x with 3 significant digits in plain digits (`plain`) or in scientific form with the
-/// mantissa's trailing zeros dropped ("2e5", "4.64e3").
+/// x with 3 significant digits, in plain digits (`plain`) or in scientific form ("2.60e6").
 pub fn fmt_sig_as(x: f64, plain: bool) -> String {
     if !x.is_finite() {
         return "—".into();
@@ -62,14 +61,7 @@ pub fn fmt_sig_as(x: f64, plain: bool) -> String {
         return "0".into();
     }
     if !plain {
-        let s = format!("{x:.2e}");
-        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
-        let m = if m.contains('.') {
-            m.trim_end_matches('0').trim_end_matches('.')
-        } else {
-            m
-        };
-        return format!("{m}e{e}");
+        return format!("{x:.2e}");
     }
     // The exponent of |x| rounded to 3 significant digits (0.09999… is 0.100, not 0.1000).
     let a = x.abs();
@@ -79,6 +71,31 @@ pub fn fmt_sig_as(x: f64, plain: bool) -> String {
     }
     let decimals = (2 - e).max(0) as usize;
     format!("{x:.decimals$}")
+}
+
+/// [`fmt_sig_as`] for an axis' label: a scientific mantissa without its trailing zeros ("2e5",
+/// "4.64e3"; a column of a table keeps them, so that its digits line up).
+pub fn fmt_tick_as(x: f64, plain: bool) -> String {
+    let s = fmt_sig_as(x, plain);
+    match s.split_once('e') {
+        Some((m, e)) if m.contains('.') => {
+            format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.'))
+        }
+        _ => s,
+    }
+}
+
+/// Numbers shown side by side (a table's row) in one notation ([`plain_axis`] over their
+/// nonzero magnitudes): `fmt_sig` value by value put "2.16e5" beside "62349", which reads as
+/// the larger at a glance.
+pub fn fmt_sig_row<const N: usize>(v: [f64; N]) -> [String; N] {
+    let mags = v
+        .iter()
+        .map(|x| x.abs())
+        .filter(|a| a.is_finite() && *a > 0.0);
+    let (lo, hi) = mags.fold((f64::INFINITY, 0.0f64), |(l, h), a| (l.min(a), h.max(a)));
+    let plain = lo > hi || plain_axis(lo, hi, true);
+    v.map(|x| fmt_sig_as(x, plain))
 }
 
 /// A size for messages: `2.0 kB`, `1.5 MB`.
@@ -130,10 +147,33 @@ mod tests {
         assert_eq!(fmt_sig_as(-0.0850, true), "-0.0850");
         let sci: Vec<String> = [1e-5, 2.154e-4, 0.5, 2e6, -1.5e7]
             .iter()
-            .map(|&x| fmt_sig_as(x, false))
+            .map(|&x| fmt_tick_as(x, false))
             .collect();
         assert_eq!(sci, ["1e-5", "2.15e-4", "5e-1", "2e6", "-1.5e7"]);
-        assert_eq!(fmt_sig_as(0.0, false), "0");
+        assert_eq!(fmt_sig_as(2.6e6, false), "2.60e6");
+        assert_eq!(fmt_tick_as(100000.0, true), "100000");
+        assert_eq!(fmt_tick_as(0.0, false), "0");
         assert_eq!(fmt_sig_as(f64::INFINITY, true), "—");
+    }
+
+    #[test]
+    fn a_row_of_numbers_shares_one_notation() {
+        assert_eq!(
+            fmt_sig_row([215_987.4, 472_831.0, 62_349.2]),
+            ["215987", "472831", "62349"]
+        );
+        assert_eq!(
+            fmt_sig_row([2.6e6, 4.7e5, 62_349.0]),
+            ["2.60e6", "4.70e5", "6.23e4"]
+        );
+        assert_eq!(
+            fmt_sig_row([0.0441, 0.0, 3e-4]),
+            ["4.41e-2", "0", "3.00e-4"]
+        );
+        assert_eq!(
+            fmt_sig_row([0.0441, 0.0, 0.0297]),
+            ["0.0441", "0", "0.0297"]
+        );
+        assert_eq!(fmt_sig_row([0.0, f64::NAN, 0.0]), ["0", "—", "0"]);
     }
 }

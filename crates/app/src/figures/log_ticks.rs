@@ -8,7 +8,7 @@
 //! label spacing), and none within `edge_px` of an end (where its label would be cut).
 
 use super::ticks::{nice_at_least, GRID_MIN_PX};
-use crate::format::{fmt_sig_as, plain_axis};
+use crate::format::{fmt_tick_as, plain_axis};
 use egui_plot::{GridInput, GridMark};
 use std::ops::RangeInclusive;
 
@@ -163,7 +163,7 @@ pub fn label(v: f64, range: &RangeInclusive<f64>) -> String {
         return format!("1e{}", v.round());
     }
     let plain = plain_axis(10f64.powf(*range.start()), 10f64.powf(*range.end()), true);
-    fmt_sig_as(x, plain)
+    fmt_tick_as(x, plain)
 }
 
 #[cfg(test)]

@@ -8,7 +8,7 @@
 
 use crate::figures::ticks::X_LABELS;
 use crate::figures::tile_ticks::tile_spacer;
-use crate::format::{fmt_sig, fmt_sig_as, plain_axis};
+use crate::format::{fmt_sig, fmt_tick_as, plain_axis};
 use crate::sweeps::job::SweepJob;
 use crate::widgets::Widgets;
 use egui::{Color32, Ui};
@@ -122,7 +122,7 @@ fn label(a: &Axis, u: f64) -> String {
         return String::new();
     }
     let plain = plain_axis(a.lo, a.hi, a.scale == Scale::Log);
-    fmt_sig_as(a.value(i as usize), plain)
+    fmt_tick_as(a.value(i as usize), plain)
 }
 
 /// The least distance between two labelled y ticks (points): where egui_plot draws their
@@ -315,7 +315,7 @@ fn colour_bar(ui: &mut Ui, scale: Option<ColourScale>, height: f32, widgets: &mu
                 p.text(
                     egui::pos2(bar.right() + 4.0, y),
                     egui::Align2::LEFT_CENTER,
-                    fmt_sig_as(sc.value_at(f), plain),
+                    fmt_tick_as(sc.value_at(f), plain),
                     font.clone(),
                     text,
                 );

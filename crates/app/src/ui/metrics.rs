@@ -12,7 +12,7 @@
 
 use crate::colors;
 use crate::controllers;
-use crate::format::{drawable, fmt_sig};
+use crate::format::{drawable, fmt_sig, fmt_sig_row};
 use crate::modified;
 use crate::reference::{fmt_delta, fmt_e, fmt_pct, Compare, Delta, Pinned, Verdict};
 use crate::runs::Runs;
@@ -133,17 +133,17 @@ fn rows(runs: &Runs, compare: &Compare) -> Vec<Row> {
         out.push(Row::Text {
             label: "steady max |e| (rad)",
             tip: "max |e_j| over the steady-state window (the last 10 s for T ≥ 20 s, else the last third)",
-            values: m.steady_max_abs_error.map(fmt_sig),
+            values: fmt_sig_row(m.steady_max_abs_error),
         });
         out.push(Row::Text {
             label: "Σ|Δτ| (N·m)",
             tip: "Total variation of τ_j over the run: chattering shows here",
-            values: m.torque_total_variation.map(fmt_sig),
+            values: fmt_sig_row(m.torque_total_variation),
         });
         out.push(Row::Text {
             label: "peak |τ| (N·m)",
             tip: "max |τ_j| over the run",
-            values: m.peak_torque.map(fmt_sig),
+            values: fmt_sig_row(m.peak_torque),
         });
     }
     out
