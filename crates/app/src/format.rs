@@ -52,7 +52,8 @@ pub fn plain_axis(lo: f64, hi: f64, log: bool) -> bool {
     (if log { a } else { b }) >= 1e-3 && b < 1e6
 }
 
-/// x with 3 significant digits, in plain digits (`plain`) or in scientific form ("2.60e6").
+/// x with 3 significant digits, in plain digits (`plain`; a number of 1000 or more keeps all its
+/// integer digits, as `fmt_sig` does: "62349") or in scientific form ("2.60e6").
 pub fn fmt_sig_as(x: f64, plain: bool) -> String {
     if !x.is_finite() {
         return "—".into();
