@@ -315,6 +315,19 @@ fn the_map_and_its_axes_fit_the_screen_as_the_window_opens_on_a_phone_a_laptop_a
         );
         assert!(tiles.height() >= 150.0, "{w}×{hh}: tiles {tiles:?}");
         assert!(tiles.right() <= w, "{w}×{hh}: {tiles:?}");
+        // Nothing under the map or the trade-off view is cut: the window needs no scrolling.
+        for tab in ["tradeoff", "map"] {
+            let c = rect(&h, &format!("sweep_tab:{tab}")).center();
+            click(&mut h, c);
+            settle(&mut h);
+            let (note, window) = (rect(&h, "sweep_note"), rect(&h, "sweep_window"));
+            assert!(
+                note.bottom() <= window.bottom() - 4.0,
+                "{w}×{hh} {tab}: the note ends at {}, the window at {}",
+                note.bottom(),
+                window.bottom()
+            );
+        }
         if w >= 1900.0 {
             // A projector's map uses its screen: not a 560-point island in a 760-point window.
             assert!(

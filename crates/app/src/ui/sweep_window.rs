@@ -4,7 +4,7 @@
 //! (`heatmap.rs`) or the tracking-vs-chattering view (`tradeoff.rs`) of the sweep. A click on
 //! either loads that cell's gains (one undo step). Widget names: `sweep_run`, `sweep_cancel`,
 //! `sweep_tab:<map|tradeoff>`, `sweep_log`, `sweep_best`, `sweep_map`, `sweep_tradeoff`,
-//! `sweep_colour_bar`.
+//! `sweep_colour_bar`, `sweep_note` (the line under the map).
 
 use crate::action::{Action, Why};
 use crate::format::fmt_sig;
@@ -295,8 +295,15 @@ impl SweepWindow {
         // screen's map fills its window's height instead of leaving its lower third empty.
         let form = ui.cursor().top() - top;
         let most = (0.8 * ui.available_width()).max(560.0);
-        let height =
-            (ui.ctx().content_rect().height() - 100.0 - form - MAP_BELOW).clamp(200.0, most);
+        // The trade-off view has a line of its own under it (its count of cells on the front).
+        let below = MAP_BELOW
+            + match self.tab {
+                Tab::Map => 0.0,
+                Tab::Tradeoff => {
+                    ui.text_style_height(&egui::TextStyle::Small) + ui.spacing().item_spacing.y
+                }
+            };
+        let height = (ui.ctx().content_rect().height() - 100.0 - form - below).clamp(200.0, most);
         let s = job.sweep();
         let clicked = match self.tab {
             Tab::Map => {
@@ -308,12 +315,13 @@ impl SweepWindow {
         if let Some((ix, iy)) = clicked {
             actions.push(load(job, ix, iy));
         }
-        ui.small(format!(
+        let note = ui.small(format!(
             "{} · {} over T = {} s · ring: the running gains · star: the best cell",
             job.plan.controller.label(),
             s.metric,
             fmt_sig(job.base.t_end)
         ));
+        widgets.add(ui, "sweep_note", note.rect);
     }
 }
 
