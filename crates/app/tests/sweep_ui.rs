@@ -29,6 +29,21 @@ fn harness(app: TunerApp) -> Harness<'static, TunerApp> {
     h
 }
 
+/// Clicks the Auto-tune tab's Run and steps (with a little real time for the threads) until
+/// the tune is no longer starting or running.
+fn run_tune(h: &mut Harness<'static, TunerApp>) {
+    let r = rect(h, "tune_run");
+    click(h, r.center());
+    for _ in 0..4000 {
+        h.step();
+        let t = h.state().hook().sweep.tune.clone().expect("a tune");
+        if !matches!(t.state, "starting" | "running") {
+            return;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+}
+
 /// Steps (with a little real time for the threads) until the map is no longer running.
 fn finish(h: &mut Harness<'static, TunerApp>) {
     for _ in 0..4000 {
@@ -210,16 +225,7 @@ fn the_auto_tune_finds_the_clis_gains_for_its_seed_and_applies_them() {
     h.state_mut().sweep_window.tune_form.plants = 2;
     h.step();
     let spec = h.state().sweep_window.tune_form.spec().unwrap();
-    let r = rect(&h, "tune_run");
-    click(&mut h, r.center());
-    for _ in 0..4000 {
-        h.step();
-        let t = h.state().hook().sweep.tune.clone().expect("a tune");
-        if !matches!(t.state, "starting" | "running") {
-            break;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(2));
-    }
+    run_tune(&mut h);
     let t = h.state().hook().sweep.tune.clone().unwrap();
     assert_eq!(t.state, "done", "{:?}", t.error);
     assert_eq!(t.evaluations, 16);
@@ -335,5 +341,46 @@ fn the_map_and_its_axes_fit_the_screen_as_the_window_opens_on_a_phone_a_laptop_a
                 "{w}×{hh}: tiles {tiles:?}"
             );
         }
+    }
+}
+
+#[test]
+fn the_tunes_plot_grows_into_a_large_screen_and_everything_under_it_stays_in_the_window() {
+    // (A phone's form is longer than its screen: the window scrolls there.)
+    for (w, hh) in [(1280.0, 720.0), (1920.0, 1080.0)] {
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(w, hh))
+            .with_accessibility_check(false)
+            .build_ui_state(
+                |ui, app: &mut TunerApp| app.frame_ui(ui),
+                TunerApp::with_scenario(short(), "test".into()),
+            );
+        settle(&mut h);
+        h.state_mut().playback.playing = false;
+        let r = rect(&h, "sweep_open");
+        click(&mut h, r.center());
+        h.step();
+        let r = rect(&h, "sweep_page:tune");
+        click(&mut h, r.center());
+        h.state_mut().sweep_window.tune_form.budget = 6;
+        h.step();
+        run_tune(&mut h);
+        settle(&mut h);
+        assert_eq!(h.state().hook().sweep.tune.clone().unwrap().state, "done");
+        let (plot, cli) = (rect(&h, "tune_history"), rect(&h, "tune_cli"));
+        // (The rect is the plot's frame: 150 points less the x axis' 36.)
+        assert!(plot.height() >= 110.0, "{w}×{hh}: {plot:?}");
+        if w >= 1900.0 {
+            // Not a 150-point strip above an empty half window.
+            assert!(plot.height() >= 0.3 * hh, "{w}×{hh}: {plot:?}");
+        }
+        let window = rect(&h, "sweep_window");
+        // The last line under the plot (the command line beside Apply) is whole in the window.
+        assert!(
+            cli.bottom() <= window.bottom() - 4.0,
+            "{w}×{hh}: the command line ends at {}, the window at {}",
+            cli.bottom(),
+            window.bottom()
+        );
     }
 }

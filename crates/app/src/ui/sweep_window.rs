@@ -186,7 +186,9 @@ impl SweepWindow {
         ui.separator();
         if self.page == Page::Tune {
             let (form, err) = (&mut self.tune_form, &mut self.tune_error);
-            super::tune_panel::ui(ui, form, err, sweeps, widgets, actions);
+            // The points the tab may fill as the window first opens (as for the map, below).
+            let room = ui.ctx().content_rect().height() - 100.0 - (ui.cursor().top() - top);
+            super::tune_panel::ui(ui, form, err, sweeps, room, widgets, actions);
             return;
         }
         axis_row(ui, "x", &mut self.form.x);

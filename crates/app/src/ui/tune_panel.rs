@@ -4,7 +4,7 @@
 //! the seed), the seed and the budget; Run, Stop and Resume; the best cost per generation; the
 //! best gains, applied as one undo step (the address bar then carries them as a link), and the
 //! `smclab tune` command of the same search. Widget names: `tune_run`, `tune_stop`,
-//! `tune_resume`, `tune_apply`, `tune_history`.
+//! `tune_resume`, `tune_apply`, `tune_cli` (the command line beside it), `tune_history`.
 
 use crate::action::{Action, Why};
 use crate::figures::{log_ticks, ticks};
@@ -58,15 +58,18 @@ fn state_name(s: TuneState) -> &'static str {
     }
 }
 
-/// Draws the tab; `error`: why the last Run was refused.
+/// Draws the tab; `error`: why the last Run was refused; `room`: the points it may fill (the
+/// convergence plot grows into what the form leaves of them).
 pub fn ui(
     ui: &mut Ui,
     form: &mut TuneForm,
     error: &mut Option<String>,
     sweeps: &Sweeps,
+    room: f32,
     widgets: &mut Widgets,
     actions: &mut Vec<Action>,
 ) {
+    let start = ui.cursor().top();
     let busy = sweeps.tuning();
     ui.add_enabled_ui(!busy, |ui| form_ui(ui, form));
     ui.horizontal_wrapped(|ui| {
@@ -122,8 +125,14 @@ pub fn ui(
         ));
         return;
     };
-    result(ui, &t, form, widgets, actions);
+    let room = room - (ui.cursor().top() - start);
+    result(ui, &t, form, room, widgets, actions);
 }
+
+/// Points under the convergence plot: the best gains, Apply beside the command line (two
+/// lines where it wraps), the window's margin, and the ≈ 15 points by which the window's
+/// title bar puts the tab lower than the `room` it is given assumes.
+const TUNE_BELOW: f32 = 110.0;
 
 fn form_ui(ui: &mut Ui, form: &mut TuneForm) {
     ui.horizontal_wrapped(|ui| {
@@ -195,10 +204,15 @@ fn result(
     ui: &mut Ui,
     t: &TuneJob,
     form: &TuneForm,
+    room: f32,
     widgets: &mut Widgets,
     actions: &mut Vec<Action>,
 ) {
     if !t.history.is_empty() {
+        // 150 points, or more where the window has them (a large screen), at most 0.45 of
+        // its width.
+        let most = (0.45 * ui.available_width()).max(150.0);
+        let height = (room - TUNE_BELOW).clamp(150.0, most);
         let pts: Vec<[f64; 2]> = t
             .history
             .iter()
@@ -207,7 +221,7 @@ fn result(
             .map(|(i, c)| [(i + 1) as f64, c.log10()])
             .collect();
         let r = Plot::new("tune-history")
-            .height(150.0)
+            .height(height)
             .allow_drag(false)
             .allow_zoom(false)
             .allow_scroll(false)
@@ -257,6 +271,7 @@ fn result(
                 });
             }
         }
-        ui.weak(format!("CLI: {}", form.cli()));
+        let cli = ui.weak(format!("CLI: {}", form.cli()));
+        widgets.add(ui, "tune_cli", cli.rect);
     });
 }
