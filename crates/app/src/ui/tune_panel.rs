@@ -130,8 +130,8 @@ pub fn ui(
 }
 
 /// Points under the convergence plot: the best gains, Apply beside the command line (two
-/// lines where it wraps), the window's margin, and the ≈ 15 points by which the window's
-/// title bar puts the tab lower than the `room` it is given assumes.
+/// lines where it wraps), and the ≈ 40 points that the window's title bar and margins take
+/// from the `room` it is given (measured at 1280 × 720: the content runs from 113 to 692).
 const TUNE_BELOW: f32 = 110.0;
 
 fn form_ui(ui: &mut Ui, form: &mut TuneForm) {
