@@ -27,20 +27,10 @@ pub fn fmt_j3(v: &[f64; 3]) -> String {
     }
 }
 
-/// A number with 3 significant digits (scientific form when very small or large).
+/// A number with 3 significant digits (scientific form when very small or large): the
+/// notation chosen for this value alone (`fmt_sig_as` for numbers shown together).
 pub fn fmt_sig(x: f64) -> String {
-    if !x.is_finite() {
-        return "—".into();
-    }
-    let a = x.abs();
-    if a == 0.0 {
-        return "0".into();
-    }
-    if !(1e-3..1e5).contains(&a) {
-        return format!("{x:.2e}");
-    }
-    let decimals = (2 - a.log10().floor() as i32).max(0) as usize;
-    format!("{x:.decimals$}")
+    fmt_sig_as(x, (1e-3..1e5).contains(&x.abs()))
 }
 
 /// Whether the labels of an axis from `lo` to `hi` are written in plain digits: where every
@@ -53,7 +43,7 @@ pub fn plain_axis(lo: f64, hi: f64, log: bool) -> bool {
 }
 
 /// x with 3 significant digits, in plain digits (`plain`; a number of 1000 or more keeps all its
-/// integer digits, as `fmt_sig` does: "62349") or in scientific form ("2.60e6").
+/// integer digits: "62349") or in scientific form ("2.60e6").
 pub fn fmt_sig_as(x: f64, plain: bool) -> String {
     if !x.is_finite() {
         return "—".into();

@@ -158,7 +158,7 @@ pub const X_EDGE_PX: f64 = 22.0;
 /// on one axis, a chattering axis read "500 … 50000, 1.00e5, 2.00e5".
 pub fn label(v: f64, range: &RangeInclusive<f64>) -> String {
     let x = 10f64.powf(v);
-    if !(x.is_normal() && x.is_finite()) {
+    if !x.is_normal() {
         // Beyond an f64 (the every-k-decades marks of a huge range): the decade.
         return format!("1e{}", v.round());
     }

@@ -186,8 +186,7 @@ impl SweepWindow {
         ui.separator();
         if self.page == Page::Tune {
             let (form, err) = (&mut self.tune_form, &mut self.tune_error);
-            // The points the tab may fill as the window first opens (as for the map, below).
-            let room = ui.ctx().content_rect().height() - 100.0 - (ui.cursor().top() - top);
+            let room = room(ui, top);
             super::tune_panel::ui(ui, form, err, sweeps, room, widgets, actions);
             return;
         }
@@ -291,11 +290,10 @@ impl SweepWindow {
             }
         });
         // The map, its axes and its note fit the screen under the form as the window first
-        // opens (its contents start ≈ 100 points down), however many rows the form wrapped
-        // into (a phone's form is about twice a laptop's); the window scrolls past that.
-        // At most 560 points tall, or 0.8 of the window's width where that is more: a large
-        // screen's map fills its window's height instead of leaving its lower third empty.
-        let form = ui.cursor().top() - top;
+        // opens, however many rows the form wrapped into (a phone's form is about twice a
+        // laptop's); the window scrolls past that. At most 560 points tall, or 0.8 of the
+        // window's width where that is more: a large screen's map fills its window's height
+        // instead of leaving its lower third empty.
         let most = (0.8 * ui.available_width()).max(560.0);
         // The trade-off view has a line of its own under it (its count of cells on the front).
         let below = MAP_BELOW
@@ -305,7 +303,7 @@ impl SweepWindow {
                     ui.text_style_height(&egui::TextStyle::Small) + ui.spacing().item_spacing.y
                 }
             };
-        let height = (ui.ctx().content_rect().height() - 100.0 - form - below).clamp(200.0, most);
+        let height = (room(ui, top) - below).clamp(200.0, most);
         let s = job.sweep();
         let clicked = match self.tab {
             Tab::Map => {
@@ -325,6 +323,12 @@ impl SweepWindow {
         ));
         widgets.add(ui, "sweep_note", note.rect);
     }
+}
+
+/// The points left under the cursor as the window first opens: the screen less the ≈ 100
+/// points above the window's contents (`top`: their start) and what is already drawn.
+fn room(ui: &Ui, top: f32) -> f32 {
+    ui.ctx().content_rect().height() - 100.0 - (ui.cursor().top() - top)
 }
 
 /// Points under the map: its note and the window's margin.
