@@ -300,40 +300,46 @@ impl TunerApp {
 
         // (2) Panels.
         let mut actions = Vec::new();
-        egui::Panel::top("top").show(ui, |ui| {
-            actions.extend(ui::top::ui(
-                ui,
-                &mut self.view,
-                &mut self.playback,
-                &self.runs,
-                narrow,
-                &mut self.widgets,
-            ));
-        });
-        egui::Panel::top("work").show(ui, |ui| {
-            actions.extend(ui::strip::ui(
-                ui,
-                &self.session,
-                &self.runs,
-                &self.history,
-                &self.compare,
-                &mut self.presets.open,
-                &mut self.view.show_sweep,
-                self.recording.progress(),
-                now,
-                &mut self.widgets,
-            ));
-        });
-        if let Some((at, lesson)) = &self.lesson {
-            egui::Panel::bottom("lesson").show(ui, |ui| {
-                actions.extend(ui::lesson_bar::ui(
+        egui::Panel::top("top")
+            .frame(ui::backdrop::side_top(ui.style()))
+            .show(ui, |ui| {
+                actions.extend(ui::top::ui(
                     ui,
-                    at,
-                    lesson,
-                    &self.edit,
+                    &mut self.view,
+                    &mut self.playback,
+                    &self.runs,
+                    narrow,
                     &mut self.widgets,
                 ));
             });
+        egui::Panel::top("work")
+            .frame(ui::backdrop::side_top(ui.style()))
+            .show(ui, |ui| {
+                actions.extend(ui::strip::ui(
+                    ui,
+                    &self.session,
+                    &self.runs,
+                    &self.history,
+                    &self.compare,
+                    &mut self.presets.open,
+                    &mut self.view.show_sweep,
+                    self.recording.progress(),
+                    now,
+                    &mut self.widgets,
+                ));
+            });
+        if let Some((at, lesson)) = &self.lesson {
+            egui::Panel::bottom("lesson")
+                .frame(ui::backdrop::side_top(ui.style()))
+                .show(ui, |ui| {
+                    actions.extend(ui::lesson_bar::ui(
+                        ui,
+                        at,
+                        lesson,
+                        &self.edit,
+                        &mut self.widgets,
+                    ));
+                });
         }
         actions.extend(
             self.presets
@@ -431,5 +437,10 @@ fn set_theme(ctx: &egui::Context, dark: bool) {
 impl eframe::App for TunerApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         self.frame_ui(ui);
+    }
+
+    /// The panels' colour (`ui/backdrop.rs`: the panels have no fill of their own).
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        ui::backdrop::clear_color(visuals)
     }
 }

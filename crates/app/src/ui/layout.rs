@@ -193,56 +193,58 @@ impl Panels<'_> {
     fn column(self, ui: &mut Ui) -> (Vec<Action>, &'static str) {
         let mut actions = Vec::new();
         let mut arm_view = "painter";
-        egui::CentralPanel::default().show(ui, |ui| {
-            // Drag to scroll from the first frame: egui's default waits for a touch screen to
-            // be seen, so a phone's first swipe (its first touch) would not scroll the page.
-            egui::ScrollArea::vertical()
-                .id_salt("narrow")
-                .scroll_source(egui::containers::scroll_area::ScrollSource::ALL)
-                .show(ui, |ui| {
-                    if self.view.show_gains {
-                        egui::Frame::group(ui.style()).show(ui, |ui| {
-                            let g = self.gains.ui(ui, self.edit, self.errors, self.widgets);
-                            actions.extend(g);
-                        });
-                    }
-                    let w = ui.available_width();
-                    let size = Vec2::new(w, (w * 0.75).min(320.0));
-                    arm_view = self.arm.ui(ui, self.runs, self.t, size, self.widgets);
-                    self.plots.phone = true;
-                    let p = self.plots.ui(
-                        ui,
-                        self.runs,
-                        self.compare.shown(),
-                        self.t,
-                        5.0 * 170.0,
-                        self.widgets,
-                    );
-                    actions.extend(p);
-                    if self.view.show_metrics {
-                        ui.separator();
-                        // Its rows scroll under the header in a box shorter than the screen
-                        // (the page scrolls past it); sideways where the phone is narrower
-                        // than Table 2.
-                        let rows = PHONE_TABLE_ROWS * ui.ctx().content_rect().height();
-                        let side = side::Side {
-                            runs: self.runs,
-                            compare: self.compare,
-                            edit: self.edit,
-                            joints: self.plots.joints,
-                            t: self.t,
-                            theory: self.theory,
-                            widgets: self.widgets,
-                        };
-                        let tab = &mut self.view.side;
-                        let m = egui::ScrollArea::horizontal()
-                            .id_salt("metrics-narrow")
-                            .show(ui, |ui| side::ui(ui, tab, side, rows, false));
-                        actions.extend(m.inner);
-                        self.widgets.add(ui, "metrics", m.inner_rect);
-                    }
-                });
-        });
+        egui::CentralPanel::default()
+            .frame(super::backdrop::central(ui.style()))
+            .show(ui, |ui| {
+                // Drag to scroll from the first frame: egui's default waits for a touch screen to
+                // be seen, so a phone's first swipe (its first touch) would not scroll the page.
+                egui::ScrollArea::vertical()
+                    .id_salt("narrow")
+                    .scroll_source(egui::containers::scroll_area::ScrollSource::ALL)
+                    .show(ui, |ui| {
+                        if self.view.show_gains {
+                            egui::Frame::group(ui.style()).show(ui, |ui| {
+                                let g = self.gains.ui(ui, self.edit, self.errors, self.widgets);
+                                actions.extend(g);
+                            });
+                        }
+                        let w = ui.available_width();
+                        let size = Vec2::new(w, (w * 0.75).min(320.0));
+                        arm_view = self.arm.ui(ui, self.runs, self.t, size, self.widgets);
+                        self.plots.phone = true;
+                        let p = self.plots.ui(
+                            ui,
+                            self.runs,
+                            self.compare.shown(),
+                            self.t,
+                            5.0 * 170.0,
+                            self.widgets,
+                        );
+                        actions.extend(p);
+                        if self.view.show_metrics {
+                            ui.separator();
+                            // Its rows scroll under the header in a box shorter than the screen
+                            // (the page scrolls past it); sideways where the phone is narrower
+                            // than Table 2.
+                            let rows = PHONE_TABLE_ROWS * ui.ctx().content_rect().height();
+                            let side = side::Side {
+                                runs: self.runs,
+                                compare: self.compare,
+                                edit: self.edit,
+                                joints: self.plots.joints,
+                                t: self.t,
+                                theory: self.theory,
+                                widgets: self.widgets,
+                            };
+                            let tab = &mut self.view.side;
+                            let m = egui::ScrollArea::horizontal()
+                                .id_salt("metrics-narrow")
+                                .show(ui, |ui| side::ui(ui, tab, side, rows, false));
+                            actions.extend(m.inner);
+                            self.widgets.add(ui, "metrics", m.inner_rect);
+                        }
+                    });
+            });
         (actions, arm_view)
     }
 
@@ -258,6 +260,7 @@ impl Panels<'_> {
         };
         let g = layout.gains;
         let gains = egui::Panel::left(gains_id)
+            .frame(super::backdrop::side_top(ui.style()))
             .resizable(true)
             .default_size(g.default)
             .size_range(g.min..=g.max)
@@ -276,6 +279,7 @@ impl Panels<'_> {
         let s = layout.side;
         let show_metrics = self.view.show_metrics;
         let side = egui::Panel::right(side_id)
+            .frame(super::backdrop::side_top(ui.style()))
             .resizable(true)
             .default_size(s.default)
             .size_range(s.min..=s.max)
@@ -301,14 +305,16 @@ impl Panels<'_> {
                 }
             });
         grip(ui, side.response.rect, false, "grip:side", self.widgets);
-        egui::CentralPanel::default().show(ui, |ui| {
-            let h = ui.available_height();
-            self.widgets.add(ui, "plots", ui.max_rect());
-            let p = self
-                .plots
-                .ui(ui, self.runs, self.compare.shown(), self.t, h, self.widgets);
-            actions.extend(p);
-        });
+        egui::CentralPanel::default()
+            .frame(super::backdrop::central(ui.style()))
+            .show(ui, |ui| {
+                let h = ui.available_height();
+                self.widgets.add(ui, "plots", ui.max_rect());
+                let p = self
+                    .plots
+                    .ui(ui, self.runs, self.compare.shown(), self.t, h, self.widgets);
+                actions.extend(p);
+            });
         (actions, arm_view)
     }
 }

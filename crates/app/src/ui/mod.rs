@@ -2,6 +2,7 @@
 //! changes the scenario itself. Widget rectangles go to [`crate::widgets::Widgets`].
 
 pub mod arm;
+pub mod backdrop;
 pub mod banner;
 pub mod equations;
 pub mod gains;
