@@ -160,6 +160,9 @@ pub fn ui(
             scale.map_or(VIRIDIS[4], |sc| viridis(sc.fraction(v)))
         }
     };
+    // Once every tile has a colour they hide the plot's background: not painting it saves a
+    // layer of the map's pixels, which software rendering pays for (`backdrop.rs`).
+    let covered = values.iter().all(|v| !v.is_nan());
     let best = best_cell(job);
     let mut clicked = None;
     ui.horizontal(|ui| {
@@ -185,6 +188,7 @@ pub fn ui(
             .include_y(0.0)
             .include_y(ny as f64)
             .set_margin_fraction(egui::vec2(0.0, 0.0))
+            .show_background(!covered)
             .sense(egui::Sense::click())
             .show(ui, |pu| {
                 pu.heatmap(
