@@ -181,6 +181,21 @@ pub struct Panels<'a> {
 }
 
 impl Panels<'_> {
+    /// The section under the arm view (`side::ui`: its tabs and Table 2, the theory or the
+    /// equations), for a phone's column or the side column.
+    fn side(&mut self, ui: &mut Ui, rows_height: f32, own_scroll: bool) -> Vec<Action> {
+        let side = side::Side {
+            runs: self.runs,
+            compare: self.compare,
+            edit: self.edit,
+            joints: self.plots.joints,
+            t: self.t,
+            theory: self.theory,
+            widgets: self.widgets,
+        };
+        side::ui(ui, &mut self.view.side, side, rows_height, own_scroll)
+    }
+
     /// Draws the panels of `layout`. Returns the actions and which arm view drew.
     pub fn show(self, ui: &mut Ui, layout: &Layout) -> (Vec<Action>, &'static str) {
         match layout.kind {
@@ -190,7 +205,7 @@ impl Panels<'_> {
     }
 
     /// One scrolling column (phones).
-    fn column(self, ui: &mut Ui) -> (Vec<Action>, &'static str) {
+    fn column(mut self, ui: &mut Ui) -> (Vec<Action>, &'static str) {
         let mut actions = Vec::new();
         let mut arm_view = "painter";
         egui::CentralPanel::default()
@@ -227,19 +242,9 @@ impl Panels<'_> {
                             // (the page scrolls past it); sideways where the phone is narrower
                             // than Table 2.
                             let rows = PHONE_TABLE_ROWS * ui.ctx().content_rect().height();
-                            let side = side::Side {
-                                runs: self.runs,
-                                compare: self.compare,
-                                edit: self.edit,
-                                joints: self.plots.joints,
-                                t: self.t,
-                                theory: self.theory,
-                                widgets: self.widgets,
-                            };
-                            let tab = &mut self.view.side;
                             let m = egui::ScrollArea::horizontal()
                                 .id_salt("metrics-narrow")
-                                .show(ui, |ui| side::ui(ui, tab, side, rows, false));
+                                .show(ui, |ui| self.side(ui, rows, false));
                             actions.extend(m.inner);
                             self.widgets.add(ui, "metrics", m.inner_rect);
                         }
@@ -249,7 +254,7 @@ impl Panels<'_> {
     }
 
     /// Gains | plots | arm over metrics.
-    fn columns(self, ui: &mut Ui, layout: &Layout) -> (Vec<Action>, &'static str) {
+    fn columns(mut self, ui: &mut Ui, layout: &Layout) -> (Vec<Action>, &'static str) {
         self.plots.phone = false;
         let mut actions = Vec::new();
         let mut arm_view = "painter";
@@ -291,17 +296,7 @@ impl Panels<'_> {
                     ui.separator();
                     // The table scrolls itself, under a header that stays (`metrics` is the
                     // area it may draw in); the other sections scroll as a whole.
-                    let side = side::Side {
-                        runs: self.runs,
-                        compare: self.compare,
-                        edit: self.edit,
-                        joints: self.plots.joints,
-                        t: self.t,
-                        theory: self.theory,
-                        widgets: self.widgets,
-                    };
-                    let tab = &mut self.view.side;
-                    actions.extend(side::ui(ui, tab, side, f32::INFINITY, true));
+                    actions.extend(self.side(ui, f32::INFINITY, true));
                 }
             });
         grip(ui, side.response.rect, false, "grip:side", self.widgets);
