@@ -169,7 +169,15 @@ fn robust_costs_use_the_seeded_perturbed_plants() {
     let mut s = spec(&free, "e", 10, Some(3));
     let p = Problem::new(&s, &short()).unwrap();
     let scns = p.scenarios(&p.start());
-    assert_eq!(scns.len(), 3);
+    assert_eq!((scns.len(), p.runs_per_point()), (3, 3));
+    let nominal = Problem::new(&spec(&free, "e", 10, None), &short()).unwrap();
+    assert_eq!(
+        (
+            nominal.scenarios(&nominal.start()).len(),
+            nominal.runs_per_point()
+        ),
+        (1, 1)
+    );
     assert_eq!(scns[0], p.plants[0].apply(&p.scenario(&p.start())));
     assert_ne!(scns[0].plant, scns[1].plant);
     let e = p.evaluate(&p.start());

@@ -205,6 +205,11 @@ impl Problem {
         s
     }
 
+    /// How many runs one evaluation takes: `scenarios(u).len()` for every u.
+    pub fn runs_per_point(&self) -> usize {
+        self.plants.len().max(1)
+    }
+
     /// The scenarios one evaluation of u runs: the base's plant, or each perturbed plant.
     pub fn scenarios(&self, u: &[f64]) -> Vec<Scenario> {
         let s = self.scenario(u);
