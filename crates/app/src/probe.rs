@@ -50,6 +50,8 @@ impl Probe {
                     id,
                     fragment,
                     controller: c.as_str(),
+                    // A page script's fragment: its cost is not known here.
+                    steps: usize::MAX,
                 }),
                 None => self.record(Done {
                     id,

@@ -18,7 +18,8 @@
 //!   docs/benchmarks.md); natively, in `poll`. A result that lands while the feeder is borrowed
 //!   goes to `poll` as usual. `set_feeder(None)` before another caller's tasks.
 
-use smclab_core::job::{BUILD, PROTOCOL};
+use smclab_core::job::{self, BUILD, PROTOCOL};
+use smclab_core::{ControllerId, Scenario};
 use std::cell::RefCell;
 use std::rc::Rc;
 
@@ -30,6 +31,39 @@ pub struct Task {
     /// `share::encode` of the scenario (`smclab_core::job::request`).
     pub fragment: String,
     pub controller: &'static str,
+    /// Its integration steps (`Scenario::steps`), what it costs a worker: how many tasks a
+    /// worker is handed at once ([`takes_another`]). `usize::MAX` when unknown.
+    pub steps: usize,
+}
+
+impl Task {
+    /// The run of `controller` on `scn`.
+    pub fn new(id: u64, scn: &Scenario, controller: ControllerId) -> Task {
+        let (fragment, controller) = job::request(scn, controller);
+        Task {
+            id,
+            fragment,
+            controller,
+            steps: scn.steps(),
+        }
+    }
+}
+
+/// Steps of work a worker is handed ahead (what it runs and what waits in its own message
+/// queue): ≈ 0.1 s of a worker in wasm (≈ 1 µs a step). Enough that the worker never waits
+/// for the page's thread, which runs answers only between its own work of each frame (30–100
+/// ms in software rendering, docs/benchmarks.md); little enough that after a cancel a worker
+/// spends at most about that on tasks whose results are dropped.
+pub const AHEAD_STEPS: usize = 100_000;
+
+/// The most tasks a worker is handed ahead, however short (messages, not work, then dominate).
+pub const AHEAD_TASKS: usize = 32;
+
+/// Whether a worker holding `held` tasks of `held_steps` steps in all is handed another of
+/// `steps`: always up to two (the next one starts the moment the last one ends), then while
+/// the work handed stays within [`AHEAD_STEPS`] and [`AHEAD_TASKS`].
+pub fn takes_another(held: usize, held_steps: usize, steps: usize) -> bool {
+    held < 2 || (held < AHEAD_TASKS && held_steps.saturating_add(steps) <= AHEAD_STEPS)
 }
 
 /// A task's outcome, or why it has none.
@@ -120,6 +154,29 @@ mod tests {
     fn a_worker_that_did_not_start_says_why() {
         let m = load_failure("NetworkError: 404");
         assert!(m.contains("did not start (NetworkError: 404)"), "{m}");
+    }
+
+    #[test]
+    fn a_worker_is_handed_about_a_tenth_of_a_second_of_work_and_never_fewer_than_two_tasks() {
+        // The 10 s cells at h = 1 ms: ten of them.
+        let cell = 10_000;
+        let held = (0..)
+            .take_while(|&n| takes_another(n, n * cell, cell))
+            .count();
+        assert_eq!(held, 10);
+        // Long runs (a robust tune's 100 s evaluations, a link's 10⁶ steps): two, as before.
+        for long in [100_000, 1_000_000, usize::MAX] {
+            assert!(takes_another(0, 0, long) && takes_another(1, long, long));
+            assert!(!takes_another(2, long.saturating_mul(2), long));
+        }
+        // Short ones stop at the task limit, not at the steps.
+        let short = 10;
+        let held = (0..)
+            .take_while(|&n| takes_another(n, n * short, short))
+            .count();
+        assert_eq!(held, AHEAD_TASKS);
+        let t = Task::new(7, &Scenario::paper(), ControllerId::Ftsmc);
+        assert_eq!((t.id, t.controller, t.steps), (7, "ftsmc", 30_000));
     }
 
     #[test]

@@ -179,12 +179,7 @@ mod tests {
     fn task(id: u64, t_end: &str) -> Task {
         let mut scn = Scenario::paper();
         scn.set("t_end", t_end).unwrap();
-        let (fragment, controller) = job::request(&scn, ControllerId::Smc);
-        Task {
-            id,
-            fragment,
-            controller,
-        }
+        Task::new(id, &scn, ControllerId::Smc)
     }
 
     fn wait(pool: &mut Pool, n: usize) -> Vec<Done> {

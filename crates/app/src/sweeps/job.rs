@@ -7,12 +7,15 @@ use crate::platform::pool::{Done, Task};
 use crate::platform::Pool;
 use smclab_core::params::fmt_num;
 use smclab_core::sweep::{CellResult, GridCell, Plan, Sweep, SweepError};
-use smclab_core::{job, Scenario};
+use smclab_core::Scenario;
 use std::collections::HashMap;
 
 /// Cells handed to the pool ahead of the ones done (their fragments are a few hundred bytes
 /// each; a cancel drops them at once).
 pub const LOOKAHEAD: usize = 256;
+
+/// Cells encoded before they are handed to the pool, while a frame tops the look-ahead up.
+const SUBMIT_EVERY: usize = 16;
 
 /// Where a map stands.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -95,20 +98,21 @@ impl SweepJob {
         // once a frame (a few frames a second in a background tab or a software renderer).
         let want = (2 * pool.workers() + 2).max(LOOKAHEAD);
         let mut tasks = Vec::new();
-        while self.in_flight.len() + tasks.len() < want && self.next < self.plan.order().len() {
+        while self.in_flight.len() < want && self.next < self.plan.order().len() {
             let i = self.next;
             self.next += 1;
-            let (fragment, controller) = job::request(
-                &self.plan.scenario(self.plan.order()[i]),
-                self.plan.controller,
-            );
             let id = self.id_base + i as u64;
             self.in_flight.insert(id, i);
-            tasks.push(Task {
+            tasks.push(Task::new(
                 id,
-                fragment,
-                controller,
-            });
+                &self.plan.scenario(self.plan.order()[i]),
+                self.plan.controller,
+            ));
+            // The first ones go out before the rest are encoded: the workers start on them
+            // while the page encodes the look-ahead (≈ 20 ms for 256 cells in the browser).
+            if tasks.len() == SUBMIT_EVERY {
+                pool.submit(std::mem::take(&mut tasks));
+            }
         }
         if !tasks.is_empty() {
             pool.submit(tasks);
@@ -226,6 +230,7 @@ pub fn coarse_len(nx: usize, ny: usize) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use smclab_core::job;
     use smclab_core::objective::Metric;
     use smclab_core::sweep::{Axis, CellStatus, Scale};
 
@@ -268,6 +273,23 @@ mod tests {
         // They are the first cells of the order.
         let order = smclab_core::sweep::coarse_to_fine(32, 32);
         assert!(order[..64].iter().all(|c| c.ix % 4 == 0 && c.iy % 4 == 0));
+    }
+
+    #[test]
+    fn a_frame_hands_the_pool_the_whole_look_ahead_and_no_more() {
+        let mut pool = Pool::new(&egui::Context::default());
+        let mut job = SweepJob::new(&sweep(32), &base(), 0, 0.0).unwrap();
+        job.pump(&mut pool, Vec::new(), 0.0);
+        assert_eq!(
+            (job.in_flight.len(), pool.pending()),
+            (LOOKAHEAD, LOOKAHEAD)
+        );
+        // In the order, coarse first.
+        assert_eq!(job.next, LOOKAHEAD);
+        job.pump(&mut pool, Vec::new(), 0.0);
+        assert_eq!(pool.pending(), LOOKAHEAD);
+        job.cancel(&mut pool);
+        assert_eq!(pool.pending(), 0);
     }
 
     #[test]

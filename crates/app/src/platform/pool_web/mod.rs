@@ -1,8 +1,9 @@
 //! The pool in the browser: `worker_count(navigator.hardwareConcurrency)` Web Workers
 //! (`crates/worker`, each its own wasm build of the core), started at the first `submit` or by
-//! `warm`. The page keeps the queue and hands each worker [`DEPTH`] tasks at a time, so the order
-//! of submission (a sweep's coarse-to-fine) is kept and a cancel is prompt: it drops the queue,
-//! and the results of tasks already handed out come back under an older epoch and are ignored.
+//! `warm`. The page keeps the queue and hands each worker about a tenth of a second of work
+//! ahead (`pool::takes_another`), so the order of submission (a sweep's coarse-to-fine) is kept
+//! and a cancel is prompt: it drops the queue, and the results of tasks already handed out come
+//! back under an older epoch and are ignored.
 //! The workers' `onmessage` closures put results into `Inner::done`, hand the worker its next
 //! task and ask for a repaint; `poll` drains `done` each frame, unless a feeder is set: then
 //! the answer goes to it at once and its tasks are queued and handed out in the same
@@ -15,20 +16,15 @@
 
 mod worker;
 
-use super::pool::{hello_verdict, load_failure, worker_count, Done, SharedFeeder, Task};
+use super::pool::{
+    hello_verdict, load_failure, takes_another, worker_count, Done, SharedFeeder, Task,
+};
 use smclab_core::job::Outcome;
 use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::rc::Rc;
 use wasm_bindgen::{JsCast as _, JsValue};
 use worker::{get, js_text, spawn, OnError, OnMessage};
-
-/// Tasks handed to one worker before its first answer: the next one waits in the worker's own
-/// message queue, so it starts the moment the last one ends instead of after the page's thread
-/// has run the answer's `onmessage`, which waits behind a frame being drawn (in software
-/// rendering, hundreds of milliseconds; docs/benchmarks.md). Two keep the worker busy; more
-/// only delay a cancel.
-const DEPTH: usize = 2;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum State {
@@ -311,54 +307,71 @@ impl Inner {
         }
     }
 
-    /// Hands out queued tasks one round of the workers at a time, so a few tasks go to as many
-    /// workers, not [`DEPTH`] to the first.
+    /// Hands out queued tasks one to each worker at a time, so a few tasks go to as many
+    /// workers, not all to the first.
     fn dispatch_all(&mut self) {
-        for depth in 1..=DEPTH {
+        loop {
+            let mut handed = false;
             for i in 0..self.slots.len() {
-                self.dispatch_to(i, depth);
+                handed |= self.hand_one(i);
+            }
+            if !handed {
+                return;
             }
         }
     }
 
-    /// Hands slot `i` queued tasks while it is ready and holds fewer than [`DEPTH`].
+    /// Hands slot `i` queued tasks while it takes them.
     fn dispatch(&mut self, i: usize) {
-        self.dispatch_to(i, DEPTH);
+        while self.hand_one(i) {}
     }
 
-    /// Hands slot `i` queued tasks while it is ready and holds fewer than `depth`.
-    fn dispatch_to(&mut self, i: usize, depth: usize) {
-        while self.failure.is_none() {
-            let Some(slot) = self.slots.get_mut(i) else {
-                return;
-            };
-            if slot.state != State::Ready || slot.busy.len() >= depth {
-                return;
-            }
-            let Some(task) = self.queue.pop_front() else {
-                return;
-            };
-            self.seq += 1;
-            let msg = js_sys::Object::new();
-            for (k, v) in [
-                ("id", JsValue::from_f64(self.seq as f64)),
-                ("fragment", JsValue::from_str(&task.fragment)),
-                ("controller", JsValue::from_str(task.controller)),
-            ] {
-                let _ = js_sys::Reflect::set(&msg, &JsValue::from_str(k), &v);
-            }
-            match slot.worker.post_message(&msg) {
-                Ok(()) => slot.busy.push_back(Busy {
-                    seq: self.seq,
-                    epoch: self.epoch,
-                    task,
-                }),
-                Err(e) => self.done.push(Done {
-                    id: task.id,
-                    outcome: Err(format!("the sweep worker took no task: {}", js_text(&e))),
-                }),
-            }
+    /// Hands slot `i` the next queued task if it is ready and takes another
+    /// (`pool::takes_another`: the next one waits in the worker's own message queue, so it
+    /// starts the moment the last one ends instead of after the page's thread has run the
+    /// answer's `onmessage`, which waits behind the page's own work of a frame). Whether a
+    /// task left the queue.
+    fn hand_one(&mut self, i: usize) -> bool {
+        if self.failure.is_some() {
+            return false;
         }
+        let Some(slot) = self.slots.get_mut(i) else {
+            return false;
+        };
+        let held: usize = slot
+            .busy
+            .iter()
+            .fold(0, |n, b| n.saturating_add(b.task.steps));
+        let Some(next) = self.queue.front() else {
+            return false;
+        };
+        if slot.state != State::Ready || !takes_another(slot.busy.len(), held, next.steps) {
+            return false;
+        }
+        let Some(task) = self.queue.pop_front() else {
+            return false;
+        };
+        self.seq += 1;
+        let msg = js_sys::Object::new();
+        for (k, v) in [
+            ("id", JsValue::from_f64(self.seq as f64)),
+            ("fragment", JsValue::from_str(&task.fragment)),
+            ("controller", JsValue::from_str(task.controller)),
+        ] {
+            let _ = js_sys::Reflect::set(&msg, &JsValue::from_str(k), &v);
+        }
+        match slot.worker.post_message(&msg) {
+            Ok(()) => slot.busy.push_back(Busy {
+                seq: self.seq,
+                epoch: self.epoch,
+                task,
+            }),
+            Err(e) => self.done.push(Done {
+                id: task.id,
+                outcome: Err(format!("the sweep worker took no task: {}", js_text(&e))),
+            }),
+        }
+        true
     }
 
     /// Stops the pool: every worker terminated, every task of this epoch returned as an error.

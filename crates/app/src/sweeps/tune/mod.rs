@@ -13,7 +13,7 @@ use crate::platform::Pool;
 use smclab_core::params::fmt_num;
 use smclab_core::tune::nelder_mead::NelderMead;
 use smclab_core::tune::{Evaluation, Problem, TuneSpec};
-use smclab_core::{job, Scenario};
+use smclab_core::Scenario;
 use std::collections::HashMap;
 
 /// What the tune panel asks the app for.
@@ -67,12 +67,7 @@ impl TuneJob {
     /// Checks the spec on `base` and sends its starting run to the pool.
     pub fn new(spec: &TuneSpec, base: &Scenario, pool: &mut Pool) -> Result<TuneJob, String> {
         let (problem, start) = Problem::prepare(spec, base).map_err(|e| e.to_string())?;
-        let (fragment, controller) = job::request(&start, problem.controller);
-        pool.submit(vec![Task {
-            id: START,
-            fragment,
-            controller,
-        }]);
+        pool.submit(vec![Task::new(START, &start, problem.controller)]);
         Ok(TuneJob {
             problem,
             nm: None,
@@ -155,15 +150,10 @@ impl TuneJob {
                 if b.outcomes[i][k].is_some() {
                     continue;
                 }
-                let (fragment, controller) = job::request(s, self.problem.controller);
                 let id = self.next_id;
                 self.next_id += 1;
                 self.in_flight.insert(id, (i, k));
-                tasks.push(Task {
-                    id,
-                    fragment,
-                    controller,
-                });
+                tasks.push(Task::new(id, s, self.problem.controller));
             }
         }
         tasks
