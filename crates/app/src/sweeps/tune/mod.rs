@@ -128,7 +128,7 @@ impl TuneJob {
         }
         let outcomes: Vec<Vec<Option<(f64, bool)>>> = points
             .iter()
-            .map(|u| vec![None; self.problem.scenarios(u).len()])
+            .map(|_| vec![None; self.problem.runs_per_point()])
             .collect();
         let missing = outcomes.iter().map(Vec::len).sum();
         self.batch = Some(Batch {
