@@ -210,7 +210,7 @@ fn a_bad_form_names_its_field_and_runs_nothing() {
 
 #[test]
 fn the_auto_tune_finds_the_clis_gains_for_its_seed_and_applies_them() {
-    use smclab_core::tune::nelder_mead::NelderMead;
+    use smclab_core::tune::nelder_mead::minimize;
     use smclab_core::tune::Problem;
     let mut h = harness(TunerApp::with_scenario(short(), "test".into()));
     let r = rect(&h, "sweep_open");
@@ -232,15 +232,7 @@ fn the_auto_tune_finds_the_clis_gains_for_its_seed_and_applies_them() {
     assert!(!t.history.is_empty());
     // `smclab tune`'s loop on the same scenario and spec.
     let p = Problem::new(&spec, &short()).unwrap();
-    let mut nm = NelderMead::new(&p.start(), p.options());
-    loop {
-        let pts = nm.ask();
-        if pts.is_empty() {
-            break;
-        }
-        let c: Vec<f64> = pts.iter().map(|u| p.evaluate(u).cost).collect();
-        nm.tell(&c);
-    }
+    let nm = minimize(|u| p.evaluate(u).cost, &p.start(), p.options());
     let (u, cost) = nm.best().unwrap();
     assert_eq!(t.best_cost, Some(cost));
     let want: Vec<(String, f64)> = p.gains(u).into_iter().map(|(k, v)| (k.into(), v)).collect();

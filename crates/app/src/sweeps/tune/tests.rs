@@ -1,6 +1,7 @@
 //! The tune on the native pool against the CLI's loop (`smclab tune`) on this thread.
 
 use super::*;
+use smclab_core::tune::nelder_mead::minimize;
 use smclab_core::tune::{Aggregate, Cost, Free};
 
 fn spec(robust: Option<usize>) -> TuneSpec {
@@ -27,19 +28,9 @@ pub(crate) fn base() -> Scenario {
 /// The CLI's loop (`smclab tune`) on [`base`], on this thread: every cost, the best gains.
 pub(crate) fn reference(spec: &TuneSpec) -> (Vec<f64>, Vec<(&'static str, f64)>) {
     let p = Problem::new(spec, &base()).unwrap();
-    let mut nm = NelderMead::new(&p.start(), p.options());
-    let mut costs = Vec::new();
-    loop {
-        let pts = nm.ask();
-        if pts.is_empty() {
-            break;
-        }
-        let c: Vec<f64> = pts.iter().map(|u| p.evaluate(u).cost).collect();
-        costs.extend(&c);
-        nm.tell(&c);
-    }
+    let nm = minimize(|u| p.evaluate(u).cost, &p.start(), p.options());
     let (u, _) = nm.best().unwrap();
-    (costs, p.gains(u))
+    (nm.costs().to_vec(), p.gains(u))
 }
 
 /// Polls and pumps, a millisecond apart, until `done` (at most 20 s: a stuck tune fails).
