@@ -376,3 +376,41 @@ fn the_tunes_plot_grows_into_a_large_screen_and_everything_under_it_stays_in_the
         );
     }
 }
+
+#[test]
+fn before_a_map_the_window_is_as_tall_as_its_form_and_it_grows_to_hold_the_map() {
+    for (w, hh) in [(390.0, 844.0), (1280.0, 720.0), (1920.0, 1080.0)] {
+        let mut h = Harness::builder()
+            .with_size(egui::vec2(w, hh))
+            .with_accessibility_check(false)
+            .build_ui_state(
+                |ui, app: &mut TunerApp| app.frame_ui(ui),
+                TunerApp::with_scenario(short(), "test".into()),
+            );
+        settle(&mut h);
+        h.state_mut().playback.playing = false;
+        let r = rect(&h, "sweep_open");
+        click(&mut h, r.center());
+        settle(&mut h);
+        let (hint, window) = (rect(&h, "sweep_hint"), rect(&h, "sweep_window"));
+        // The hint is the form's last line: the window ends just under it (its margin).
+        assert!(
+            window.bottom() - hint.bottom() <= 24.0 && window.height() < 0.6 * hh,
+            "{w}×{hh}: the hint ends at {}, the window at {} ({window:?})",
+            hint.bottom(),
+            window.bottom()
+        );
+        h.state_mut().sweep_window.form.x.n = 2;
+        h.state_mut().sweep_window.form.y.n = 2;
+        h.step();
+        let r = rect(&h, "sweep_run");
+        click(&mut h, r.center());
+        finish(&mut h);
+        settle(&mut h);
+        let (tiles, grown) = (rect(&h, "sweep_map_tiles"), rect(&h, "sweep_window"));
+        assert!(
+            grown.contains_rect(tiles) && grown.height() > window.height() + 150.0,
+            "{w}×{hh}: the window {grown:?} around the tiles {tiles:?}"
+        );
+    }
+}

@@ -153,11 +153,20 @@ impl SweepWindow {
             .open(open)
             .default_width(width)
             .default_height(screen.height() - 90.0)
+            // As tall as its contents (the map's height follows the screen, `room`), at most
+            // the height above, scrolling beyond it: the form alone, before a map, is a short
+            // window, not a screen-high one two thirds empty. (egui's own `vscroll` keeps a
+            // window at its full height.) Its width the user may change.
+            .resizable([true, false])
             .default_pos([(screen.center().x - width / 2.0).max(4.0), 70.0])
             .constrain(true)
-            .vscroll(true)
             .show(ctx, |ui| {
-                self.contents(ui, sweeps, running, widgets, &mut actions)
+                egui::ScrollArea::vertical()
+                    .auto_shrink([false, true])
+                    .max_height(ui.available_height())
+                    .show(ui, |ui| {
+                        self.contents(ui, sweeps, running, widgets, &mut actions)
+                    });
             });
         if let Some(r) = r {
             widgets.add_zoomed(ctx.zoom_factor(), "sweep_window", r.response.rect);
@@ -252,7 +261,10 @@ impl SweepWindow {
             ui.colored_label(crate::colors::error(ui.visuals().dark_mode), f);
         }
         let Some(job) = job else {
-            ui.weak("Choose two keys and their ranges, then Run: the map fills in as the cells come back.");
+            let hint = ui.weak(
+                "Choose two keys and their ranges, then Run: the map fills in as the cells come back.",
+            );
+            widgets.add(ui, "sweep_hint", hint.rect);
             return;
         };
         ui.horizontal_wrapped(|ui| {
