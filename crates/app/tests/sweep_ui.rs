@@ -29,6 +29,22 @@ fn harness(app: TunerApp) -> Harness<'static, TunerApp> {
     h
 }
 
+/// The app on [`short`] at a screen of `w` × `hh` points, playback paused, the window opened.
+fn opened(w: f32, hh: f32) -> Harness<'static, TunerApp> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(w, hh))
+        .with_accessibility_check(false)
+        .build_ui_state(
+            |ui, app: &mut TunerApp| app.frame_ui(ui),
+            TunerApp::with_scenario(short(), "test".into()),
+        );
+    settle(&mut h);
+    h.state_mut().playback.playing = false;
+    let r = rect(&h, "sweep_open");
+    click(&mut h, r.center());
+    h
+}
+
 /// Clicks the Auto-tune tab's Run and steps (with a little real time for the threads) until
 /// the tune is no longer starting or running.
 fn run_tune(h: &mut Harness<'static, TunerApp>) {
@@ -340,17 +356,7 @@ fn the_map_and_its_axes_fit_the_screen_as_the_window_opens_on_a_phone_a_laptop_a
 fn the_tunes_plot_grows_into_a_large_screen_and_everything_under_it_stays_in_the_window() {
     // (A phone's form is longer than its screen: the window scrolls there.)
     for (w, hh) in [(1280.0, 720.0), (1920.0, 1080.0)] {
-        let mut h = Harness::builder()
-            .with_size(egui::vec2(w, hh))
-            .with_accessibility_check(false)
-            .build_ui_state(
-                |ui, app: &mut TunerApp| app.frame_ui(ui),
-                TunerApp::with_scenario(short(), "test".into()),
-            );
-        settle(&mut h);
-        h.state_mut().playback.playing = false;
-        let r = rect(&h, "sweep_open");
-        click(&mut h, r.center());
+        let mut h = opened(w, hh);
         h.step();
         let r = rect(&h, "sweep_page:tune");
         click(&mut h, r.center());
@@ -380,17 +386,7 @@ fn the_tunes_plot_grows_into_a_large_screen_and_everything_under_it_stays_in_the
 #[test]
 fn before_a_map_the_window_is_as_tall_as_its_form_and_it_grows_to_hold_the_map() {
     for (w, hh) in [(390.0, 844.0), (1280.0, 720.0), (1920.0, 1080.0)] {
-        let mut h = Harness::builder()
-            .with_size(egui::vec2(w, hh))
-            .with_accessibility_check(false)
-            .build_ui_state(
-                |ui, app: &mut TunerApp| app.frame_ui(ui),
-                TunerApp::with_scenario(short(), "test".into()),
-            );
-        settle(&mut h);
-        h.state_mut().playback.playing = false;
-        let r = rect(&h, "sweep_open");
-        click(&mut h, r.center());
+        let mut h = opened(w, hh);
         settle(&mut h);
         let (hint, window) = (rect(&h, "sweep_hint"), rect(&h, "sweep_window"));
         // The hint is the form's last line: the window ends just under it (its margin).
