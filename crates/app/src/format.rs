@@ -89,6 +89,41 @@ pub fn fmt_sig_row<const N: usize>(v: [f64; N]) -> [String; N] {
     v.map(|x| fmt_sig_as(x, plain))
 }
 
+/// What a gain's text entry shows while it is not being edited: `full`, the value in the
+/// syntax of links (`Scenario::get`), with each number of more than [`ENTRY_DIGITS`]
+/// significant digits rounded to them, and then marked "≈". A gain loaded from a map's cell on
+/// a log axis is such a number (51.79474679231213), whose seventeen digits the entry would cut
+/// at its edge. The value itself is not rounded: the entry holds `full` while it is edited
+/// (`ui/gain_entry.rs`), and a link or an export carries every digit.
+pub fn entry_text(full: &str) -> String {
+    let mut rounded = false;
+    let parts: Vec<String> = full
+        .split(',')
+        .map(|part| match part.parse::<f64>() {
+            Ok(x) if x.is_finite() => {
+                let short = smclab_core::value::fmt_num(
+                    format!("{x:.*e}", ENTRY_DIGITS - 1).parse().unwrap_or(x),
+                );
+                if short.parse::<f64>() == Ok(x) {
+                    part.to_string()
+                } else {
+                    rounded = true;
+                    short
+                }
+            }
+            _ => part.to_string(),
+        })
+        .collect();
+    if rounded {
+        format!("≈{}", parts.join(","))
+    } else {
+        full.to_string()
+    }
+}
+
+/// The significant digits of [`entry_text`].
+pub const ENTRY_DIGITS: usize = 6;
+
 /// A size for messages: `2.0 kB`, `1.5 MB`.
 pub fn human_bytes(n: usize) -> String {
     if n >= 1 << 20 {
@@ -115,6 +150,27 @@ mod tests {
         assert_eq!(fmt_j3(&[1.0, 1.0, 1.0]), "1.00");
         assert_eq!(fmt_j3(&[1.0, 2.0, 3.0]), "1.00, 2.00, 3.00");
         assert_eq!(human_bytes(2048), "2.0 kB");
+    }
+
+    #[test]
+    fn a_long_value_is_shown_rounded_and_marked() {
+        assert_eq!(entry_text("51.79474679231213"), "≈51.7947");
+        assert_eq!(entry_text("0.27549999999999997"), "≈0.2755");
+        assert_eq!(entry_text("1.2345678e-7"), "≈1.23457e-7");
+        assert_eq!(entry_text("0.1,51.79474679231213,-3"), "≈0.1,51.7947,-3");
+        // Values of six digits or fewer, and text that is not a number, are shown as they are.
+        for full in [
+            "40",
+            "0.6",
+            "1.25e-5",
+            "123456",
+            "0.1,0.2,0.3",
+            "ode3",
+            "smc,ftsmc",
+            "",
+        ] {
+            assert_eq!(entry_text(full), full);
+        }
     }
 
     #[test]

@@ -8,6 +8,7 @@ const SOURCES: &[&str] = &[
     include_str!("../src/controllers.rs"),
     include_str!("../src/ui/top.rs"),
     include_str!("../src/ui/gains.rs"),
+    include_str!("../src/format.rs"),
     include_str!("../src/ui/plots.rs"),
     include_str!("../src/ui/legend.rs"),
     include_str!("../src/ui/metrics.rs"),

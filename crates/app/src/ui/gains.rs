@@ -6,12 +6,13 @@
 //! The panel edits a copy of the scenario and returns what it wants as actions: the copy as
 //! an edit, a preset or a reset.
 
+use super::gain_entry;
 use crate::action::{Action, Why};
 use crate::colors;
 use crate::controllers;
-use crate::format::{drawable, fmt_j3};
+use crate::format::{drawable, entry_text, fmt_j3};
 use crate::widgets::Widgets;
-use egui::{RichText, Slider, SliderClamping, TextEdit, Ui};
+use egui::{RichText, Slider, SliderClamping, Ui};
 use smclab_core::params::{self, Group, Kind, ParamError, ParamSpec, PARAMS};
 use smclab_core::scenario::FieldMut;
 use smclab_core::{presets, ControllerId, Integrator, Scenario};
@@ -254,18 +255,14 @@ impl GainPanel {
                         }
                         // Text entry in the key's own syntax.
                         let current = edit.get(key).unwrap_or_default();
-                        let buf = self.texts.entry(key).or_insert_with(|| current.clone());
-                        let r = ui
-                            .add(
-                                TextEdit::singleline(buf)
-                                    .desired_width(110.0)
-                                    .hint_text(key),
-                            )
-                            .on_hover_text(&tooltip);
+                        let buf = self
+                            .texts
+                            .entry(key)
+                            .or_insert_with(|| entry_text(&current));
+                        let entry = gain_entry::show(ui, buf, &current, &tooltip, key);
+                        let r = entry.response;
                         widgets.add(ui, &format!("text:{key}"), r.rect);
-                        let commit = r.lost_focus();
-                        if commit {
-                            let text = buf.clone();
+                        if let Some(text) = entry.commit {
                             match edit.set(key, &text) {
                                 Ok(()) => {
                                     self.parse_errors.remove(key);
@@ -277,7 +274,7 @@ impl GainPanel {
                         }
                         if !r.has_focus() && !self.parse_errors.contains_key(key) {
                             if let Some(b) = self.texts.get_mut(key) {
-                                *b = edit.get(key).unwrap_or_default();
+                                *b = entry_text(&edit.get(key).unwrap_or_default());
                             }
                         }
                         if spec.kind == Kind::Joint {

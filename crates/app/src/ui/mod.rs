@@ -5,6 +5,7 @@ pub mod arm;
 pub mod backdrop;
 pub mod banner;
 pub mod equations;
+pub mod gain_entry;
 pub mod gains;
 pub mod heatmap;
 pub mod help;
