@@ -335,20 +335,18 @@ impl Inner {
         if self.failure.is_some() {
             return false;
         }
-        let Some(slot) = self.slots.get_mut(i) else {
+        let Some(slot) = self.slots.get_mut(i).filter(|s| s.state == State::Ready) else {
             return false;
         };
         let held: usize = slot
             .busy
             .iter()
             .fold(0, |n, b| n.saturating_add(b.task.steps));
-        let Some(next) = self.queue.front() else {
-            return false;
-        };
-        if slot.state != State::Ready || !takes_another(slot.busy.len(), held, next.steps) {
-            return false;
-        }
-        let Some(task) = self.queue.pop_front() else {
+        let tasks = slot.busy.len();
+        let Some(task) = self
+            .queue
+            .pop_front_if(|next| takes_another(tasks, held, next.steps))
+        else {
             return false;
         };
         self.seq += 1;
