@@ -218,10 +218,25 @@ impl Panels<'_> {
                     .scroll_source(egui::containers::scroll_area::ScrollSource::ALL)
                     .show(ui, |ui| {
                         if self.view.show_gains {
-                            egui::Frame::group(ui.style()).show(ui, |ui| {
+                            // In a box of the column's width, cut at the screen's edge (as the
+                            // wide layout's panel cuts it): a row wider than the phone (a long
+                            // group heading) widened the column, and the arm view and the
+                            // plots under it ran off the screen.
+                            let mut area = ui.available_rect_before_wrap();
+                            let mut child = ui.new_child(
+                                egui::UiBuilder::new().max_rect(area).layout(*ui.layout()),
+                            );
+                            let clip = child.clip_rect();
+                            child.set_clip_rect(Rect::from_x_y_ranges(
+                                clip.left().max(area.left())..=clip.right().min(area.right()),
+                                clip.y_range(),
+                            ));
+                            egui::Frame::group(child.style()).show(&mut child, |ui| {
                                 let g = self.gains.ui(ui, self.edit, self.errors, self.widgets);
                                 actions.extend(g);
                             });
+                            area.set_height(child.min_rect().height());
+                            ui.advance_cursor_after_rect(area);
                         }
                         let w = ui.available_width();
                         let size = Vec2::new(w, (w * 0.75).min(320.0));
