@@ -62,8 +62,8 @@ fn an_invalid_value_is_reported_and_reset_all_restores_the_paper() {
     assert_eq!(h.state().edit.ftsmc.alpha, [0.6; 3]);
 }
 
-#[test]
-fn phone_width_renders_one_column() {
+/// The paper's scenario over 0.5 s on a 390 × 844 phone, its runs done.
+fn phone() -> Harness<'static, TunerApp> {
     let mut scn = Scenario::paper();
     scn.t_end = 0.5;
     let app = TunerApp::with_scenario(scn, "test".into());
@@ -71,6 +71,39 @@ fn phone_width_renders_one_column() {
         .with_size(egui::vec2(390.0, 844.0))
         .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app);
     settle(&mut h);
+    h
+}
+
+/// The gain panel opened in a phone's column leaves the column as wide as the screen: a
+/// group heading wider than the phone widened everything under it, and the arm view's Reset
+/// button and the plots' toggles were cut at the right edge.
+#[test]
+fn the_open_gain_panel_keeps_the_phone_column_on_screen() {
+    let mut h = phone();
+    h.get_by_label("View").click();
+    h.step();
+    h.step();
+    h.get_by_label("Gains").click();
+    settle(&mut h);
+    h.step();
+    for name in [
+        "text:ftsmc.gamma1",
+        "arm",
+        "arm_legend",
+        "legend",
+        "joint:3",
+    ] {
+        let r = common::widget(&h, name);
+        assert!(
+            r.right() <= 390.5,
+            "{name} {r:?} inside the 390-point screen"
+        );
+    }
+}
+
+#[test]
+fn phone_width_renders_one_column() {
+    let mut h = phone();
     // Gains fold away on a phone (the panel's own buttons are not drawn); the toggle is there.
     assert!(
         h.query_by_label("Reset all").is_none(),
