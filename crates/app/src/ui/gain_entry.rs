@@ -4,8 +4,7 @@
 //! typing replaces the value and leaving it untouched keeps it bit for bit. The gain panel
 //! (`gains.rs`) commits the text when the entry loses the focus.
 
-use crate::format::entry_text;
-use egui::text::{CCursor, CCursorRange};
+use egui::text::CCursorRange;
 use egui::{Response, TextEdit, Ui};
 
 /// The entry drawn, and the text to commit (its focus lost, its text not the rounded form).
@@ -14,15 +13,23 @@ pub struct Entry {
     pub commit: Option<String>,
 }
 
-/// Whether `buf` is the rounded form of `current` (not a text being typed, nor one whose error
-/// is shown under the entry).
-fn rounded(buf: &str, current: &str) -> bool {
-    buf != current && buf == entry_text(current)
+/// Whether `buf` is `shown`, the rounded form of `current` (not a text being typed, nor one
+/// whose error is shown under the entry).
+fn rounded(buf: &str, current: &str, shown: &str) -> bool {
+    buf != current && buf == shown
 }
 
-/// Draws the entry of `buf` for the value whose full text is `current`.
-pub fn show(ui: &mut Ui, buf: &mut String, current: &str, tooltip: &str, hint: &str) -> Entry {
-    let was_rounded = rounded(buf, current);
+/// Draws the entry of `buf` for the value whose full text is `current` and whose text while
+/// not edited is `shown` (`format::entry_text(current)`).
+pub fn show(
+    ui: &mut Ui,
+    buf: &mut String,
+    current: &str,
+    shown: &str,
+    tooltip: &str,
+    hint: &str,
+) -> Entry {
+    let was_rounded = rounded(buf, current, shown);
     let r = ui
         .add(
             TextEdit::singleline(buf)
@@ -37,14 +44,15 @@ pub fn show(ui: &mut Ui, buf: &mut String, current: &str, tooltip: &str, hint: &
     if r.gained_focus() && was_rounded {
         *buf = current.to_string();
         if let Some(mut state) = TextEdit::load_state(ui.ctx(), r.id) {
-            let all = CCursorRange::two(CCursor::new(0usize), CCursor::end_of_str(buf));
-            state.cursor.set_char_range(Some(all));
+            state
+                .cursor
+                .set_char_range(Some(CCursorRange::select_all_str(buf)));
             state.store(ui.ctx(), r.id);
         }
     }
     // `lost_focus` holds for two frames, and by the second the panel has put the rounded form
     // back in `buf`: that is not a text to read.
-    let commit = (r.lost_focus() && !rounded(buf, current)).then(|| buf.clone());
+    let commit = (r.lost_focus() && !rounded(buf, current, shown)).then(|| buf.clone());
     Entry {
         response: r,
         commit,

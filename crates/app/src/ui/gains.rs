@@ -255,13 +255,12 @@ impl GainPanel {
                         }
                         // Text entry in the key's own syntax.
                         let current = edit.get(key).unwrap_or_default();
-                        let buf = self
-                            .texts
-                            .entry(key)
-                            .or_insert_with(|| entry_text(&current));
-                        let entry = gain_entry::show(ui, buf, &current, &tooltip, key);
+                        let shown = entry_text(&current);
+                        let buf = self.texts.entry(key).or_insert_with(|| shown.clone());
+                        let entry = gain_entry::show(ui, buf, &current, &shown, &tooltip, key);
                         let r = entry.response;
                         widgets.add(ui, &format!("text:{key}"), r.rect);
+                        let committed = entry.commit.is_some();
                         if let Some(text) = entry.commit {
                             match edit.set(key, &text) {
                                 Ok(()) => {
@@ -274,7 +273,12 @@ impl GainPanel {
                         }
                         if !r.has_focus() && !self.parse_errors.contains_key(key) {
                             if let Some(b) = self.texts.get_mut(key) {
-                                *b = entry_text(&edit.get(key).unwrap_or_default());
+                                *b = if committed {
+                                    // The value may have changed.
+                                    entry_text(&edit.get(key).unwrap_or_default())
+                                } else {
+                                    shown
+                                };
                             }
                         }
                         if spec.kind == Kind::Joint {
