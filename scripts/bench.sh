@@ -6,7 +6,10 @@
 #     controller (the default) and on a single thread;
 #  3. issue 9's sweep (64 × 64 FTSMC cells of 10 s: 4096 runs, on all cores) and auto-tune
 #     (100 evaluations of 3 FTSMC gains over 10 s), with hyperfine, printing the load (uptime)
-#     before each, since a shared machine's wall time says little without it.
+#     before each, since a shared machine's wall time says little without it;
+#  4. issue 12's frame target in the browser (below);
+#  5. issue 9's browser timings (the sweep's timing tests: tests/e2e/out/sweep-timings.json) and
+#     where the browser's CPU goes meanwhile (scripts/browser-cpu.mjs: …/browser-cpu.json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/smclab/target}"
@@ -29,4 +32,10 @@ uptime
 #    stretches any frame); the measured frames are printed as test diagnostics (`# webgpu: …`).
 SMCLAB_FRAME_MS=100 SMCLAB_EDGE_FRAME_MS=100 SKIP_ENGINES=1 SMCLAB_E2E="tests/e2e/limits.test.mjs" \
   bash scripts/test-web.sh || echo "the 100 ms frame target was missed (see the diagnostics above)"
+uptime
+# 5. issue 9 in the browser (step 4 built dist/): the 32 × 32 map and the auto-tune, timed by the
+#    app's hook, then the CPU of each kind of thread meanwhile.
+export PATH="$PWD/node_modules/.bin:$PATH"
+SMCLAB_BENCH=1 node --test --test-concurrency=1 --test-name-pattern=timing tests/e2e/sweep.test.mjs
+node scripts/browser-cpu.mjs
 uptime
