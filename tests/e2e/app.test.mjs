@@ -3,14 +3,7 @@
 // (or with SMCLAB_URL pointing at a running server). Screenshots go to tests/e2e/out/.
 import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
-import fs from "node:fs";
-import path from "node:path";
-import { fileURLToPath } from "node:url";
-import { serveApp, openPage, hook, waitHook, centre, click, decodePng, countHue, distinctColours, meanLuminance } from "./lib.mjs";
-
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const OUT = path.join(HERE, "out");
-fs.mkdirSync(OUT, { recursive: true });
+import { serveApp, openPage, hook, waitHook, centre, click, countHue, distinctColours, meanLuminance, shot } from "./lib.mjs";
 
 // The controllers' colours (crates/app/src/colors.rs).
 const COLOURS = { smc: [240, 120, 20], nftsmc: [40, 120, 230], ftsmc: [30, 175, 70] };
@@ -35,12 +28,6 @@ async function settled(page) {
   await page.mouse.move(641, 715);
   await page.waitForTimeout(250);
   return hook(page);
-}
-
-async function shot(page, name) {
-  const file = path.join(OUT, `${name}.png`);
-  const buf = await page.screenshot({ path: file });
-  return decodePng(buf);
 }
 
 for (const mode of modes) {

@@ -6,13 +6,7 @@
 import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
-import path from "node:path";
-import { fileURLToPath } from "node:url";
-import { serveApp, openPage, hook, waitHook, click, decodePng, countHue } from "./lib.mjs";
-
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const OUT = path.join(HERE, "out");
-fs.mkdirSync(OUT, { recursive: true });
+import { serveApp, openPage, hook, waitHook, click, countHue, shot } from "./lib.mjs";
 
 const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
 
@@ -34,12 +28,6 @@ async function settled(page) {
   await page.mouse.move(641, 715);
   await page.waitForTimeout(250);
   return hook(page);
-}
-
-async function shot(page, name) {
-  const file = path.join(OUT, `${name}.png`);
-  const buf = await page.screenshot({ path: file });
-  return decodePng(buf);
 }
 
 for (const mode of modes) {

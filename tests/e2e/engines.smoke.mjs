@@ -9,13 +9,11 @@ import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { decodePng, countHue, distinctColours, centre, CLI, cliRun } from "./lib.mjs";
+import { decodePng, countHue, distinctColours, centre, CLI, cliRun, OUT } from "./lib.mjs";
 import { startXvfb, serveInstrumented, launchEngine, missing, VIEWPORT } from "./engines.mjs";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(HERE, "../..");
-const OUT = path.join(HERE, "out");
-fs.mkdirSync(OUT, { recursive: true });
 
 // The controllers' colours (crates/app/src/colors.rs), as in app.test.mjs.
 const COLOURS = { smc: [240, 120, 20], nftsmc: [40, 120, 230], ftsmc: [30, 175, 70] };

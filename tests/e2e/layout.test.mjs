@@ -7,14 +7,8 @@
 // Screenshots go to tests/e2e/out/layout-<mode>-<layout>.png (the README's come from here).
 import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
-import fs from "node:fs";
 import path from "node:path";
-import { fileURLToPath } from "node:url";
-import { serveApp, openPage, hook, waitHook, click, settled } from "./lib.mjs";
-
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const OUT = path.join(HERE, "out");
-fs.mkdirSync(OUT, { recursive: true });
+import { serveApp, openPage, hook, waitHook, click, settled, OUT } from "./lib.mjs";
 
 const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
 

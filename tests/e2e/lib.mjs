@@ -14,6 +14,10 @@ export const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
 
+/** Where the browser tests write their screenshots and timings (tests/e2e/out, made here). */
+export const OUT = path.join(ROOT, "tests", "e2e", "out");
+fs.mkdirSync(OUT, { recursive: true });
+
 /** The release CLI the browser's numbers are compared with: $SMCLAB_CLI, else
  *  ${CARGO_TARGET_DIR:-target}/release/smclab (scripts/test-web.sh builds it). */
 export const CLI = process.env.SMCLAB_CLI ?? path.resolve(ROOT, process.env.CARGO_TARGET_DIR ?? "target", "release", "smclab");
@@ -158,6 +162,11 @@ export async function dropFile(page, name, text) {
     return d;
   }, [name, text]);
   for (const ev of ["dragenter", "dragover", "drop"]) await page.dispatchEvent("#the_canvas_id", ev, { dataTransfer: dt });
+}
+
+/** A screenshot of the page, written to OUT/<name>.png and decoded (`decodePng`). */
+export async function shot(page, name) {
+  return decodePng(await page.screenshot({ path: path.join(OUT, `${name}.png`) }));
 }
 
 /** Decodes an 8-bit RGB/RGBA, non-interlaced PNG (what Chromium's screenshots are). */

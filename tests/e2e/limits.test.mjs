@@ -10,12 +10,8 @@ import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
-import { fileURLToPath } from "node:url";
-import { serveApp, openPage, hook, waitHook, click, settled, dropFile } from "./lib.mjs";
+import { serveApp, openPage, hook, waitHook, click, settled, dropFile, OUT } from "./lib.mjs";
 
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const OUT = path.join(HERE, "out");
-fs.mkdirSync(OUT, { recursive: true });
 const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
 
 /** The frame bounds asserted here are a freeze guard, not the speed target. Issue 12 asks that

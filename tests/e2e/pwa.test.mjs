@@ -15,12 +15,10 @@ import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
-import { serveApp, openPage, distDir, settled, waitHook, decodePng } from "./lib.mjs";
+import { serveApp, openPage, distDir, settled, waitHook, decodePng, OUT } from "./lib.mjs";
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const PWA = path.resolve(HERE, "../../scripts/pwa.mjs");
-const OUT = path.join(HERE, "out");
-fs.mkdirSync(OUT, { recursive: true });
 const mode = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean)[0];
 const PREFIX = "/smclab/";
 

@@ -8,12 +8,7 @@ import assert from "node:assert/strict";
 import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
-import { fileURLToPath } from "node:url";
-import { serveApp, openPage, hook, waitHook, centre, decodePng, distinctColours, click, settled, frames, CLI, cliRun } from "./lib.mjs";
-
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const OUT = path.join(HERE, "out");
-fs.mkdirSync(OUT, { recursive: true });
+import { serveApp, openPage, hook, waitHook, centre, decodePng, distinctColours, click, settled, frames, CLI, cliRun, OUT, shot } from "./lib.mjs";
 
 const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
 
@@ -27,11 +22,6 @@ before(async () => {
 });
 
 after(() => app?.close());
-
-async function shot(page, name) {
-  const buf = await page.screenshot({ path: path.join(OUT, `${name}.png`) });
-  return decodePng(buf);
-}
 
 const historyLength = (page) => page.evaluate(() => history.length);
 

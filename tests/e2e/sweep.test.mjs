@@ -14,12 +14,7 @@ import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
 import { execFileSync } from "node:child_process";
-import { fileURLToPath } from "node:url";
-import { serveApp, openPage, hook, waitHook, centre, click, decodePng, countColour, CLI } from "./lib.mjs";
-
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const OUT = path.join(HERE, "out");
-fs.mkdirSync(OUT, { recursive: true });
+import { serveApp, openPage, hook, waitHook, centre, click, decodePng, countColour, CLI, OUT } from "./lib.mjs";
 
 const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
 // ui/heatmap.rs's colour of a diverged cell.

@@ -5,14 +5,7 @@
 // `trunk build --release`. Screenshots go to tests/e2e/out/.
 import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
-import fs from "node:fs";
-import path from "node:path";
-import { fileURLToPath } from "node:url";
-import { serveApp, openPage, hook, waitHook, click, decodePng, countHue, frames } from "./lib.mjs";
-
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const OUT = path.join(HERE, "out");
-fs.mkdirSync(OUT, { recursive: true });
+import { serveApp, openPage, hook, waitHook, click, countHue, frames, shot } from "./lib.mjs";
 
 // The controllers' colours (crates/app/src/colors.rs).
 const COLOURS = { smc: [240, 120, 20], nftsmc: [40, 120, 230], ftsmc: [30, 175, 70] };
@@ -37,12 +30,6 @@ async function settled(page) {
   await page.mouse.move(641, 715);
   await page.waitForTimeout(250);
   return hook(page);
-}
-
-async function shot(page, name) {
-  const file = path.join(OUT, `${name}.png`);
-  const buf = await page.screenshot({ path: file });
-  return decodePng(buf);
 }
 
 /** A gain's value in the hook's scenario (its difference from the paper preset). */
