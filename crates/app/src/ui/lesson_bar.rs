@@ -99,7 +99,6 @@ pub fn ui(
                 // The step's scenario with the Try's keys set, as the lesson checked it (what
                 // the text says to look for holds there): one undo step back to the edits.
                 let tried = edit == &tr.scenario;
-                let keys: Vec<&str> = tr.set.iter().map(|(k, _)| k.as_str()).collect();
                 let b = ui
                     .add_enabled(
                         !tried,
@@ -107,10 +106,14 @@ pub fn ui(
                             RichText::new(if tried { "Tried" } else { "Try it" }).size(size(1.0)),
                         ),
                     )
-                    .on_hover_text(format!(
-                        "Loads this step's scenario with {} set (Undo goes back)",
-                        keys.join(", ")
-                    ));
+                    // Built only while hovered, not every frame.
+                    .on_hover_ui(|ui| {
+                        let keys: Vec<&str> = tr.set.iter().map(|(k, _)| k.as_str()).collect();
+                        ui.label(format!(
+                            "Loads this step's scenario with {} set (Undo goes back)",
+                            keys.join(", ")
+                        ));
+                    });
                 widgets.add(ui, "lesson_try", b.rect);
                 if b.clicked() {
                     actions.push(Action::Load {
