@@ -1,8 +1,8 @@
 //! Every tooltip of the main views can be drawn. Each widget of the accessibility tree (labels
 //! included) is hovered, with egui's tooltip delay set to zero, in a few views: the paper's
-//! run with the gain panel and Table 2, a lesson's bar, the Theory and Equations tabs, the
-//! presets and keys windows, the Lessons menu, the phone's layout and its View menu, and the
-//! sweep window's two pages.
+//! run with the gain panel and Table 2, a lesson's bar, a pinned reference, Present mode, the
+//! Theory and Equations tabs, the presets, keys and QR windows, the Lessons menu, the phone's
+//! layout and its View menu, and the sweep window's two pages.
 //! egui_kittest panics on a character that no font of its family has. In the browser that
 //! character is drawn as an empty box instead (egui's default `MissingGlyphPolicy::Tofu`).
 //! A tooltip's text must therefore use the math family (`fonts::math`) or go through
@@ -75,6 +75,19 @@ fn every_tooltip_of_the_paper_run_and_a_lesson_is_drawable() {
 }
 
 #[test]
+fn every_tooltip_with_a_pinned_reference_and_in_present_mode_is_drawable() {
+    let mut h = harness("v=1&preset=paper&t_end=2");
+    click(&mut h, "pin_reference");
+    assert!(h.state().hook().reference_pinned, "a reference is pinned");
+    let n = hover_everything(&mut h);
+    assert!(n > 50, "pinned: only {n} widgets hovered");
+    click(&mut h, "presentation");
+    assert!(h.state().hook().presentation, "Present mode");
+    let n = hover_everything(&mut h);
+    assert!(n > 20, "Present mode: only {n} widgets hovered");
+}
+
+#[test]
 fn every_tooltip_of_the_theory_and_equations_tabs_is_drawable() {
     let mut h = harness("v=1&preset=paper&t_end=2");
     for tab in ["theory", "equations"] {
@@ -86,10 +99,11 @@ fn every_tooltip_of_the_theory_and_equations_tabs_is_drawable() {
 }
 
 #[test]
-fn every_tooltip_of_the_presets_and_keys_windows_is_drawable() {
+fn every_tooltip_of_the_presets_keys_and_qr_windows_is_drawable() {
     for (button, window) in [
         ("presets_open", "presets_window"),
         ("help_open", "help_window"),
+        ("show_qr", "qr_window"),
     ] {
         let mut h = harness("v=1&preset=paper&t_end=2");
         click(&mut h, button);
