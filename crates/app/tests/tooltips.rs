@@ -128,8 +128,13 @@ fn every_tooltip_of_the_view_and_lessons_menus_is_drawable() {
         click(&mut h, menu);
         let open = h.query_all_by(|_| true).count();
         assert!(open > before + 3, "{menu} opens: {before} → {open} widgets");
-        // Hovering the menu's items keeps it open (no click).
         hover_everything(&mut h);
+        // Hovering, not clicking: the menu is still open at the end.
+        let after = h.query_all_by(|_| true).count();
+        assert!(
+            after > before + 3,
+            "{menu} stays open: {before} → {after} widgets"
+        );
     }
 }
 
