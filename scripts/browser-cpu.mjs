@@ -4,7 +4,8 @@
 //     (software rendering's raster threads, the GPU process, the page, the test driver);
 //  2. issue 9's 32 × 32 FTSMC map over 10 s, run again from its Run button (the workers
 //     started): when the first 8 × 8 map's last cell reached the page (the 64th answer of a
-//     worker after the first task was posted: the coarse cells are handed out first), when the
+//     worker after the first task was posted: the coarse cells are handed out first, so with
+//     one worker this is exact and with several an estimate), when the
 //     app had it on screen (the hook's coarse_ms), the frames drawn between, and the CPU of
 //     each kind of thread over the whole map.
 // It tells the map's computation from the wait for a frame and shows who else wants the two
@@ -15,11 +16,8 @@
 // `DedicatedWorker` in the page's (renderer) process, the page's main thread is its first.
 import fs from "node:fs";
 import path from "node:path";
-import { fileURLToPath } from "node:url";
-import { serveApp, openPage, waitHook, click } from "../tests/e2e/lib.mjs";
+import { serveApp, openPage, waitHook, click, OUT } from "../tests/e2e/lib.mjs";
 
-const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
-const OUT = path.join(ROOT, "tests", "e2e", "out");
 const TICK = 100; // USER_HZ: /proc's CPU times are in 1/100 s
 const modes = (process.env.SMCLAB_MODES ?? "webgpu,webgl2").split(",").filter(Boolean);
 const MAP = "v=1&preset=paper&t_end=10&sweep.x=ftsmc.sigma1:10:100:32:log&sweep.y=ftsmc.sigma2:10:100:32:log&sweep.metric=e";
@@ -169,7 +167,6 @@ try {
 } finally {
   app.close();
 }
-fs.mkdirSync(OUT, { recursive: true });
 fs.writeFileSync(path.join(OUT, "browser-cpu.json"), JSON.stringify(results, null, 2));
 for (const [mode, r] of Object.entries(results)) {
   console.log(`${mode}, idle and playing: ${r.idle.fps} frames/s; CPU, % of one core: ${JSON.stringify(r.idle.cpu)}`);
