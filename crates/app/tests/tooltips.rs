@@ -5,8 +5,9 @@
 //! layout and its View menu, and the sweep window's two pages.
 //! egui_kittest panics on a character that no font of its family has. In the browser that
 //! character is drawn as an empty box instead (egui's default `MissingGlyphPolicy::Tofu`).
-//! A tooltip's text must therefore use the math family (`fonts::math`) or go through
-//! `format::drawable`. One gap: kittest shows no tooltip for the lesson bar's Try button, which
+//! So each character of a tooltip must be in Ubuntu-Light or in the DejaVu subset that
+//! `fonts.rs` makes the proportional family's fallback (or the text must go through
+//! `format::drawable`). One gap: kittest shows no tooltip for the lesson bar's Try button, which
 //! the browser does show (a headless Chromium screenshot, 2026-12-25). So that tooltip's text
 //! is not checked here.
 

@@ -94,18 +94,15 @@ fn gain_field(
                 .range(spec.slider.0..=f64::MAX)
                 .max_decimals(4),
         )
-        .on_hover_text(
-            RichText::new(format!(
-                "{key}: {}{}",
-                spec.doc,
-                if shared {
-                    String::new()
-                } else {
-                    " (joints differ: this sets joint 1; the gain panel has all three)".into()
-                }
-            ))
-            .family(fonts::math()),
-        );
+        .on_hover_text(format!(
+            "{key}: {}{}",
+            spec.doc,
+            if shared {
+                String::new()
+            } else {
+                " (joints differ: this sets joint 1; the gain panel has all three)".into()
+            }
+        ));
     widgets.add(ui, &format!("eqgain:{key}"), r.rect);
     if !shared {
         ui.weak("(j1)");

@@ -54,9 +54,7 @@ pub fn ui(
                     at.step > 0,
                     egui::Button::new(RichText::new("Previous").size(size(1.0))),
                 )
-                .on_hover_text(
-                    RichText::new("The previous step (PageUp, Ctrl+←)").family(fonts::math()),
-                );
+                .on_hover_text("The previous step (PageUp, Ctrl+←)");
             widgets.add(ui, "lesson_prev", p.rect);
             if p.clicked() {
                 actions.push(go(at.step - 1));
@@ -66,9 +64,7 @@ pub fn ui(
                     at.step + 1 < n,
                     egui::Button::new(RichText::new("Next").size(size(1.0))),
                 )
-                .on_hover_text(
-                    RichText::new("The next step (PageDown, Ctrl+→)").family(fonts::math()),
-                );
+                .on_hover_text("The next step (PageDown, Ctrl+→)");
             widgets.add(ui, "lesson_next", nx.rect);
             if nx.clicked() {
                 actions.push(go(at.step + 1));

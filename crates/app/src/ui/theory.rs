@@ -12,7 +12,6 @@ use crate::action::Action;
 use crate::colors;
 use crate::controllers;
 use crate::figures::{self, Shown};
-use crate::fonts;
 use crate::format::fmt_sig;
 use crate::runs::Runs;
 use crate::ui::sigma_plane;
@@ -179,28 +178,21 @@ fn time(t: Option<f64>) -> String {
 
 /// Eq. 15's bound T_s per joint, or "n/a" with the reason on hover.
 fn eq15_row(ui: &mut Ui, rc: &RunChecks, dark: bool) {
-    ui.label("eq. 15: T_s below").on_hover_text(
-        RichText::new("The finite-time bound of the sliding phase for |e(0)| > ϕ")
-            .family(fonts::math()),
-    );
+    ui.label("eq. 15: T_s below")
+        .on_hover_text("The finite-time bound of the sliding phase for |e(0)| > ϕ");
     for j in 0..NJ {
         match &rc.joints[j].eq15 {
             Some(Eq15::Bound { t1, t2, total }) => {
                 ui.label(RichText::new(format!("{} s", fmt_sig(*total))).monospace())
-                    .on_hover_text(
-                        RichText::new(format!(
-                            "t1 = {} s (|e(0)| → ϕ) + t2 = {} s (ϕ → 0)",
-                            fmt_sig(*t1),
-                            fmt_sig(*t2)
-                        ))
-                        .family(fonts::math()),
-                    );
+                    .on_hover_text(format!(
+                        "t1 = {} s (|e(0)| → ϕ) + t2 = {} s (ϕ → 0)",
+                        fmt_sig(*t1),
+                        fmt_sig(*t2)
+                    ));
             }
             Some(na @ Eq15::NotApplicable { .. }) => {
                 ui.label(RichText::new("n/a").color(ui.visuals().weak_text_color()))
-                    .on_hover_text(
-                        RichText::new(na.reason().unwrap_or_default()).family(fonts::math()),
-                    );
+                    .on_hover_text(na.reason().unwrap_or_default());
             }
             None => {
                 ui.label(RichText::new("—").color(colors::desired(dark)));
