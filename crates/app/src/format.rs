@@ -96,13 +96,19 @@ pub fn fmt_sig_row<const N: usize>(v: [f64; N]) -> [String; N] {
 /// at its edge. The value itself is not rounded: the entry holds `full` while it is edited
 /// (`ui/gain_entry.rs`), and a link or an export carries every digit.
 pub fn entry_text(full: &str) -> String {
+    entry_text_digits(full, ENTRY_DIGITS)
+}
+
+/// [`entry_text`] with `digits` significant digits (at least one): a narrow row shows fewer.
+pub fn entry_text_digits(full: &str, digits: usize) -> String {
+    let digits = digits.max(1);
     let mut rounded = false;
     let parts: Vec<String> = full
         .split(',')
         .map(|part| match part.parse::<f64>() {
             Ok(x) if x.is_finite() => {
                 let short = smclab_core::value::fmt_num(
-                    format!("{x:.*e}", ENTRY_DIGITS - 1).parse().unwrap_or(x),
+                    format!("{x:.*e}", digits - 1).parse().unwrap_or(x),
                 );
                 if short.parse::<f64>() == Ok(x) {
                     part.to_string()
@@ -171,6 +177,11 @@ mod tests {
         ] {
             assert_eq!(entry_text(full), full);
         }
+        // Fewer digits for a narrow row.
+        let omega = "0.5235987755982988,0.5235987755982988,0.6283185307179586";
+        assert_eq!(entry_text(omega), "≈0.523599,0.523599,0.628319");
+        assert_eq!(entry_text_digits(omega, 4), "≈0.5236,0.5236,0.6283");
+        assert_eq!(entry_text_digits("0.6,47", 1), "≈0.6,50");
     }
 
     #[test]

@@ -1,12 +1,13 @@
 //! Native checks of the layouts at the browser layout test's screen sizes
 //! (`tests/e2e/layout.test.mjs` checks the same in the browser): in *Present* every figure is
-//! whole on screen and its axis text larger, the top bar is one row, and no number of Table 2
-//! is clipped at any layout (read from the painted text itself, italics included).
+//! whole on screen and its axis text larger, the top bar is one row, no number of Table 2 is
+//! clipped at any layout (read from the painted text itself, italics included), and no text of
+//! the gain panel is cut at its edge.
 
 mod common;
 use common::settle;
 use egui::{Pos2, Rect, Shape};
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use egui_kittest::Harness;
 use smclab_app::TunerApp;
 use smclab_core::Scenario;
@@ -260,4 +261,185 @@ fn present_draws_larger_axis_text() {
         present >= 1.2 * normal,
         "Present's axis text {present} pt, normal {normal} pt"
     );
+}
+
+/// Turns the mouse wheel by `dy` points over `at`, and lets the scroll settle.
+fn wheel(h: &mut Harness<'static, TunerApp>, at: egui::Pos2, dy: f32) {
+    h.hover_at(at);
+    h.event(egui::Event::MouseWheel {
+        unit: egui::MouseWheelUnit::Point,
+        delta: egui::vec2(0.0, dy),
+        phase: egui::TouchPhase::Move,
+        source: egui::MouseWheelSource::Wheel,
+        modifiers: egui::Modifiers::NONE,
+    });
+    for _ in 0..4 {
+        h.step();
+    }
+}
+
+/// Scrolls (at `panel`) back to the top.
+fn to_top(h: &mut Harness<'static, TunerApp>, panel: egui::Pos2) {
+    let mut last = None;
+    for _ in 0..20 {
+        wheel(h, panel, 1e5);
+        let now = Some(painted(h));
+        if now == last {
+            return;
+        }
+        last = now;
+    }
+    panic!("never reached the top");
+}
+
+/// Shows the gain panel (a phone shows it from its View menu).
+fn show_gains(h: &mut Harness<'static, TunerApp>) {
+    if h.state().hook().widgets.contains_key("view_menu") {
+        let p = common::widget(h, "view_menu").center();
+        common::click_at(h, p);
+        h.step();
+        let p = common::widget(h, "gains_toggle").center();
+        common::click_at(h, p);
+        h.step();
+        h.key_press(egui::Key::Escape);
+        h.step();
+    }
+}
+
+/// The gain panel's group headers: (label, open).
+fn groups(h: &Harness<'static, TunerApp>) -> Vec<(String, bool)> {
+    h.query_all_by_role(egui::accesskit::Role::DisclosureTriangle)
+        .map(|n| {
+            let open = n.accesskit_node().data().is_expanded() == Some(true);
+            (n.accesskit_node().label().unwrap_or_default(), open)
+        })
+        .collect()
+}
+
+/// Scrolls to the group `label` (at `panel`) and opens or closes it, then scrolls back to
+/// the top.
+fn toggle_group(h: &mut Harness<'static, TunerApp>, panel: egui::Pos2, label: &str) {
+    let screen = h.ctx.content_rect();
+    let mut toggled = false;
+    for _ in 0..40 {
+        let at = h
+            .query_all_by_role(egui::accesskit::Role::DisclosureTriangle)
+            .find(|n| n.accesskit_node().label().as_deref() == Some(label))
+            .map(|n| n.rect().center())
+            .filter(|p| screen.shrink(40.0).contains(*p));
+        if let Some(p) = at {
+            common::click_at(h, p);
+            h.hover_at(panel);
+            for _ in 0..6 {
+                h.step();
+            }
+            toggled = true;
+            break;
+        }
+        wheel(h, panel, -0.3 * screen.height());
+    }
+    assert!(toggled, "group {label:?} reached");
+    to_top(h, panel);
+}
+
+/// The texts of the last frame painted wider than their clip, sideways (rows scrolled out
+/// of view at the top or bottom are not counted), and how many were seen.
+fn cut_sideways(h: &Harness<'static, TunerApp>) -> (Vec<String>, usize) {
+    let mut seen = 0;
+    let mut cut = Vec::new();
+    for t in texts(h) {
+        if t.clip.y_range().intersection(t.painted.y_range()).span() <= 0.0 {
+            continue;
+        }
+        seen += 1;
+        if t.painted.left() < t.clip.left() - 0.5 || t.painted.right() > t.clip.right() + 0.5 {
+            cut.push(format!(
+                "{:?} painted {:?} clip {:?}",
+                t.text, t.painted, t.clip
+            ));
+        }
+    }
+    (cut, seen)
+}
+
+/// Where the last frame painted its texts (to see that a scroll moved something).
+fn painted(h: &Harness<'static, TunerApp>) -> Vec<Rect> {
+    texts(h).iter().map(|t| t.painted).collect()
+}
+
+/// Scrolls (at `panel`) from the top to the end and returns the texts cut sideways on the
+/// way, how many texts were seen and how many scrolls it took.
+fn cut_while_scrolling(
+    h: &mut Harness<'static, TunerApp>,
+    panel: egui::Pos2,
+) -> (Vec<String>, usize, usize) {
+    let hgt = h.ctx.content_rect().height();
+    let (mut cut, mut seen, mut scrolls) = (Vec::new(), 0, 0);
+    let mut last = Vec::new();
+    while scrolls < 80 {
+        let (c, n) = cut_sideways(h);
+        cut.extend(c);
+        seen += n;
+        let now = painted(h);
+        if now == last {
+            break;
+        }
+        last = now;
+        wheel(h, panel, -0.5 * hgt);
+        scrolls += 1;
+    }
+    (cut, seen, scrolls)
+}
+
+#[test]
+fn no_text_is_cut_sideways_in_any_group_of_the_gain_panel() {
+    // A phone, and the narrowest and the usual wide layouts (whose panel starts at its default
+    // width), at the screen's own height (with the scroll bar it brings). Each group that
+    // starts closed is opened alone (a row wider than the panel widens it: with every group
+    // open, a narrow row would be checked in a wider panel than a user sees), and the panel
+    // scrolled from its top to its end (a phone's page scrolls as a whole). Tooltips are
+    // checked in tooltips.rs.
+    for (w, hgt) in [(390.0, 844.0), (1024.0, 768.0), (1280.0, 720.0)] {
+        let mut h = app(w, hgt, false);
+        // A still arm and scrubber: what moves is what the scroll moved.
+        h.state_mut().playback.playing = false;
+        let panel = if w < 600.0 {
+            egui::pos2(w / 2.0, hgt / 2.0)
+        } else {
+            egui::pos2(100.0, hgt / 2.0)
+        };
+        show_gains(&mut h);
+        let closed: Vec<String> = groups(&h)
+            .into_iter()
+            .filter(|(_, open)| !open)
+            .map(|(l, _)| l)
+            .collect();
+        assert!(closed.len() >= 5, "{w}×{hgt}: closed groups {closed:?}");
+        let mut cut = Vec::new();
+        let mut seen = 0;
+        for label in [None].into_iter().chain(closed.iter().map(Some)) {
+            if let Some(l) = label {
+                toggle_group(&mut h, panel, l);
+                assert!(
+                    groups(&h).iter().any(|(g, open)| g == l && *open),
+                    "{l} opens"
+                );
+            }
+            let (c, n, scrolls) = cut_while_scrolling(&mut h, panel);
+            assert!(
+                (2..80).contains(&scrolls),
+                "{w}×{hgt}, {label:?}: {scrolls} scrolls to the end"
+            );
+            cut.extend(c.into_iter().map(|c| format!("{label:?} open: {c}")));
+            seen += n;
+            to_top(&mut h, panel);
+            if let Some(l) = label {
+                toggle_group(&mut h, panel, l);
+            }
+        }
+        cut.sort();
+        cut.dedup();
+        assert!(seen > 1000, "{w}×{hgt}: only {seen} texts");
+        assert!(cut.is_empty(), "{w}×{hgt}, cut:\n{}", cut.join("\n"));
+    }
 }

@@ -10,7 +10,7 @@ use super::gain_entry;
 use crate::action::{Action, Why};
 use crate::colors;
 use crate::controllers;
-use crate::format::{drawable, entry_text, fmt_j3};
+use crate::format::{drawable, fmt_j3};
 use crate::widgets::Widgets;
 use egui::{RichText, Slider, SliderClamping, Ui};
 use smclab_core::params::{self, Group, Kind, ParamError, ParamSpec, PARAMS};
@@ -26,7 +26,13 @@ pub struct GainPanel {
     pub parse_errors: HashMap<&'static str, String>,
     /// Keys edited per joint (else one value for all three joints).
     per_joint: HashMap<&'static str, bool>,
+    /// The width of the "per joint" checkbox as last drawn (points; 0 before the first), which
+    /// a widened entry leaves room for in its row.
+    per_joint_width: f32,
 }
+
+/// The label of the checkbox after a per-joint key's entry.
+const PER_JOINT: &str = "per joint";
 
 /// The groups that are not a controller's, in panel order; each controller's group follows
 /// (its heading from `controllers.rs`).
@@ -169,6 +175,17 @@ impl GainPanel {
                 text = text.color(colors::error(dark));
             }
             let open_default = matches!(group, Group::Run | Group::Gains(ControllerId::Ftsmc));
+            // egui 0.37's CollapsingHeader lays its text out on one line (`TextWrapMode::Extend`),
+            // so a long heading ran past a phone's edge and was cut there. A galley laid out here
+            // at the width the header gives its text wraps instead (the header keeps its click,
+            // its icon and its accessible name).
+            let wrap_width = ui.available_width() - ui.spacing().indent;
+            let text = egui::WidgetText::from(text).into_galley(
+                ui,
+                Some(egui::TextWrapMode::Wrap),
+                wrap_width,
+                egui::TextStyle::Button,
+            );
             egui::CollapsingHeader::new(text).id_salt(("group", title)).default_open(open_default).open(has_error.then_some(true)).show(ui, |ui| {
                 if let Some(c) = ctrl {
                     ui.horizontal(|ui| {
@@ -255,9 +272,13 @@ impl GainPanel {
                         }
                         // Text entry in the key's own syntax.
                         let current = edit.get(key).unwrap_or_default();
-                        let shown = entry_text(&current);
+                        // The entry's room: the row's rest, less the "per joint" checkbox.
+                        let after = (spec.kind == Kind::Joint).then_some(self.per_joint_width);
+                        let room = gain_entry::room(ui, after);
+                        let shown = gain_entry::fitted(ui, &current, room);
                         let buf = self.texts.entry(key).or_insert_with(|| shown.clone());
-                        let entry = gain_entry::show(ui, buf, &current, &shown, &tooltip, key);
+                        let entry =
+                            gain_entry::show(ui, buf, &current, &shown, &tooltip, key, room);
                         let r = entry.response;
                         widgets.add(ui, &format!("text:{key}"), r.rect);
                         let committed = entry.commit.is_some();
@@ -275,16 +296,17 @@ impl GainPanel {
                             if let Some(b) = self.texts.get_mut(key) {
                                 *b = if committed {
                                     // The value may have changed.
-                                    entry_text(&edit.get(key).unwrap_or_default())
+                                    gain_entry::fitted(ui, &edit.get(key).unwrap_or_default(), room)
                                 } else {
                                     shown
                                 };
                             }
                         }
                         if spec.kind == Kind::Joint {
-                            ui.checkbox(&mut per_joint_new, "per joint").on_hover_text(
+                            let c = ui.checkbox(&mut per_joint_new, PER_JOINT).on_hover_text(
                                 "Off: one value for all three joints. On: a value per joint.",
                             );
+                            self.per_joint_width = c.rect.width();
                         }
                     });
                     if per_joint_new != per_joint {
