@@ -4,22 +4,13 @@
 //! opens the bar at that step with the link's own scenario; bad lesson keys are named.
 
 mod common;
-use common::{click_at, missing_math_glyphs, settle, widget as rect};
+use common::{click_at, link_harness, missing_math_glyphs, settle, widget as rect};
 use egui_kittest::Harness;
-use smclab_app::session::Session;
 use smclab_app::TunerApp;
 use smclab_core::lesson;
 
 fn harness(fragment: &str) -> Harness<'static, TunerApp> {
-    let (mut session, scn) =
-        Session::startup(Box::new(smclab_app::storage::Memory::default()), fragment);
-    session.set_browser(true);
-    let app = TunerApp::with_session(scn, session, "test".into());
-    let mut h = Harness::builder()
-        .with_size(egui::vec2(1280.0, 720.0))
-        .with_step_dt(0.1)
-        .with_accessibility_check(false)
-        .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app);
+    let mut h = link_harness(fragment, egui::vec2(1280.0, 720.0));
     settle(&mut h);
     h
 }

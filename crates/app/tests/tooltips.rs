@@ -1,21 +1,24 @@
-//! Every tooltip of the main views can be drawn. Each widget of the accessibility tree (labels
-//! included) is hovered, with egui's tooltip delay set to zero, in a few views: the paper's
-//! run with the gain panel and Table 2, a lesson's bar, a pinned reference, Present mode, the
-//! Theory and Equations tabs, the presets, keys and QR windows, the Lessons menu, the phone's
-//! layout and its View menu, and the sweep window's two pages.
-//! egui_kittest panics on a character that no font of its family has. In the browser that
-//! character is drawn as an empty box instead (egui's default `MissingGlyphPolicy::Tofu`).
-//! So each character of a tooltip must be in Ubuntu-Light or in the DejaVu subset that
-//! `fonts.rs` makes the proportional family's fallback (or the text must go through
-//! `format::drawable`). One gap: kittest shows no tooltip for the lesson bar's Try button, which
-//! the browser does show (a headless Chromium screenshot, 2026-12-25). So that tooltip's text
-//! is not checked here.
+//! Every tooltip of the main views can be drawn, and fits on the screen. Each widget of the
+//! accessibility tree (labels included) is hovered, with egui's tooltip delay set to zero, in a
+//! few views: the paper's run with the gain panel and Table 2, a lesson's bar, a pinned
+//! reference, Present mode, the Theory and Equations tabs, the presets, keys and QR windows,
+//! the Lessons menu, the phone's layout and its View menu, the sweep window's two pages, and
+//! after a bad link, edits and errors (the banner's messages, the notice of a dropped
+//! reference, Undo, a refused value, the native video message) with the PNG menu open.
+//!
+//! Each tooltip must lie whole on the screen: egui's are up to 500 points wide, a phone is 390
+//! (`ui/layout.rs` narrows them). egui_kittest panics on a character that no font of its
+//! family has; in the browser that character is drawn as an empty box instead (egui's default
+//! `MissingGlyphPolicy::Tofu`). So each character of a tooltip must be in Ubuntu-Light or in
+//! the DejaVu subset that `fonts.rs` makes the proportional family's fallback (or the text
+//! must go through `format::drawable`). One gap: kittest shows no tooltip for the lesson bar's
+//! Try button, which the browser does show (a headless Chromium screenshot, 2026-12-25). So
+//! that tooltip's text is not checked here.
 
 mod common;
-use common::{click_at, settle, widget};
+use common::{click_at, link_harness, settle, widget};
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::Harness;
-use smclab_app::session::Session;
 use smclab_app::TunerApp;
 
 fn harness(fragment: &str) -> Harness<'static, TunerApp> {
@@ -24,15 +27,7 @@ fn harness(fragment: &str) -> Harness<'static, TunerApp> {
 
 /// The app on a link at a screen of `size` points, playback paused, no tooltip delay.
 fn harness_at(fragment: &str, size: egui::Vec2) -> Harness<'static, TunerApp> {
-    let (mut session, scn) =
-        Session::startup(Box::new(smclab_app::storage::Memory::default()), fragment);
-    session.set_browser(true);
-    let app = TunerApp::with_session(scn, session, "test".into());
-    let mut h = Harness::builder()
-        .with_size(size)
-        .with_step_dt(0.1)
-        .with_accessibility_check(false)
-        .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app);
+    let mut h = link_harness(fragment, size);
     settle(&mut h);
     // A still arm: the frames below only hover.
     h.state_mut().playback.playing = false;
@@ -41,8 +36,8 @@ fn harness_at(fragment: &str, size: egui::Vec2) -> Harness<'static, TunerApp> {
     h
 }
 
-/// Hovers the centre of every widget on screen, one frame each plus one for its tooltip.
-/// Returns how many were hovered.
+/// Hovers the centre of every widget on screen, one frame each plus one for its tooltip, and
+/// checks that each tooltip lies on the screen. Returns how many were hovered.
 fn hover_everything(h: &mut Harness<'static, TunerApp>) -> usize {
     let screen = h.ctx.content_rect();
     let mut centres: Vec<egui::Pos2> = h
@@ -57,6 +52,20 @@ fn hover_everything(h: &mut Harness<'static, TunerApp>) -> usize {
         h.hover_at(p);
         h.step();
         h.step();
+        // Every tooltip whole on the screen (egui's are up to 500 points wide, a phone 390).
+        let off: Vec<egui::Rect> = h.ctx.memory(|m| {
+            m.areas()
+                .visible_layer_ids()
+                .into_iter()
+                .filter(|l| l.order == egui::Order::Tooltip)
+                .filter_map(|l| m.area_rect(l.id))
+                .filter(|r| !screen.expand(0.5).contains_rect(*r))
+                .collect()
+        });
+        assert!(
+            off.is_empty(),
+            "hovered at {p:?}: tooltips {off:?} run off the screen {screen:?}"
+        );
     }
     centres.len()
 }
@@ -162,4 +171,58 @@ fn every_tooltip_of_the_sweep_window_is_drawable() {
     assert_eq!(h.state().hook().sweep.page, "tune");
     let n = hover_everything(&mut h);
     assert!(n > 20, "the tuner: only {n} widgets hovered");
+}
+
+/// Types `text` over the entry of `key` and commits it.
+fn type_into(h: &mut Harness<'static, TunerApp>, key: &str, text: &str) {
+    let p = widget(h, &format!("text:{key}")).center();
+    click_at(h, p);
+    h.step();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    h.step();
+    h.event(egui::Event::Text(text.into()));
+    h.step();
+    h.key_press(egui::Key::Enter);
+    settle(h);
+    for _ in 0..6 {
+        h.step();
+    }
+}
+
+#[test]
+fn every_tooltip_after_a_bad_link_edits_and_errors_and_in_the_png_menu_is_drawable() {
+    // A link with a key that does not exist and a value its key refuses: the banner names both.
+    let mut h = harness("v=1&preset=paper&t_end=2&bogus=1&smc.c=abc");
+    assert!(
+        h.state().hook().widgets.contains_key("banner"),
+        "the banner names the link's bad keys"
+    );
+    // A pinned reference, then a new horizon: the reference is dropped with a notice, and Undo
+    // names the edit.
+    click(&mut h, "pin_reference");
+    type_into(&mut h, "t_end", "1");
+    assert_eq!(h.state().runs.scenario.t_end, 1.0);
+    assert!(
+        h.state().compare.notice.is_some(),
+        "the dropped reference's notice"
+    );
+    assert!(h.state().history.undo_what().is_some(), "an undo step");
+    // A value its key refuses, shown under the entry; and a video, which only a browser records
+    // (natively the banner says so).
+    type_into(&mut h, "dt", "abc");
+    assert!(
+        h.query_by_label_contains("Invalid values below").is_some(),
+        "the refused value's message"
+    );
+    click(&mut h, "record");
+    let n = hover_everything(&mut h);
+    assert!(n > 50, "after the edits: only {n} widgets hovered");
+    let before = h.query_all_by(|_| true).count();
+    click(&mut h, "export_png");
+    let open = h.query_all_by(|_| true).count();
+    assert!(
+        open > before + 2,
+        "the PNG menu opens: {before} → {open} widgets"
+    );
+    hover_everything(&mut h);
 }

@@ -7,26 +7,10 @@ mod common;
 use common::settle;
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::Harness;
-use smclab_app::session::Session;
 use smclab_app::TunerApp;
 
-/// Frame time per step (s).
-const STEP_S: f32 = 0.1;
-
 fn harness(fragment: &str) -> Harness<'static, TunerApp> {
-    let (mut session, scn) =
-        Session::startup(Box::new(smclab_app::storage::Memory::default()), fragment);
-    session.set_browser(true);
-    let app = TunerApp::with_session(scn, session, "test".into());
-    // A link paused at a time lets the app settle, and a settled harness runs egui_kittest's
-    // accessibility check, which the gain panel fails today (its preset combo boxes and
-    // slider/number pairs have no accessible name). A playing app never settles, so the other
-    // UI tests never reach it; off here, the gap is reported, not hidden in this test's topic.
-    Harness::builder()
-        .with_size(egui::vec2(1280.0, 720.0))
-        .with_step_dt(STEP_S)
-        .with_accessibility_check(false)
-        .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app)
+    common::link_harness(fragment, egui::vec2(1280.0, 720.0))
 }
 
 const VIEW: &str = "view.figures=theta,tau&view.joints=2,3&view.log_e=1&view.focus=tau\

@@ -114,8 +114,8 @@ pub fn choose(px: Vec2, presentation: bool) -> Layout {
     }
 }
 
-/// The layout for this frame's screen: sets egui's zoom for it (seen from the next frame on)
-/// and the presentation flag the figures read ([`Present`]).
+/// The layout for this frame's screen: sets egui's zoom for it (seen from the next frame on),
+/// the presentation flag the figures read ([`Present`]) and the tooltips' width.
 pub fn apply(ctx: &egui::Context, presentation: bool) -> Layout {
     let px = ctx.content_rect().size() * ctx.zoom_factor();
     let l = choose(px, presentation);
@@ -124,8 +124,16 @@ pub fn apply(ctx: &egui::Context, presentation: bool) -> Layout {
         ctx.request_repaint();
     }
     Present::set(ctx, l.kind == Kind::Present);
+    // egui's tooltips are up to 500 points wide, wider than a phone: they ran off its edge.
+    let tooltip = (ctx.content_rect().width() - 2.0 * TOOLTIP_MARGIN).clamp(160.0, 500.0);
+    if ctx.global_style().spacing.tooltip_width != tooltip {
+        ctx.all_styles_mut(|s| s.spacing.tooltip_width = tooltip);
+    }
     l
 }
+
+/// The room a tooltip leaves at each side of the screen (points), its frame included.
+const TOOLTIP_MARGIN: f32 = 16.0;
 
 /// The arm's size in a column `avail` points large: a 4:3 view, at most `share` of the
 /// column's height (the metrics table below gets the rest).

@@ -14,6 +14,25 @@ pub fn harness_for(app: TunerApp) -> Harness<'static, TunerApp> {
         .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app)
 }
 
+/// Frame time per step (s) of [`link_harness`].
+pub const LINK_STEP_S: f32 = 0.1;
+
+/// A page load of a browser at `size` points with `fragment` in its address bar and an empty
+/// store, runs not yet done. egui_kittest's accessibility check is off: the gain panel fails
+/// it (its preset combo boxes and slider/number pairs have no accessible name), and a test of
+/// a link paused at a time would otherwise settle into it.
+pub fn link_harness(fragment: &str, size: egui::Vec2) -> Harness<'static, TunerApp> {
+    let (mut session, scn) =
+        smclab_app::session::Session::startup(Box::new(Memory::default()), fragment);
+    session.set_browser(true);
+    let app = TunerApp::with_session(scn, session, "test".into());
+    Harness::builder()
+        .with_size(size)
+        .with_step_dt(LINK_STEP_S)
+        .with_accessibility_check(false)
+        .build_ui_state(|ui, app: &mut TunerApp| app.frame_ui(ui), app)
+}
+
 /// Steps until no run is pending.
 pub fn settle(h: &mut Harness<'static, TunerApp>) {
     for _ in 0..5000 {
