@@ -1,60 +1,58 @@
-//! Every non-ASCII character the UI shows must be in egui's built-in fonts (natively a missing
-//! glyph is drawn as a box; kittest panics on it).
+//! Every non-ASCII character the UI may show must be in the app's fonts (`fonts.rs`: egui's
+//! Ubuntu-Light, then a DejaVu subset). In the browser a missing glyph is drawn as an empty box;
+//! kittest panics on it, but only in the views a test draws. So every line of the app's, the
+//! core's, the presets' and the lessons' sources is read instead.
 
 mod common;
-const SOURCES: &[&str] = &[
-    include_str!("../src/app.rs"),
-    include_str!("../src/playback.rs"),
-    include_str!("../src/controllers.rs"),
-    include_str!("../src/ui/top.rs"),
-    include_str!("../src/ui/gains.rs"),
-    include_str!("../src/format.rs"),
-    include_str!("../src/ui/plots.rs"),
-    include_str!("../src/ui/legend.rs"),
-    include_str!("../src/ui/metrics.rs"),
-    include_str!("../src/ui/arm.rs"),
-    include_str!("../src/figures/time_series.rs"),
-    include_str!("../src/figures/ticks.rs"),
-    include_str!("../src/figures/theta.rs"),
-    include_str!("../src/figures/error.rs"),
-    include_str!("../src/figures/error_rate.rs"),
-    include_str!("../src/figures/torque.rs"),
-    include_str!("../src/figures/surface.rs"),
-    include_str!("../src/arm_view.rs"),
-];
-
 use smclab_app::format::drawable;
 
-#[test]
-fn ui_text_uses_available_glyphs() {
-    let mut text: String = String::new();
-    for src in SOURCES {
-        // Only string literals matter; comments may use anything.
-        for line in src.lines().filter(|l| {
-            !l.trim_start().starts_with("//") && !l.contains(".replace(") && !l.contains("assert")
-        }) {
-            text.push_str(line);
+/// The files under `dir` named `*.ext`, recursively, sorted.
+fn files_of(dir: &std::path::Path, ext: &str, out: &mut Vec<std::path::PathBuf>) {
+    let mut entries: Vec<_> = std::fs::read_dir(dir)
+        .expect("a source folder")
+        .map(|e| e.expect("an entry").path())
+        .collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            files_of(&p, ext, out);
+        } else if p.extension().is_some_and(|e| e == ext) {
+            out.push(p);
         }
     }
-    for p in smclab_core::params::PARAMS {
-        // The gain panel shows core text through `drawable`.
-        text.push_str(&drawable(p.symbol));
-        text.push_str(&drawable(p.unit));
-        text.push_str(&drawable(p.doc));
+}
+
+#[test]
+fn every_line_of_the_app_draws_in_its_fonts() {
+    // Every source file of the app, not a list: a new view's text is checked without being
+    // named here (comments and assertions aside). A character the proportional family lacks would be an empty box in the
+    // browser; text with combining marks goes through `drawable` or the math family.
+    let app = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    files_of(&app.join("src"), "rs", &mut files);
+    assert!(files.len() > 80, "{} source files", files.len());
+    // The core's text the app shows (parameter docs, messages, the theory's reasons), and the
+    // presets' and lessons' titles and texts.
+    files_of(&app.join("../core/src"), "rs", &mut files);
+    files_of(&app.join("../../assets/presets"), "json", &mut files);
+    files_of(&app.join("../../assets/lessons"), "json", &mut files);
+    let mut found = Vec::new();
+    for f in &files {
+        let text = std::fs::read_to_string(f).expect("a source file");
+        for (i, line) in text.lines().enumerate() {
+            let code = line.trim_start();
+            if code.starts_with("//") || line.contains(".replace(") || line.contains("assert") {
+                continue;
+            }
+            let missing = common::missing_app_glyphs(&drawable(line));
+            if !missing.is_empty() {
+                found.push(format!("{}:{}: {missing:?}", f.display(), i + 1));
+            }
+        }
     }
-    for c in smclab_core::ControllerId::ALL {
-        text.push_str(c.label());
-    }
-    for p in smclab_core::presets::all() {
-        text.push_str(&drawable(&p.description));
-    }
-    let missing = common::missing_glyphs(&text);
     assert!(
-        missing.is_empty(),
-        "glyphs missing from egui's fonts: {:?}",
-        missing
-            .iter()
-            .map(|c| format!("{c} U+{:04X}", *c as u32))
-            .collect::<Vec<_>>()
+        found.is_empty(),
+        "characters no font of the app has:\n{}",
+        found.join("\n")
     );
 }

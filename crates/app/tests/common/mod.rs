@@ -79,6 +79,25 @@ pub fn missing_math_glyphs(text: &str) -> Vec<char> {
     ctx.fonts_mut(|f| text.chars().filter(|&c| !f.has_glyph(&font, c)).collect())
 }
 
+/// The non-ASCII characters of `text` that the app's proportional family (egui's Ubuntu-Light,
+/// then the DejaVu subset of `fonts.rs`) cannot draw (sorted, unique).
+pub fn missing_app_glyphs(text: &str) -> Vec<char> {
+    let ctx = egui::Context::default();
+    ctx.set_fonts(smclab_app::fonts::definitions());
+    let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
+    out.textures_delta.clear();
+    let font = egui::FontId::proportional(14.0);
+    let mut missing: Vec<char> = ctx.fonts_mut(|f| {
+        text.chars()
+            .filter(|c| !c.is_ascii())
+            .filter(|&c| !f.has_glyph(&font, c))
+            .collect()
+    });
+    missing.sort_unstable();
+    missing.dedup();
+    missing
+}
+
 /// The non-ASCII characters of `text` that egui's default fonts cannot draw (sorted, unique).
 pub fn missing_glyphs(text: &str) -> Vec<char> {
     let ctx = egui::Context::default();
