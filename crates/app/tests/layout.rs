@@ -409,6 +409,19 @@ fn no_text_is_cut_sideways_in_any_group_of_the_gain_panel() {
             egui::pos2(100.0, hgt / 2.0)
         };
         show_gains(&mut h);
+        if w == 1280.0 {
+            // Every heading one line in the default panel (a wrapped one pushed the FTSMC
+            // gains under the screen's edge, where the browser tests reach for them).
+            let heights: Vec<f32> = h
+                .query_all_by_role(egui::accesskit::Role::DisclosureTriangle)
+                .map(|n| n.rect().height())
+                .collect();
+            let one = heights.iter().copied().fold(f32::MAX, f32::min);
+            assert!(
+                heights.iter().all(|&x| x < 1.5 * one),
+                "{w}×{hgt}: heading heights {heights:?}"
+            );
+        }
         let closed: Vec<String> = groups(&h)
             .into_iter()
             .filter(|(_, open)| !open)

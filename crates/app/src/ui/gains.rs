@@ -46,7 +46,8 @@ const SCENARIO_GROUPS: [(Group, &str); 5] = [
     (Group::Plant, "Plant: friction, disturbance, model error"),
     (
         Group::Hardware,
-        "Beyond the paper: torque limit, digital controller, sensor noise",
+        // One line in the default panel of a 1280-pixel screen (its rows name each).
+        "Beyond the paper: limits, sampling, noise",
     ),
 ];
 
