@@ -3,7 +3,7 @@
 // (or with SMCLAB_URL pointing at a running server). Screenshots go to tests/e2e/out/.
 import { test, describe, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { serveApp, openPage, hook, waitHook, centre, click, countHue, distinctColours, meanLuminance, shot } from "./lib.mjs";
+import { serveApp, openPage, hook, waitHook, centre, click, reveal, countHue, distinctColours, meanLuminance, shot } from "./lib.mjs";
 
 // The controllers' colours (crates/app/src/colors.rs).
 const COLOURS = { smc: [240, 120, 20], nftsmc: [40, 120, 230], ftsmc: [30, 175, 70] };
@@ -28,6 +28,14 @@ async function settled(page) {
   await page.mouse.move(641, 715);
   await page.waitForTimeout(250);
   return hook(page);
+}
+
+/** *Reset all* (scrolled into view): the tests after it see the paper's scenario, not the
+ *  gains the drags before them left (whose values depend on the sliders' widths). */
+async function resetAll(page) {
+  await reveal(page, "reset_all");
+  await click(page, "reset_all");
+  return waitHook(page, (h) => h.scenario_diff.length === 0 && !h.busy, "the paper's scenario again");
 }
 
 for (const mode of modes) {
@@ -199,6 +207,8 @@ for (const mode of modes) {
       const ref = h.controllers.ftsmc.e;
       const v0 = h.controllers.ftsmc.version;
       h = await settled(page);
+      // Σ1's slider is just below the fold of a 720-pixel screen.
+      h = await reveal(page, "slider:ftsmc.sigma1");
       const s = centre(h, "slider:ftsmc.sigma1");
       await page.mouse.move(s.rect[0] + 8, s.y);
       await page.mouse.down();
@@ -280,6 +290,7 @@ for (const mode of modes) {
     });
 
     test("phone width, light theme and presentation mode render without errors", async () => {
+      await resetAll(page);
       let h = await settled(page);
       const theme = centre(h, "theme");
       const dark = await shot(page, `${mode}-dark`);
@@ -384,6 +395,7 @@ for (const mode of modes) {
 
     test("legends lie outside the plots; a legend chip hides a controller in every figure", async () => {
       await page.setViewportSize({ width: 1280, height: 720 });
+      await resetAll(page);
       await page.mouse.move(640, 700);
       await page.mouse.move(641, 701);
       let h = await settled(page);

@@ -121,6 +121,22 @@ export function centre(h, name) {
   return { x: r[0] + r[2] / 2, y: r[1] + r[3] / 2, rect: r };
 }
 
+/** Turns the mouse wheel over the panel of a widget of the hook until the widget lies whole
+ *  in the viewport (a gain below the fold of a 720-pixel screen); returns the hook. */
+export async function reveal(page, name) {
+  const vh = page.viewportSize().height;
+  let h = await waitHook(page, (h) => h.widgets[name], `widget ${name}`);
+  for (let i = 0; i < 30; i++) {
+    const r = h.widgets[name];
+    if (r[1] >= 0 && r[1] + r[3] <= vh) return h;
+    await page.mouse.move(r[0] + 4, Math.min(Math.max(r[1], 10), vh - 10));
+    await page.mouse.wheel(0, r[1] + r[3] > vh ? 100 : -100);
+    const f = h.frame;
+    h = await waitHook(page, (x) => x.widgets[name] && x.frame > f + 2, `a frame after scrolling to ${name}`);
+  }
+  throw new Error(`${name} never scrolled into view: ${JSON.stringify(h.widgets[name])}`);
+}
+
 /** Clicks a widget of the hook once its rectangle has stayed put for a moment (a new egui
  *  window lays itself out over its first frames; an idle app draws no frames at all). */
 export async function click(page, name) {
