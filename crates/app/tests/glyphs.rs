@@ -39,14 +39,21 @@ fn every_line_of_the_app_draws_in_its_fonts() {
     let mut found = Vec::new();
     for f in &files {
         let text = std::fs::read_to_string(f).expect("a source file");
-        for (i, line) in text.lines().enumerate() {
-            let code = line.trim_start();
-            if code.starts_with("//") || line.contains(".replace(") || line.contains("assert") {
-                continue;
-            }
-            let missing = common::missing_app_glyphs(&drawable(line));
-            if !missing.is_empty() {
-                found.push(format!("{}:{}: {missing:?}", f.display(), i + 1));
+        let lines: Vec<(usize, String)> = text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| {
+                !l.trim_start().starts_with("//")
+                    && !l.contains(".replace(")
+                    && !l.contains("assert")
+            })
+            .map(|(i, l)| (i + 1, drawable(l)))
+            .collect();
+        // One check per file; the lines of what it finds, for the message.
+        let all: String = lines.iter().map(|(_, l)| l.as_str()).collect();
+        for c in common::missing_app_glyphs(&all) {
+            for (n, l) in lines.iter().filter(|(_, l)| l.contains(c)) {
+                found.push(format!("{}:{n}: {c:?} in {l:?}", f.display()));
             }
         }
     }

@@ -161,10 +161,10 @@ fn strip_window_and_banner_text_use_available_glyphs() {
     for p in smclab_core::presets::all() {
         text.push_str(&smclab_app::format::drawable(&p.title));
     }
-    let missing = common::missing_glyphs(&text);
+    let missing = common::missing_app_glyphs(&text);
     assert!(
         missing.is_empty(),
-        "glyphs missing from egui's fonts: {missing:?}"
+        "glyphs missing from the app's fonts: {missing:?}"
     );
 }
 

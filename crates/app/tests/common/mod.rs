@@ -69,24 +69,14 @@ pub fn click_at(h: &mut Harness<'static, TunerApp>, p: egui::Pos2) {
     }
 }
 
-/// The characters of `text` the app's math font family (`fonts::math`) cannot draw.
-pub fn missing_math_glyphs(text: &str) -> Vec<char> {
+/// The non-ASCII characters of `text` that the app's fonts (`fonts::definitions`) cannot draw
+/// in `family` (sorted, unique).
+fn missing_in(text: &str, family: egui::FontFamily) -> Vec<char> {
     let ctx = egui::Context::default();
     ctx.set_fonts(smclab_app::fonts::definitions());
     let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
     out.textures_delta.clear();
-    let font = egui::FontId::new(14.0, smclab_app::fonts::math());
-    ctx.fonts_mut(|f| text.chars().filter(|&c| !f.has_glyph(&font, c)).collect())
-}
-
-/// The non-ASCII characters of `text` that the app's proportional family (egui's Ubuntu-Light,
-/// then the DejaVu subset of `fonts.rs`) cannot draw (sorted, unique).
-pub fn missing_app_glyphs(text: &str) -> Vec<char> {
-    let ctx = egui::Context::default();
-    ctx.set_fonts(smclab_app::fonts::definitions());
-    let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
-    out.textures_delta.clear();
-    let font = egui::FontId::proportional(14.0);
+    let font = egui::FontId::new(14.0, family);
     let mut missing: Vec<char> = ctx.fonts_mut(|f| {
         text.chars()
             .filter(|c| !c.is_ascii())
@@ -98,20 +88,15 @@ pub fn missing_app_glyphs(text: &str) -> Vec<char> {
     missing
 }
 
-/// The non-ASCII characters of `text` that egui's default fonts cannot draw (sorted, unique).
-pub fn missing_glyphs(text: &str) -> Vec<char> {
-    let ctx = egui::Context::default();
-    let mut out = ctx.run_ui(egui::RawInput::default(), |_| {});
-    out.textures_delta.clear();
-    let mut missing: Vec<char> = ctx.fonts_mut(|f| {
-        text.chars()
-            .filter(|c| !c.is_ascii())
-            .filter(|&c| !f.has_glyph(&egui::FontId::proportional(14.0), c))
-            .collect()
-    });
-    missing.sort_unstable();
-    missing.dedup();
-    missing
+/// The characters of `text` the app's math font family (`fonts::math`) cannot draw.
+pub fn missing_math_glyphs(text: &str) -> Vec<char> {
+    missing_in(text, smclab_app::fonts::math())
+}
+
+/// The characters of `text` the app's proportional family (egui's Ubuntu-Light, then the
+/// DejaVu subset of `fonts.rs`) cannot draw.
+pub fn missing_app_glyphs(text: &str) -> Vec<char> {
+    missing_in(text, egui::FontFamily::Proportional)
 }
 
 /// A store shared by the session and the test (one store seen by successive "page loads"),
